@@ -1,0 +1,19 @@
+"""tsc_kit: deep RL for traffic signal control, taught in notebooks.
+
+``import tsc_kit`` starts nothing and needs no SUMO_HOME; SUMO starts at the first ``env.reset()``.
+"""
+
+import gymnasium as gym
+
+from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
+from .metrics import METRICS
+from .rewards import REWARDS, combine
+from .scenario import MIXES, Intersection
+from .state import Snapshot, observe
+
+__all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "Snapshot",
+           "TrafficSignalEnv", "combine", "make_env", "observe"]
+
+ENV_ID = "tsc_kit/Intersection-v0"
+if ENV_ID not in gym.registry:
+    gym.register(ENV_ID, entry_point="tsc_kit.env:TrafficSignalEnv")

@@ -1,0 +1,231 @@
+"""The intersection, the vehicle mixes and the seeded demand. Introduced in notebook 01.
+
+* :class:`Intersection` reads any SUMO net with one traffic light: its incoming and outgoing lanes,
+  the movements through it and the green phases of its signal program.
+* A *mix* says which vehicle types enter and their masses: ``{"car": (share, mass_kg), ...}``.
+  The types themselves (length, acceleration, emission class) live in ``sumo_assets/vtypes.xml``.
+* :func:`write_demand` turns a seed into a route file: the arrival rate of every movement is drawn
+  from :data:`DEMAND_RANGES`, then Poisson departures over the episode. Same seed, same file.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+ASSETS = Path(__file__).resolve().parent.parent / "sumo_assets"
+NET_FILE = ASSETS / "intersection.net.xml"
+VTYPES_FILE = ASSETS / "vtypes.xml"
+ACTUATED_FILE = ASSETS / "actuated.add.xml"  # SUMO's actuated program for the same two phases
+NET_SOURCES = {  # netconvert option -> plain XML source, all in sumo_assets/src
+    "--node-files": "intersection.nod.xml",
+    "--edge-files": "intersection.edg.xml",
+    "--connection-files": "intersection.con.xml",
+    "--tllogic-files": "intersection.tll.xml",
+}
+
+CAR_SPACE_M = 7.5  # a passenger car's length (5 m) plus its minimum gap (2.5 m)
+HALTING_SPEED = 0.1  # m/s; below it a vehicle counts as halting (SUMO's threshold)
+REFERENCE_MASS_KG = 1500.0  # the passenger car, the momentum reward's unit of mass
+
+# Arrival rate of each movement in vehicles per hour, drawn uniformly per episode, by the
+# movement's direction: s = through, l = left, r = right. Calibrated so that a good controller
+# completes about 600-700 vehicles in 1000 s (the regime of the paper's Table I).
+DEMAND_RANGES = {"s": (300.0, 500.0), "l": (50.0, 150.0), "r": (50.0, 150.0)}
+
+MIXES = {  # the paper's two traffic mixes: type -> (share, mass in kg)
+    "homogeneous": {"car": (1.0, 1500.0)},
+    "heterogeneous": {
+        "car": (0.50, 1500.0),
+        "truck": (0.20, 8000.0),
+        "bus": (0.15, 12000.0),
+        "motorcycle": (0.15, 200.0),
+    },
+}
+
+
+# ----------------------------------------------------------------------------- the intersection
+@dataclass(frozen=True)
+class Movement:
+    """One way through the intersection, from an incoming lane to an outgoing lane."""
+
+    in_lane: int  # index into Intersection.in_lanes
+    out_lane: int  # index into Intersection.out_lanes
+    link: int  # the signal's link index
+    direction: str  # SUMO's dir: s, l, r (L, R partial, t turnaround)
+
+
+@dataclass(frozen=True)
+class Intersection:
+    """The static description of a one-traffic-light SUMO net, read with sumolib."""
+
+    net_file: Path
+    tl_id: str
+    in_lanes: tuple[str, ...]
+    out_lanes: tuple[str, ...]
+    in_capacity: np.ndarray  # vehicles that fit on each incoming lane: length / CAR_SPACE_M
+    out_capacity: np.ndarray
+    movements: tuple[Movement, ...]
+    greens: tuple[str, ...]  # signal state of each green phase; the action picks one
+    routes: tuple[tuple[str, str, str], ...]  # (from edge, to edge, direction) for the demand
+
+    def yellow(self, green: int, target: int) -> str:
+        """Yellow state between two greens: links that lose their green show yellow."""
+        now, nxt = self.greens[green], self.greens[target]
+        return "".join("y" if a in "Gg" and b not in "Gg" else a for a, b in zip(now, nxt))
+
+    def served(self, green: int) -> list[Movement]:
+        """Movements that have green (G or g) in a green phase."""
+        return [m for m in self.movements if self.greens[green][m.link] in "Gg"]
+
+    @classmethod
+    def from_net(cls, net_file: str | Path = NET_FILE) -> "Intersection":
+        """Parse `net_file`; a clear ValueError if it is missing, malformed or not one signal."""
+        import sumolib
+
+        path = Path(net_file)
+        if not path.is_file():
+            raise FileNotFoundError(f"net file {path} does not exist; pass the path of a .net.xml.")
+        try:
+            net = sumolib.net.readNet(str(path), withPrograms=True, withInternal=False)
+        except Exception as error:  # sumolib raises SAX errors, KeyErrors... on a bad file
+            raise ValueError(f"net file {path} is not a valid SUMO network: {error}") from None
+        lights = net.getTrafficLights()
+        if len(lights) != 1:
+            raise ValueError(
+                f"net file {path} has {len(lights)} traffic lights; tsc_kit controls exactly one."
+            )
+        tls = lights[0]
+        links = sorted(tls.getConnections(), key=lambda c: c[2])
+        in_lanes = tuple(dict.fromkeys(c[0].getID() for c in links))
+        out_lanes = tuple(dict.fromkeys(c[1].getID() for c in links))
+        lane_length = {c[i].getID(): c[i].getLength() for c in links for i in (0, 1)}
+        directions = {}
+        for edge in net.getEdges():
+            for conns in edge.getOutgoing().values():
+                for conn in conns:
+                    if conn.getTLSID() == tls.getID():
+                        directions[conn.getTLLinkIndex()] = conn.getDirection()
+        movements = tuple(
+            Movement(in_lanes.index(a.getID()), out_lanes.index(b.getID()), k, directions.get(k, "s"))
+            for a, b, k in links
+        )
+        programs = list(tls.getPrograms().values())
+        greens = () if not programs else tuple(dict.fromkeys(
+            p.state for p in programs[0].getPhases() if "y" not in p.state and any(s in "Gg" for s in p.state)
+        ))
+        if len(greens) < 2:
+            raise ValueError(f"traffic light {tls.getID()} in {path} needs at least two green phases.")
+        routes = tuple(dict.fromkeys(
+            (a.getEdge().getID(), b.getEdge().getID(), m.direction.lower())
+            for (a, b, _), m in zip(links, movements) if m.direction != "t"
+        ))
+        capacity = lambda lanes: np.array([max(lane_length[x] / CAR_SPACE_M, 1.0) for x in lanes])  # noqa: E731
+        return cls(path, tls.getID(), in_lanes, out_lanes, capacity(in_lanes), capacity(out_lanes),
+                   movements, greens, routes)
+
+
+def build_net(out_file: str | Path = NET_FILE) -> Path:
+    """Rebuild the intersection's .net.xml from the plain XML sources with netconvert."""
+    from .sumo import binary
+
+    args = [str(binary("netconvert"))]
+    for option, name in NET_SOURCES.items():
+        args += [option, str(ASSETS / "src" / name)]
+    args += ["--output-file", str(out_file), "--no-warnings", "--xml-validation", "never"]
+    subprocess.run(args, check=True, capture_output=True, text=True)
+    return Path(out_file)
+
+
+# ----------------------------------------------------------------------------- vehicle mixes
+def vehicle_types(vtypes_file: str | Path = VTYPES_FILE) -> dict[str, dict[str, str]]:
+    """The vType definitions of `vtypes_file`: id -> XML attributes."""
+    root = ET.parse(vtypes_file).getroot()
+    return {v.get("id"): dict(v.attrib) for v in root.iter("vType")}
+
+
+def resolve_mix(traffic: str | dict) -> dict[str, tuple[float, float]]:
+    """A mix name or a user mix -> {type: (share, mass_kg)}, checked before SUMO sees it.
+
+    A user mix maps vehicle types of ``sumo_assets/vtypes.xml`` to a share, or to (share, mass_kg).
+    """
+    if isinstance(traffic, str):
+        if traffic not in MIXES:
+            raise ValueError(f"unknown traffic {traffic!r}; choose one of {sorted(MIXES)} or pass "
+                             "a mix such as {'car': (0.7, 1500), 'truck': (0.3, 8000)}.")
+        return dict(MIXES[traffic])
+    known = vehicle_types()
+    mix = {}
+    for name, value in dict(traffic).items():
+        if name not in known:
+            raise ValueError(f"unknown vehicle type {name!r} in the mix; known types: {sorted(known)}.")
+        share, mass = value if isinstance(value, (tuple, list)) else (value, float(known[name]["mass"]))
+        if not share >= 0 or not mass > 0:
+            raise ValueError(f"vehicle type {name!r}: share must be >= 0 and mass > 0 kg, got "
+                             f"share={share}, mass={mass}.")
+        mix[name] = (float(share), float(mass))
+    total = sum(share for share, _ in mix.values())
+    if not mix or abs(total - 1.0) > 1e-6:
+        raise ValueError(f"the shares of the mix sum to {total:g}; they must sum to 1.")
+    return mix
+
+
+# ----------------------------------------------------------------------------- demand
+def draw_rates(seed: int, intersection: Intersection, ranges: dict = DEMAND_RANGES) -> dict:
+    """Arrival rate (veh/h) of every route, drawn uniformly from `ranges` by direction."""
+    rng = np.random.default_rng([seed, 0])
+    return {(a, b): rng.uniform(*ranges[d]) for a, b, d in intersection.routes}
+
+
+def write_demand(path: str | Path, seed: int, intersection: Intersection, mix: dict,
+                 duration_s: int, ranges: dict = DEMAND_RANGES) -> int:
+    """Write the route file of episode `seed`: Poisson departures for every route. Returns the count."""
+    rates = draw_rates(seed, intersection, ranges)
+    rng = np.random.default_rng([seed, 1])
+    names, shares = list(mix), np.array([share for share, _ in mix.values()])
+    departures = []
+    for (a, b), rate in rates.items():
+        n = rng.poisson(rate * duration_s / 3600.0)
+        for t in rng.uniform(0.0, duration_s, n):
+            departures.append((round(float(t), 1), a, b))
+    departures.sort()
+    types = rng.choice(len(names), size=len(departures), p=shares / shares.sum())
+
+    known = vehicle_types()
+    lines = ["<routes>"]
+    for name, (_, mass) in mix.items():
+        attrs = {**known[name], "mass": f"{mass:g}"}
+        lines.append("    <vType " + " ".join(f'{k}="{v}"' for k, v in attrs.items()) + "/>")
+    for a, b in rates:
+        lines.append(f'    <route id="{a}.{b}" edges="{a} {b}"/>')
+    for k, ((t, a, b), ty) in enumerate(zip(departures, types)):
+        lines.append(f'    <vehicle id="{k}" type="{names[ty]}" route="{a}.{b}" depart="{t:.1f}" '
+                     'departLane="best" departSpeed="max"/>')
+    lines.append("</routes>")
+    Path(path).write_text("\n".join(lines) + "\n")
+    return len(departures)
+
+
+def check_route_file(path: str | Path, intersection: Intersection) -> None:
+    """Raise a clear error if a user's route file is missing, malformed or uses unknown edges."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"route file {path} does not exist; pass the path of a .rou.xml.")
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as error:
+        raise ValueError(f"route file {path} is not valid XML: {error}") from None
+    if root.tag != "routes":
+        raise ValueError(f"route file {path} has root <{root.tag}>; a SUMO route file has <routes>.")
+    import sumolib
+
+    edges = {e.getID() for e in sumolib.net.readNet(str(intersection.net_file)).getEdges()}
+    for element in root.iter():
+        used = (element.get("edges") or "").split() + [element.get(k) for k in ("from", "to") if element.get(k)]
+        unknown = [e for e in used if e not in edges]
+        if unknown:
+            raise ValueError(f"route file {path} uses edges {unknown} that {intersection.net_file.name} lacks.")

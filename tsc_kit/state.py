@@ -1,0 +1,89 @@
+"""The Snapshot of the intersection at a decision step, and the observation made from it.
+
+The one idea of the kit: observations, rewards and classical controllers are *pure functions of a
+Snapshot*. They can be tested on hand-built snapshots without SUMO, recorded rollouts can be
+re-scored with other weights or masses, and a student's own reward is just another function.
+Introduced in notebook 01.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from .scenario import HALTING_SPEED
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """The intersection at the end of a step. Per-vehicle arrays cover the incoming lanes only
+    (the paper's "intersection region"); units are SI: s, m/s, kg."""
+
+    time_s: float
+    green: int  # the green phase being shown (during a yellow: the one coming next)
+    n_green: int  # how many green phases the signal has
+    green_time_s: float  # seconds the current green has lasted (0 during a yellow)
+    min_green_ok: bool  # True once the current green has run its minimum time
+    lane_capacity: np.ndarray  # vehicles that fit on each incoming lane
+    out_vehicles: np.ndarray  # vehicles on each outgoing lane
+    out_halting: np.ndarray  # halting vehicles on each outgoing lane
+    veh_lane: np.ndarray  # index of the incoming lane of each vehicle
+    speed: np.ndarray  # m/s
+    mass: np.ndarray  # kg, as SUMO reports it
+    waiting: np.ndarray  # accumulated waiting time of each vehicle, s (whole-episode memory)
+    veh_type: tuple[str, ...] = ()
+    veh_id: tuple[str, ...] = ()
+    out_capacity: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    @property
+    def n_lanes(self) -> int:
+        return len(self.lane_capacity)
+
+    @property
+    def lane_vehicles(self) -> np.ndarray:
+        """Vehicles on each incoming lane."""
+        return np.bincount(self.veh_lane, minlength=self.n_lanes)
+
+    @property
+    def lane_halting(self) -> np.ndarray:
+        """Halting vehicles (speed < 0.1 m/s) on each incoming lane."""
+        return np.bincount(self.veh_lane[self.speed < HALTING_SPEED], minlength=self.n_lanes)
+
+    @property
+    def halting(self) -> int:
+        """q_t: halting vehicles on the incoming lanes."""
+        return int(np.count_nonzero(self.speed < HALTING_SPEED))
+
+    @property
+    def total_waiting(self) -> float:
+        """w_t: the sum of the accumulated waiting times of the vehicles on the incoming lanes."""
+        return float(self.waiting.sum())
+
+    def with_masses(self, masses: dict[str, float]) -> "Snapshot":
+        """The same snapshot with other masses per vehicle type, e.g. ``{"truck": 20000}``."""
+        mass = np.array([masses.get(t, m) for t, m in zip(self.veh_type, self.mass)], dtype=float)
+        return replace(self, mass=mass.reshape(self.mass.shape))
+
+
+def observe(snapshot: Snapshot) -> np.ndarray:
+    """The paper's state s = [phase one-hot, min-green flag, density per lane, queue per lane].
+
+    density = vehicles / capacity and queue = halting vehicles / capacity, where the capacity of a
+    lane is its length over a car's length plus gap (7.5 m); both are clipped to [0, 1].
+    """
+    phase = np.zeros(snapshot.n_green)
+    phase[snapshot.green] = 1.0
+    density = np.clip(snapshot.lane_vehicles / snapshot.lane_capacity, 0.0, 1.0)
+    queue = np.clip(snapshot.lane_halting / snapshot.lane_capacity, 0.0, 1.0)
+    return np.concatenate([phase, [float(snapshot.min_green_ok)], density, queue]).astype(np.float32)
+
+
+def empty_snapshot(n_lanes: int = 8, n_out: int = 8, n_green: int = 2, **fields) -> Snapshot:
+    """A snapshot with no vehicles, for building hand-made states in tests and lessons."""
+    base = dict(time_s=0.0, green=0, n_green=n_green, green_time_s=0.0, min_green_ok=False,
+                lane_capacity=np.full(n_lanes, 25.0), out_vehicles=np.zeros(n_out, int),
+                out_halting=np.zeros(n_out, int), veh_lane=np.zeros(0, int), speed=np.zeros(0),
+                mass=np.zeros(0), waiting=np.zeros(0), out_capacity=np.full(n_out, 25.0))
+    base.update(fields)
+    return Snapshot(**base)

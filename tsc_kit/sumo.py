@@ -1,0 +1,68 @@
+"""Finding SUMO and running it through libsumo, one simulation per process.
+
+SUMO comes from the eclipse-sumo wheel, which knows its own home (`sumo.SUMO_HOME`): nobody has to
+set SUMO_HOME. libsumo is SUMO linked into this Python process; it is 10-45x faster than TraCI but
+runs only one simulation per process, and a second `start` silently replaces the first. So every
+start goes through :func:`start`, which remembers who owns the running simulation; an environment
+checks :func:`owns` before touching it and raises :class:`SimulationTakenOver` otherwise.
+Introduced in notebook 00.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+_owner: object | None = None  # whoever started the simulation that is running now
+
+
+class SimulationTakenOver(RuntimeError):
+    """Raised by an object whose libsumo simulation was replaced by a newer one."""
+
+
+def sumo_home() -> Path:
+    """SUMO's installation folder, as the eclipse-sumo wheel reports it."""
+    import sumo  # the eclipse-sumo wheel
+
+    return Path(sumo.SUMO_HOME)
+
+
+def binary(name: str) -> Path:
+    """Path of a SUMO command-line tool (``sumo``, ``netconvert``...) from the wheel."""
+    path = sumo_home() / "bin" / name
+    if not path.exists():
+        raise FileNotFoundError(f"SUMO tool {name!r} not found at {path}; reinstall eclipse-sumo.")
+    return path
+
+
+def start(args: list[str], owner: object) -> None:
+    """Start a libsumo simulation with SUMO command-line `args` on behalf of `owner`.
+
+    A simulation that is already running (someone else's or the owner's own) is closed first.
+    """
+    global _owner
+    os.environ.setdefault("SUMO_HOME", str(sumo_home()))
+    import libsumo
+
+    close()
+    libsumo.start(["sumo", *args])
+    _owner = owner
+
+
+def owns(owner: object) -> bool:
+    """True while `owner` started the simulation that is running now."""
+    return _owner is not None and _owner is owner
+
+
+def close(owner: object | None = None) -> None:
+    """Close the running simulation (only if `owner` owns it, when an owner is given)."""
+    global _owner
+    if _owner is None or (owner is not None and _owner is not owner):
+        return
+    import libsumo
+
+    _owner = None
+    try:
+        libsumo.close()
+    except Exception:  # already closed by SUMO itself (an error inside the simulation)
+        pass
