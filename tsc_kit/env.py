@@ -123,6 +123,7 @@ class TrafficSignalEnv(gym.Env):
         import libsumo
 
         self._ls = libsumo
+        self._raw = libsumo._libsumo  # the functions behind libsumo's wrappers: half the cost per call
         self._edges = [e for e in libsumo.edge.getIDList()]  # internal edges included
         self._depart: dict[str, float] = {}
         self.recorder = EpisodeRecorder()
@@ -220,7 +221,7 @@ class TrafficSignalEnv(gym.Env):
         ls = self._ls
         if not self.tls_program and self._yellow_left == 0 and self._green_time >= self.max_green_s:
             self._change_to((self._green + 1) % len(self.intersection.greens))  # max green reached
-        signal = ls.trafficlight.getRedYellowGreenState(self.intersection.tl_id)  # shown this second
+        signal = self._raw.trafficlight_getRedYellowGreenState(self.intersection.tl_id)  # shown this second
         ls.simulationStep()
         self._time += 1
         if self.tls_program:
@@ -232,27 +233,28 @@ class TrafficSignalEnv(gym.Env):
         else:
             self._green_time += 1
 
-        for vid in ls.simulation.getDepartedIDList():
-            self._depart[vid] = ls.vehicle.getDeparture(vid)
-        arrived = ls.simulation.getArrivedIDList()
+        raw = self._raw
+        for vid in raw.simulation_getDepartedIDList():
+            self._depart[vid] = raw.vehicle_getDeparture(vid)
+        arrived = raw.simulation_getArrivedIDList()
         travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
         self.recorder.second(
             self._time,
-            sum(map(ls.lane.getLastStepHaltingNumber, self.intersection.in_lanes)),
-            sum(map(ls.edge.getLastStepHaltingNumber, self._edges)),
-            sum(map(ls.edge.getCO2Emission, self._edges)),
-            ls.simulation.getDepartedNumber(), len(arrived), travel, signal,
+            sum(map(raw.lane_getLastStepHaltingNumber, self.intersection.in_lanes)),
+            sum(map(raw.edge_getLastStepHaltingNumber, self._edges)),
+            sum(map(raw.edge_getCO2Emission, self._edges)),
+            raw.simulation_getDepartedNumber(),
+            len(arrived), travel, signal,
         )
 
     # ------------------------------------------------------------------ snapshot
     def _snapshot(self) -> Snapshot:
-        ls, x = self._ls, self.intersection
+        raw, x = self._raw, self.intersection
         ids, lanes = [], []
         for k, lane in enumerate(x.in_lanes):
-            on_lane = ls.lane.getLastStepVehicleIDs(lane)
+            on_lane = raw.lane_getLastStepVehicleIDs(lane)
             ids.extend(on_lane)
             lanes.extend([k] * len(on_lane))
-        v = ls.vehicle
         return Snapshot(
             time_s=float(self._time),
             green=self._target if self._yellow_left else self._green,
@@ -260,13 +262,13 @@ class TrafficSignalEnv(gym.Env):
             green_time_s=float(self._green_time if not self._yellow_left else 0),
             min_green_ok=self._yellow_left == 0 and self._green_time >= self.min_green_s,
             lane_capacity=x.in_capacity,
-            out_vehicles=np.array([ls.lane.getLastStepVehicleNumber(o) for o in x.out_lanes]),
-            out_halting=np.array([ls.lane.getLastStepHaltingNumber(o) for o in x.out_lanes]),
+            out_vehicles=np.array([raw.lane_getLastStepVehicleNumber(o) for o in x.out_lanes]),
+            out_halting=np.array([raw.lane_getLastStepHaltingNumber(o) for o in x.out_lanes]),
             veh_lane=np.array(lanes, dtype=int),
-            speed=np.array([v.getSpeed(i) for i in ids], dtype=float),
-            mass=np.array([v.getMass(i) for i in ids], dtype=float),
-            waiting=np.array([v.getAccumulatedWaitingTime(i) for i in ids], dtype=float),
-            veh_type=tuple(v.getTypeID(i) for i in ids),
+            speed=np.array([raw.vehicle_getSpeed(i) for i in ids], dtype=float),
+            mass=np.array([raw.vehicle_getMass(i) for i in ids], dtype=float),
+            waiting=np.array([raw.vehicle_getAccumulatedWaitingTime(i) for i in ids], dtype=float),
+            veh_type=tuple(raw.vehicle_getTypeID(i) for i in ids),
             veh_id=tuple(ids),
             out_capacity=x.out_capacity,
         )

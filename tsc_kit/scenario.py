@@ -10,6 +10,7 @@
 
 from __future__ import annotations
 
+import functools
 import subprocess
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
@@ -142,8 +143,9 @@ def build_net(out_file: str | Path = NET_FILE) -> Path:
 
 
 # ----------------------------------------------------------------------------- vehicle mixes
+@functools.cache
 def vehicle_types(vtypes_file: str | Path = VTYPES_FILE) -> dict[str, dict[str, str]]:
-    """The vType definitions of `vtypes_file`: id -> XML attributes."""
+    """The vType definitions of `vtypes_file`: id -> XML attributes (read once)."""
     root = ET.parse(vtypes_file).getroot()
     return {v.get("id"): dict(v.attrib) for v in root.iter("vType")}
 

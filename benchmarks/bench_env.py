@@ -1,0 +1,65 @@
+"""Speed of the environment against plain libsumo stepping of the same files, in one run.
+
+    python benchmarks/bench_env.py [--repeats 7]
+
+Prints the median wall time of a 1000 s episode, SUMO's start included, (a) stepped by plain libsumo
+with SUMO's static signal program and nothing read, and (b) run by the kit's env (reset: demand file
+and SUMO start, then 200 random actions) with every metric on. Target: (b) within 1.3x of (a). The machine is shared and noisy: compare the ratio, not seconds.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+
+import tsc_kit
+from tsc_kit import sumo
+from tsc_kit.scenario import NET_FILE
+
+
+def plain_episode(route_file: str, seconds: int) -> float:
+    import libsumo
+
+    start = time.perf_counter()
+    sumo.start(["-n", str(NET_FILE), "-r", route_file, "--seed", "0", "--no-step-log", "--no-warnings",
+                "--time-to-teleport", "-1"], owner="benchmark")
+    for _ in range(seconds):
+        libsumo.simulationStep()
+    elapsed = time.perf_counter() - start
+    sumo.close()
+    return elapsed
+
+
+def env_episode(env, seed: int) -> float:
+    rng = np.random.default_rng(seed)
+    start = time.perf_counter()
+    env.reset(seed=seed)
+    truncated = False
+    while not truncated:
+        _, _, _, truncated, _ = env.step(int(rng.integers(2)))
+    return time.perf_counter() - start
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=7, help="episodes per variant (median reported)")
+    args = parser.parse_args()
+    env = tsc_kit.make_env(reward="momentum", traffic="homogeneous")
+    seed = tsc_kit.EVAL_SEEDS[0]
+    env_times, plain_times = [], []
+    for _ in range(args.repeats):  # interleaved, so both see the same machine load
+        env_times.append(env_episode(env, seed))
+        route_file = str(env._workdir / "demand.rou.xml")  # the demand that episode used
+        plain_times.append(plain_episode(route_file, env.episode_s))
+    env.close()
+    env_s, plain_s = statistics.median(env_times), statistics.median(plain_times)
+    print(f"plain libsumo stepping, 1000 s episode : {plain_s:.3f} s (median of {args.repeats})")
+    print(f"tsc_kit env, random actions, metrics on: {env_s:.3f} s (median of {args.repeats})")
+    print(f"ratio env / plain                      : {env_s / plain_s:.2f}x (target <= 1.3x)")
+
+
+if __name__ == "__main__":
+    main()

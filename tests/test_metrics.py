@@ -1,0 +1,73 @@
+"""Episode metrics against SUMO's own outputs (tripinfo and emission output)."""
+
+import xml.etree.ElementTree as ET
+
+import libsumo
+import numpy as np
+import pytest
+
+import tsc_kit
+
+
+@pytest.fixture(scope="module")
+def episode(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sumo_out")
+    env = tsc_kit.make_env(traffic="heterogeneous", sumo_args=(
+        "--tripinfo-output", str(out / "trips.xml"), "--emission-output", str(out / "emissions.xml"),
+        "--device.emissions.probability", "1"))
+    env.reset(seed=5)
+    rng = np.random.default_rng(1)
+    truncated = False
+    while not truncated:
+        _, _, _, truncated, info = env.step(int(rng.integers(2)))
+    inside = libsumo.vehicle.getIDList()
+    waiting_inside = sum(libsumo.vehicle.getAccumulatedWaitingTime(v) for v in inside)
+    series = env.series()
+    env.close()  # SUMO writes and closes its output files
+    trips = ET.parse(out / "trips.xml").getroot().findall("tripinfo")
+    co2_mg = sum(float(e.get("CO2")) for _, e in ET.iterparse(out / "emissions.xml") if e.tag == "vehicle")
+    return info, series, trips, len(inside), waiting_inside, co2_mg
+
+
+def test_throughput_and_travel_time_match_tripinfo(episode):
+    info, _, trips, *_ = episode
+    assert info["throughput"] == len(trips) > 500
+    assert info["travel_time_s"] == pytest.approx(np.mean([float(t.get("duration")) for t in trips]), abs=1e-9)
+
+
+def test_waiting_time_matches_sumo_accumulated_waiting(episode):
+    info, _, trips, n_inside, waiting_inside, _ = episode
+    total = sum(float(t.get("waitingTime")) for t in trips) + waiting_inside
+    assert info["waiting_time_s"] == pytest.approx(total / (len(trips) + n_inside), rel=1e-9)
+
+
+def test_co2_matches_emission_output(episode):
+    info, *_, co2_mg = episode
+    assert info["co2_g"] == pytest.approx(co2_mg / 1000.0, rel=1e-6)
+
+
+def test_series_ends_on_the_metrics(episode):
+    info, series, *_ = episode
+    last = series.iloc[-1]
+    assert len(series) == 1000 and last["time_s"] == 1000
+    for name in ("waiting_time_s", "throughput", "travel_time_s", "co2_g"):
+        assert last[name] == pytest.approx(info[name], rel=1e-12), name
+    assert series["queue_length"].mean() == pytest.approx(info["queue_length"])
+    assert np.all(np.diff(series["throughput"]) >= 0) and np.all(np.diff(series["co2_g"]) >= 0)
+
+
+def test_backlog_counts_vehicles_that_could_not_enter():
+    env = tsc_kit.make_env(seed=1000000)
+    env.reset()
+    truncated = False
+    while not truncated:  # always ask for North-South: East-West waits up to 50 s each cycle
+        _, _, _, truncated, starved = env.step(0)
+    env.reset(seed=1000000)
+    k = 0
+    truncated = False
+    while not truncated:
+        _, _, _, truncated, fair = env.step((k // 4) % 2)
+        k += 1
+    env.close()
+    assert starved["backlog"] > 20 and fair["backlog"] == 0
+    assert starved["throughput"] < fair["throughput"]

@@ -1,0 +1,88 @@
+"""Rewards on hand-built states: no SUMO involved."""
+
+import numpy as np
+import pytest
+
+import tsc_kit
+from tsc_kit.rewards import combine, get_reward
+from tsc_kit.state import empty_snapshot, observe
+
+
+def state(speed, mass, waiting, lane=None, out=0):
+    n = len(speed)
+    return empty_snapshot(speed=np.array(speed, float), mass=np.array(mass, float),
+                          waiting=np.array(waiting, float),
+                          veh_lane=np.array(lane if lane is not None else [0] * n),
+                          veh_type=("car",) * n, out_vehicles=np.array([out] + [0] * 7))
+
+
+def test_momentum_is_mass_weighted_mean_speed():
+    s = state([10.0, 0.0, 5.0], [1500, 12000, 200], [0, 30, 2])
+    expected = (10.0 * 1.0 + 0.0 * 8.0 + 5.0 * 200 / 1500) / 3
+    assert tsc_kit.REWARDS["momentum"](s, s) == pytest.approx(expected)
+
+
+def test_momentum_of_cars_only_is_mean_speed():
+    s = state([3.0, 9.0], [1500, 1500], [0, 0])
+    assert tsc_kit.REWARDS["momentum"](s, s) == pytest.approx(6.0)
+    assert tsc_kit.REWARDS["speed"](s, s) == pytest.approx(6.0)
+
+
+def test_empty_intersection_gives_zero_momentum_and_speed():
+    s = empty_snapshot()
+    assert tsc_kit.REWARDS["momentum"](s, s) == 0.0
+    assert tsc_kit.REWARDS["speed"](s, s) == 0.0
+
+
+def test_speed_reward_is_mass_blind():
+    light, heavy = state([4.0, 8.0], [200, 200], [0, 0]), state([4.0, 8.0], [12000, 12000], [0, 0])
+    assert tsc_kit.REWARDS["speed"](light, light) == tsc_kit.REWARDS["speed"](heavy, heavy) == 6.0
+    assert tsc_kit.REWARDS["momentum"](heavy, heavy) > tsc_kit.REWARDS["momentum"](light, light)
+
+
+def test_waiting_queue_and_diff_waiting():
+    before = state([0.0, 0.0, 7.0], [1500] * 3, [10.0, 4.0, 1.0])
+    now = state([0.0, 0.05, 0.2], [1500] * 3, [15.0, 9.0, 1.0])
+    assert tsc_kit.REWARDS["waiting"](now, before) == -25.0
+    assert tsc_kit.REWARDS["queue"](now, before) == -2.0  # 0.2 m/s is moving, below 0.1 halting
+    assert tsc_kit.REWARDS["diff-waiting"](now, before) == 15.0 - 25.0
+
+
+def test_pressure_is_incoming_minus_outgoing():
+    s = state([1.0] * 5, [1500] * 5, [0] * 5, out=2)
+    assert tsc_kit.REWARDS["pressure"](s, s) == -3.0
+
+
+def test_unknown_reward_lists_the_valid_ones():
+    with pytest.raises(ValueError, match="diff-waiting.*momentum"):
+        get_reward("momentom")
+    with pytest.raises(TypeError):
+        get_reward(42)
+
+
+def test_custom_and_weighted_rewards():
+    s = state([2.0, 0.0], [1500, 1500], [0.0, 6.0])
+    one_arg = get_reward(lambda now: -now.halting)
+    assert one_arg(s, s) == -1
+    mixed = combine(momentum=1.0, queue=0.5, diff_waiting=2.0)
+    assert mixed(s, s) == pytest.approx(1.0 - 0.5 + 0.0)
+
+
+def test_with_masses_rescores_a_recorded_state():
+    s = empty_snapshot(speed=np.array([10.0, 10.0]), mass=np.array([1500.0, 8000.0]),
+                       waiting=np.zeros(2), veh_lane=np.array([0, 1]), veh_type=("car", "truck"))
+    heavier = s.with_masses({"truck": 16000.0})
+    assert list(heavier.mass) == [1500.0, 16000.0]
+    assert tsc_kit.REWARDS["momentum"](heavier, heavier) > tsc_kit.REWARDS["momentum"](s, s)
+
+
+def test_observation_layout_and_bounds():
+    s = empty_snapshot(speed=np.array([0.0, 0.0, 5.0]), mass=np.full(3, 1500.0), waiting=np.zeros(3),
+                       veh_lane=np.array([0, 0, 3]), green=1, min_green_ok=True,
+                       lane_capacity=np.full(8, 2.0))
+    obs = observe(s)
+    assert obs.shape == (2 + 1 + 8 + 8,)
+    assert list(obs[:3]) == [0.0, 1.0, 1.0]
+    assert obs[3] == 1.0 and obs[6] == 0.5  # density: 2/2 on lane 0, 1/2 on lane 3
+    assert obs[11] == 1.0 and obs[14] == 0.0  # queue: 2 halting on lane 0, lane 3 moving
+    assert obs.min() >= 0.0 and obs.max() <= 1.0

@@ -1,0 +1,311 @@
+"""Classical signal controllers: Max Pressure, Longest Queue First, fixed time, SUMO actuated.
+
+A controller looks at the :class:`~tsc_kit.state.Snapshot` at each decision and returns the green
+phase it wants for the next ``delta_t`` seconds. It never handles yellows or minimum and maximum
+greens: the environment enforces those timing rules for every policy alike (a change asked for
+too early is refused, a green that reaches ``max_green_s`` is ended). So all controllers, the DQN
+agents and any function of the observation obey the same rules. Introduced in notebook 03.
+
+Every controller shares one small interface, :class:`Controller`:
+
+* ``reset(env)`` is called at the start of every episode with the environment (the controller
+  reads the intersection, the timings or the demand it needs);
+* ``act(snapshot) -> int`` is a pure function of the snapshot, so it can be tested on hand-built
+  snapshots (:func:`tsc_kit.state.empty_snapshot`) without SUMO;
+* ``env_options`` are keywords that :func:`tsc_kit.evaluate` passes to :func:`tsc_kit.make_env`.
+
+Queue definition used by Max Pressure and LQF: the *halting* vehicles of a lane (speed below
+0.1 m/s, SUMO's threshold), the same queue as the ``queue_length`` metric. Tie rule of both: if the
+current green is among the best phases it stays (a switch costs a yellow); otherwise the best phase
+with the lowest index wins.
+
+Make one by name with :func:`make_controller` (``"max-pressure"``, ``"lqf"``, ``"fixed-time"``,
+``"actuated"``), or turn your own function of a Snapshot into one with :func:`snapshot_controller`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from .scenario import CAR_SPACE_M, DEMAND_RANGES, Intersection, vehicle_types
+from .state import Snapshot
+
+SATURATION_FLOW = 1800.0  # veh/h of green per lane, the textbook passenger-car value
+STARTUP_LOST_S = 2.0  # seconds of each green lost while the queue starts moving
+
+
+class Controller:
+    """Base class: a controller returns the green phase it wants, given a Snapshot."""
+
+    name = "controller"
+    env_options: dict = {}  # keywords evaluate() passes to make_env for this controller
+
+    def reset(self, env) -> None:
+        """Called at the start of every episode; the default does nothing."""
+
+    def act(self, snapshot: Snapshot) -> int:
+        """The green phase (0 .. n_green - 1) wanted for the next decision step."""
+        raise NotImplementedError
+
+    def __call__(self, snapshot: Snapshot) -> int:
+        return self.act(snapshot)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}()"
+
+
+def best_phase(scores, current: int) -> int:
+    """The phase with the largest score; ties keep `current`, else the lowest index wins."""
+    scores = np.asarray(scores, dtype=float)
+    best = np.flatnonzero(scores == scores.max())
+    return int(current) if current in best else int(best[0])
+
+
+class _NeedsIntersection(Controller):
+    """A controller that reads the movements of the intersection (the kit's own by default)."""
+
+    def __init__(self, intersection: Intersection | None = None):
+        self.intersection = intersection
+
+    def reset(self, env) -> None:
+        self.intersection = env.intersection
+
+    def _x(self) -> Intersection:
+        if self.intersection is None:
+            self.intersection = Intersection.from_net()
+        return self.intersection
+
+
+class MaxPressure(_NeedsIntersection):
+    """Varaiya's Max Pressure: run the green phase with the largest pressure.
+
+    pressure(phase) = sum over the movements with green in that phase of
+    (queue on the movement's incoming lane - queue on its outgoing lane).
+
+    A lane that feeds two movements of the same phase (a shared through/right lane) counts once
+    per movement, as in Varaiya's per-movement sum. ``queue="halting"`` (default) counts halting
+    vehicles, ``queue="vehicles"`` all vehicles on the lane (the variant used by PressLight).
+    Ties: the current green stays if it is among the best, else the lowest phase index.
+    """
+
+    name = "max-pressure"
+
+    def __init__(self, intersection: Intersection | None = None, queue: str = "halting"):
+        super().__init__(intersection)
+        if queue not in ("halting", "vehicles"):
+            raise ValueError(f"queue={queue!r}: use 'halting' (speed < 0.1 m/s) or 'vehicles'.")
+        self.queue = queue
+
+    def pressures(self, snapshot: Snapshot) -> np.ndarray:
+        """The pressure of every green phase."""
+        x = self._x()
+        if self.queue == "halting":
+            upstream, downstream = snapshot.lane_halting, snapshot.out_halting
+        else:
+            upstream, downstream = snapshot.lane_vehicles, snapshot.out_vehicles
+        return np.array([sum(float(upstream[m.in_lane]) - float(downstream[m.out_lane]) for m in x.served(g))
+                         for g in range(len(x.greens))])
+
+    def act(self, snapshot: Snapshot) -> int:
+        return best_phase(self.pressures(snapshot), snapshot.green)
+
+
+class LongestQueueFirst(_NeedsIntersection):
+    """Longest Queue First: the green phase whose incoming lanes hold the most halting vehicles.
+
+    Each incoming lane with at least one green movement in the phase counts once (its halting
+    vehicles, speed < 0.1 m/s). Ties: the current green stays if it is among the best, else the
+    lowest phase index.
+    """
+
+    name = "lqf"
+
+    def queues(self, snapshot: Snapshot) -> np.ndarray:
+        """Halting vehicles on the lanes served by every green phase."""
+        x = self._x()
+        halting = snapshot.lane_halting
+        return np.array([sum(float(halting[k]) for k in {m.in_lane for m in x.served(g)})
+                         for g in range(len(x.greens))])
+
+    def act(self, snapshot: Snapshot) -> int:
+        return best_phase(self.queues(snapshot), snapshot.green)
+
+
+# ----------------------------------------------------------------------------- fixed time
+@dataclass(frozen=True)
+class WebsterPlan:
+    """Webster's signal plan for one demand, and the same plan on the decision grid.
+
+    ``flow_ratios`` y_i are the critical lane flow over the saturation flow of each phase, ``Y``
+    their sum, ``lost_s`` L the lost time per cycle; ``cycle_s`` is Webster's optimum
+    C0 = (1.5 L + 5) / (1 - Y) and ``greens_s`` the effective greens g_i = (C0 - L) y_i / Y.
+    ``slots_s`` is what runs: each phase's green plus the yellow that ends it, rounded to whole
+    decision steps and kept within the minimum and maximum green.
+    """
+
+    flow_ratios: tuple[float, ...]
+    Y: float
+    lost_s: float
+    cycle_s: float
+    greens_s: tuple[float, ...]
+    slots_s: tuple[int, ...]
+
+    @property
+    def run_cycle_s(self) -> int:
+        """The cycle as it runs: the sum of the slots."""
+        return int(sum(self.slots_s))
+
+    def describe(self) -> str:
+        """One line for a lesson or a log."""
+        y = ", ".join(f"{v:.3f}" for v in self.flow_ratios)
+        g = " + ".join(f"{v:.1f}" for v in self.greens_s)
+        s = " + ".join(str(v) for v in self.slots_s)
+        return (f"Webster: y = [{y}], Y = {self.Y:.3f}, L = {self.lost_s:g} s -> cycle C0 = "
+                f"{self.cycle_s:.1f} s, effective greens {g} s; runs as {s} = {self.run_cycle_s} s "
+                "(green + yellow per phase, on the decision grid)")
+
+
+def mean_pcu(mix: dict) -> float:
+    """Passenger-car units of an average vehicle of `mix`: its road space over a car's (7.5 m)."""
+    types = vehicle_types()
+    space = {name: float(t["length"]) + float(t.get("minGap", 2.5)) for name, t in types.items()}
+    total = sum(share for share, _ in mix.values())
+    return sum(share * space[name] / CAR_SPACE_M for name, (share, _) in mix.items()) / total
+
+
+def webster_plan(intersection: Intersection, demand_ranges: dict = DEMAND_RANGES, pcu: float = 1.0,
+                 yellow_s: int = 2, delta_t: int = 5, min_green_s: int = 5, max_green_s: int = 50,
+                 saturation_flow: float = SATURATION_FLOW, startup_lost_s: float = STARTUP_LOST_S
+                 ) -> WebsterPlan:
+    """Webster's plan for the mean demand: every route at the middle of its range in `demand_ranges`.
+
+    Assumptions, written down: the vehicles of an approach spread evenly over its lanes; a phase's
+    critical flow ratio is that of its busiest approach; the saturation flow is `saturation_flow`
+    PCU per hour of green per lane (the permissive left turns' loss to oncoming traffic is
+    ignored); each phase loses its yellow and `startup_lost_s`. `pcu` converts vehicles to
+    passenger-car units (see :func:`mean_pcu`).
+    """
+    x = intersection
+    flow = {}  # PCU per hour arriving on each incoming edge
+    for a, _, d in x.routes:
+        low, high = demand_ranges[d]
+        flow[a] = flow.get(a, 0.0) + pcu * (low + high) / 2.0
+    lanes = {a: sum(1 for lane in x.in_lanes if lane.rsplit("_", 1)[0] == a) for a in flow}
+    ratios = []
+    for g in range(len(x.greens)):
+        edges = {x.in_lanes[m.in_lane].rsplit("_", 1)[0] for m in x.served(g)}
+        ratios.append(max(flow.get(a, 0.0) / (lanes.get(a, 1) * saturation_flow) for a in edges))
+    Y = sum(ratios)
+    if Y >= 1.0:
+        raise ValueError(f"the demand needs Y = {Y:.2f} >= 1 of the saturation flow: no fixed plan can "
+                         "serve it; lower the demand or raise saturation_flow.")
+    lost_per_phase = yellow_s + startup_lost_s
+    L = lost_per_phase * len(ratios)
+    cycle = (1.5 * L + 5.0) / (1.0 - Y)
+    greens = [(cycle - L) * y / Y for y in ratios]
+    shortest = -(-(min_green_s + yellow_s) // delta_t) * delta_t  # whole steps, at least min green
+    longest = max((max_green_s + yellow_s) // delta_t * delta_t, shortest)
+    slots = [int(min(max(round((g + lost_per_phase) / delta_t) * delta_t, shortest), longest)) for g in greens]
+    return WebsterPlan(tuple(ratios), Y, L, cycle, tuple(greens), tuple(slots))
+
+
+class FixedTime(Controller):
+    """A fixed cycle: every green phase in turn for its slot of the cycle, whatever the traffic.
+
+    By default the split comes from Webster's method for the scenario's mean demand, computed at
+    ``reset`` from the environment's demand ranges, vehicle mix (in passenger-car units) and
+    timings: see :func:`webster_plan`; ``controller.plan.describe()`` writes it down. Or pass
+    ``slots_s``, the seconds of each phase (its green plus the yellow that ends it), in multiples
+    of ``delta_t``. The phase is a function of the snapshot's clock only; no ties to break.
+    """
+
+    name = "fixed-time"
+
+    def __init__(self, slots_s: tuple[int, ...] | None = None):
+        self.slots_s = tuple(int(s) for s in slots_s) if slots_s is not None else None
+        self.plan: WebsterPlan | None = None
+        if self.slots_s is not None and (not self.slots_s or min(self.slots_s) <= 0):
+            raise ValueError(f"slots_s={slots_s}: give one positive duration (s) per green phase.")
+
+    def reset(self, env) -> None:
+        if self.slots_s is not None:
+            if len(self.slots_s) != len(env.intersection.greens):
+                raise ValueError(f"slots_s has {len(self.slots_s)} durations but the signal has "
+                                 f"{len(env.intersection.greens)} green phases.")
+            return
+        self.plan = webster_plan(env.intersection, env.demand_ranges, mean_pcu(env.mix), env.yellow_s,
+                                 env.delta_t, env.min_green_s, env.max_green_s)
+
+    def slots(self) -> tuple[int, ...]:
+        """The seconds of each phase in the cycle (Webster's for the kit's defaults before reset)."""
+        if self.slots_s is not None:
+            return self.slots_s
+        if self.plan is None:
+            self.plan = webster_plan(Intersection.from_net())
+        return self.plan.slots_s
+
+    def act(self, snapshot: Snapshot) -> int:
+        slots = self.slots()
+        t = snapshot.time_s % sum(slots)
+        ends = np.cumsum(slots)
+        return int(np.searchsorted(ends, t, side="right"))
+
+
+class Actuated(Controller):
+    """SUMO's own gap-based actuated program (``sumo_assets/actuated.add.xml``).
+
+    Each green lasts 5-50 s and is extended while detectors on the incoming lanes keep seeing
+    vehicles less than 3 s apart; the yellow is 2 s. SUMO drives the signal (the environment is
+    made with ``tls_program="actuated"`` and ignores actions), so ``act`` only echoes the green.
+    Queues and ties: SUMO's detectors decide, not the snapshot.
+    """
+
+    name = "actuated"
+    env_options = {"tls_program": "actuated"}
+
+    def reset(self, env) -> None:
+        if getattr(env, "tls_program", None) != "actuated":
+            raise ValueError("the actuated controller needs an environment made with "
+                             "make_env(..., tls_program='actuated'); tsc_kit.evaluate does this for you.")
+
+    def act(self, snapshot: Snapshot) -> int:
+        return snapshot.green
+
+
+class _FromSnapshot(Controller):
+    def __init__(self, fn: Callable[[Snapshot], int], name: str):
+        self.fn, self.name = fn, name
+
+    def act(self, snapshot: Snapshot) -> int:
+        return int(self.fn(snapshot))
+
+    def __repr__(self) -> str:
+        return f"snapshot_controller({self.name})"
+
+
+def snapshot_controller(fn: Callable[[Snapshot], int], name: str | None = None) -> Controller:
+    """Your own function ``fn(snapshot) -> green phase`` as a controller.
+
+    (A plain function given to :func:`tsc_kit.evaluate` receives the observation vector instead.)
+    """
+    if not callable(fn):
+        raise TypeError(f"snapshot_controller needs a function of a Snapshot, got {type(fn).__name__}.")
+    return _FromSnapshot(fn, name or getattr(fn, "__name__", "custom"))
+
+
+CONTROLLERS: dict[str, type[Controller]] = {
+    "max-pressure": MaxPressure,
+    "lqf": LongestQueueFirst,
+    "fixed-time": FixedTime,
+    "actuated": Actuated,
+}
+
+
+def make_controller(name: str, **options) -> Controller:
+    """A new controller by name, e.g. ``make_controller("max-pressure", queue="vehicles")``."""
+    if name not in CONTROLLERS:
+        raise ValueError(f"unknown controller {name!r}; choose one of {sorted(CONTROLLERS)}.")
+    return CONTROLLERS[name](**options)
