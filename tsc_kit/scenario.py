@@ -231,3 +231,4 @@ def check_route_file(path: str | Path, intersection: Intersection) -> None:
         unknown = [e for e in used if e not in edges]
         if unknown:
             raise ValueError(f"route file {path} uses edges {unknown} that {intersection.net_file.name} lacks.")
+
