@@ -4,7 +4,8 @@
 
 Prints the median wall time of a 1000 s episode, SUMO's start included, (a) stepped by plain libsumo
 with SUMO's static signal program and nothing read, and (b) run by the kit's env (reset: demand file
-and SUMO start, then 200 random actions) with every metric on. Target: (b) within 1.3x of (a). The machine is shared and noisy: compare the ratio, not seconds.
+and SUMO start, then 200 random actions) with every metric on. Target: (b) within 1.3x of (a).
+The machine is shared and noisy: compare the ratio, not seconds.
 """
 
 from __future__ import annotations

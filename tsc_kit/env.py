@@ -14,8 +14,8 @@ from __future__ import annotations
 import shutil
 import tempfile
 import weakref
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 import gymnasium as gym
 import numpy as np
@@ -24,7 +24,13 @@ from . import sumo
 from .metrics import EpisodeRecorder
 from .rewards import get_reward
 from .scenario import (
-    ACTUATED_FILE, DEMAND_RANGES, NET_FILE, Intersection, check_route_file, resolve_mix, write_demand,
+    ACTUATED_FILE,
+    DEMAND_RANGES,
+    NET_FILE,
+    Intersection,
+    check_route_file,
+    resolve_mix,
+    write_demand,
 )
 from .state import Snapshot, observe
 

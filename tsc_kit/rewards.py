@@ -11,7 +11,7 @@ A weighted sum is one line: ``combine(momentum=1.0, queue=0.05)``. Introduced in
 from __future__ import annotations
 
 import inspect
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 

@@ -84,7 +84,7 @@ class Intersection:
         return [m for m in self.movements if self.greens[green][m.link] in "Gg"]
 
     @classmethod
-    def from_net(cls, net_file: str | Path = NET_FILE) -> "Intersection":
+    def from_net(cls, net_file: str | Path = NET_FILE) -> Intersection:
         """Parse `net_file`; a clear ValueError if it is missing, malformed or not one signal."""
         import sumolib
 
@@ -125,7 +125,7 @@ class Intersection:
             (a.getEdge().getID(), b.getEdge().getID(), m.direction.lower())
             for (a, b, _), m in zip(links, movements) if m.direction != "t"
         ))
-        capacity = lambda lanes: np.array([max(lane_length[x] / CAR_SPACE_M, 1.0) for x in lanes])  # noqa: E731
+        capacity = lambda lanes: np.array([max(lane_length[x] / CAR_SPACE_M, 1.0) for x in lanes])
         return cls(path, tls.getID(), in_lanes, out_lanes, capacity(in_lanes), capacity(out_lanes),
                    movements, greens, routes)
 

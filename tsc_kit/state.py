@@ -60,7 +60,7 @@ class Snapshot:
         """w_t: the sum of the accumulated waiting times of the vehicles on the incoming lanes."""
         return float(self.waiting.sum())
 
-    def with_masses(self, masses: dict[str, float]) -> "Snapshot":
+    def with_masses(self, masses: dict[str, float]) -> Snapshot:
         """The same snapshot with other masses per vehicle type, e.g. ``{"truck": 20000}``."""
         mass = np.array([masses.get(t, m) for t, m in zip(self.veh_type, self.mass)], dtype=float)
         return replace(self, mass=mass.reshape(self.mass.shape))
