@@ -25,8 +25,9 @@ Make one by name with :func:`make_controller` (``"max-pressure"``, ``"lqf"``, ``
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
+from typing import ClassVar
 
 import numpy as np
 
@@ -41,7 +42,7 @@ class Controller:
     """Base class: a controller returns the green phase it wants, given a Snapshot."""
 
     name = "controller"
-    env_options: dict = {}  # keywords evaluate() passes to make_env for this controller
+    env_options: ClassVar[dict] = {}  # keywords evaluate() passes to make_env for this controller
 
     def reset(self, env) -> None:
         """Called at the start of every episode; the default does nothing."""
@@ -264,7 +265,7 @@ class Actuated(Controller):
     """
 
     name = "actuated"
-    env_options = {"tls_program": "actuated"}
+    env_options: ClassVar[dict] = {"tls_program": "actuated"}
 
     def reset(self, env) -> None:
         if getattr(env, "tls_program", None) != "actuated":

@@ -105,7 +105,7 @@ class TrafficSignalEnv(gym.Env):
         self.action_space = gym.spaces.Discrete(n_green)
         self.observation_space = gym.spaces.Box(0.0, 1.0, (n_green + 1 + 2 * n_lanes,), np.float32)
         self._workdir = Path(tempfile.mkdtemp(prefix="tsc_kit_"))
-        self._cleanup = weakref.finalize(self, shutil.rmtree, self._workdir, True)
+        weakref.finalize(self, shutil.rmtree, self._workdir, True)  # removed with the env
         self._running = False
         self.episode_seed: int | None = None
         self.snapshots: list[Snapshot] = []
@@ -118,6 +118,7 @@ class TrafficSignalEnv(gym.Env):
         self.episode_seed = int(seed) if seed is not None else int(self.np_random.integers(TRAIN_SEEDS_BELOW))
         route_file = self.route_file
         if route_file is None:
+            self._workdir.mkdir(exist_ok=True)  # again, after a close()
             route_file = self._workdir / "demand.rou.xml"
             write_demand(route_file, self.episode_seed, self.intersection, self.mix, self.episode_s,
                          self.demand_ranges)
@@ -176,7 +177,7 @@ class TrafficSignalEnv(gym.Env):
     def close(self):
         sumo.close(owner=self)
         self._running = False
-        self._cleanup()
+        shutil.rmtree(self._workdir, ignore_errors=True)  # reset() makes it again if needed
 
     # ------------------------------------------------------------------ results
     def metrics(self) -> dict[str, float]:
