@@ -90,6 +90,11 @@ class MaxPressure(_NeedsIntersection):
     per movement, as in Varaiya's per-movement sum. ``queue="halting"`` (default) counts halting
     vehicles, ``queue="vehicles"`` all vehicles on the lane (the variant used by PressLight).
     Ties: the current green stays if it is among the best, else the lowest phase index.
+
+    On the kit's intersection every lane feeds two movements of its phase and every exit lane is
+    fed by one movement of each phase, so the exits cancel out: pressure = 2 x LQF's queue - the
+    same constant for both phases, and Max Pressure picks exactly what LQF picks. They differ on
+    other nets, or with ``queue="vehicles"``.
     """
 
     name = "max-pressure"
