@@ -1,0 +1,180 @@
+"""The drawing, the frame recorder, the animation and the signal timeline (tsc_kit.render)."""
+
+import matplotlib
+import numpy as np
+import pytest
+from matplotlib.animation import FuncAnimation
+from matplotlib.collections import PolyCollection
+from matplotlib.colors import to_hex
+from matplotlib.figure import Figure
+
+import tsc_kit
+from tsc_kit import render
+from tsc_kit.scenario import Intersection
+
+matplotlib.use("Agg")
+X = Intersection.from_net()
+NS, EW = X.greens
+YELLOW_NS = X.yellow(0, 1)
+
+
+def collections(fig: Figure) -> list[PolyCollection]:
+    return [c for c in fig.axes[0].collections if isinstance(c, PolyCollection)]
+
+
+def short_env(**options):
+    return tsc_kit.make_env(seed=7, traffic="heterogeneous", episode_s=60, **options)
+
+
+# ----------------------------------------------------------------------------- without SUMO
+def test_vehicle_polygon_points_where_the_vehicle_heads():
+    east = render.vehicle_polygon(10.0, 0.0, 90.0, 5.0, 1.8)  # heading east, front bumper at x = 10
+    assert east[:, 0].max() == pytest.approx(10.0) and east[:, 0].min() == pytest.approx(5.0)
+    assert np.abs(east[:, 1]).max() == pytest.approx(0.9)
+    north = render.vehicle_polygon(0.0, 0.0, 0.0, 12.0, 2.5, "bus")
+    assert north[:, 1].min() == pytest.approx(-12.0) and north[:, 1].max() == pytest.approx(0.0)
+
+
+def test_vehicle_shapes_differ_by_class():
+    shapes = {c: len(render.vehicle_polygon(0, 0, 0, 5, 2, c)) for c in ("passenger", "truck", "bus", "motorcycle")}
+    assert len(set(shapes.values())) == 4, shapes
+
+
+def test_compass_and_phase_names():
+    assert [render.compass(v) for v in [(0, 1), (1, 0), (0, -1), (-1, 0)]] == list("NESW")
+    assert render.phase_names(X) == ["N-S", "E-W"]
+    assert render.describe_signal(NS, X) == "N-S green"
+    assert render.describe_signal(YELLOW_NS, X) == "yellow: N-S ends"
+
+
+def test_frame_queues_count_halting_vehicles_per_lane():
+    frame = render.make_frame([dict(lane="N2C_0", speed=0.0), dict(lane="N2C_0", speed=5.0),
+                               dict(lane="E2C_1", speed=0.05)])
+    assert list(frame.queues(["N2C_0", "N2C_1", "E2C_1"])) == [1, 0, 1]
+
+
+def test_draw_a_hand_made_frame():
+    frame = render.make_frame([dict(x=198.4, y=230.0, angle=180.0, speed=0.0, lane="N2C_1"),
+                               dict(x=230.0, y=201.6, angle=270.0, speed=12.0, vclass="bus", lane="E2C_1")],
+                              time_s=42, signal=NS)
+    fig = render.draw_intersection(frame, intersection=X)
+    bars, vehicles = collections(fig)
+    assert len(vehicles.get_paths()) == 2
+    assert list(vehicles.get_array()) == [0.0, 12.0]
+    colours = [to_hex(c) for c in bars.get_facecolor()]
+    assert len(colours) == len(NS)  # one bar per signalled link
+    links = [link for link, _ in render._geometry(str(X.net_file)).signal_bars]
+    for link, colour in zip(links, colours):
+        assert colour == render.SIGNAL_COLOURS[NS[link]]
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert "N: 1 queued" in texts and "E: 0 queued" in texts
+    assert fig.axes[0].get_title() == "t = 42 s   N-S green"
+
+
+def test_draw_the_empty_roads_when_no_frame_and_no_sumo(monkeypatch):
+    monkeypatch.setattr(render, "sumo_running", lambda: False)
+    fig = render.draw_intersection(radius_m=50)
+    assert len(collections(fig)[1].get_paths()) == 0
+    assert fig.axes[0].get_xlim() == pytest.approx((150.0, 250.0), abs=1.0)
+
+
+def test_signal_runs_cut_greens_and_yellows():
+    signals = [NS] * 10 + [YELLOW_NS] * 2 + [EW] * 5
+    runs = render.signal_runs(signals, X, t0=100)
+    assert list(runs.kind) == ["green", "yellow", "green"]
+    assert list(runs.duration_s) == [10, 2, 5]
+    assert list(runs.phase) == [0, 0, 1]
+    assert list(runs.start_s) == [100, 110, 112]
+    assert runs.end_s.iloc[-1] == 117
+    assert render.signal_runs([], X).empty
+
+
+def test_signal_timeline_draws_one_row_per_phase():
+    fig = render.plot_signal_timeline([NS] * 10 + [YELLOW_NS] * 2 + [EW] * 5, X)
+    ax = fig.axes[0]
+    assert [t.get_text() for t in ax.get_yticklabels()] == ["N-S", "E-W"]
+    assert len(ax.collections) == 2 * 3  # every run drawn in both rows
+    assert ax.get_xlim() == (0.0, 17.0)
+
+
+def test_animation_needs_frames():
+    with pytest.raises(ValueError, match="no frames"):
+        render.animate_episode([])
+
+
+def test_recorder_rejects_fractional_periods():
+    with pytest.raises(ValueError, match="whole seconds"):
+        render.FrameRecorder(every_s=0.5)
+
+
+# ----------------------------------------------------------------------------- with SUMO
+def test_record_episode_captures_every_second_and_matches_the_env():
+    env = short_env()
+    frames = render.record_episode(env, lambda s: int(s.time_s // 20) % 2)
+    assert [f.time_s for f in frames] == list(range(61))
+    series = env.series()
+    assert [f.signal for f in frames[1:]] == list(series.signal)  # the state shown in that second
+    last, snapshot = frames[-1], env.snapshots[-1]
+    on_incoming = {v for v, lane in zip(last.veh_id, last.lane) if lane in X.in_lanes}
+    assert on_incoming == set(snapshot.veh_id)
+    speeds = dict(zip(last.veh_id, last.speed))
+    assert [speeds[v] for v in snapshot.veh_id] == pytest.approx(list(snapshot.speed))
+    import libsumo
+
+    assert last.n_vehicles == libsumo.vehicle.getIDCount()
+    sizes = dict(zip(last.veh_class, last.length))
+    assert sizes.get("bus", 12.0) == 12.0 and sizes.get("passenger", 5.0) == 5.0
+    env.close()
+
+
+def test_recorder_every_few_seconds_and_detaches_on_exit():
+    env = short_env()
+    env.reset()
+    with render.FrameRecorder(every_s=5) as recorder:
+        for _ in range(4):
+            env.step(0)
+    assert [f.time_s for f in recorder.frames] == [0, 5, 10, 15, 20]
+    env.step(0)
+    assert len(recorder.frames) == 5  # no longer listening
+    env.close()
+
+
+def test_record_episode_with_a_model_and_a_step_budget():
+    class Model:  # what stable-baselines3 offers: predict(obs) -> (action, state)
+        def predict(self, obs, deterministic=True):
+            assert obs.shape == (19,)
+            return np.int64(1), None
+
+    env = short_env()
+    frames = render.record_episode(env, Model(), seed=1, steps=3)
+    assert frames[-1].time_s == 15 and env.actions == [1, 1, 1]
+    env.close()
+
+
+def test_record_episode_without_frames_just_runs():
+    env = short_env()
+    assert render.record_episode(env, lambda s: 1 - s.green, every_s=None) == []
+    assert len(env.snapshots) == 13 and env.metrics()["phase_switches"] == 6
+    env.close()
+
+
+def test_draw_live_simulation_and_animate():
+    env = short_env()
+    frames = render.record_episode(env, lambda s: 0, steps=6)
+    fig = render.draw_intersection()  # live: the simulation is still loaded at t = 30
+    assert len(collections(fig)[1].get_paths()) == frames[-1].n_vehicles
+    assert fig.axes[0].get_title().startswith("t = 30 s")
+    animation = render.animate_episode(frames, every=10, html=False)
+    assert isinstance(animation, FuncAnimation)
+    assert animation.to_jshtml().count("data:image/png;base64") == 4  # frames 0, 10, 20, 30
+    html = render.animate_episode(frames, every=10, max_frames=2)
+    assert html.data.count("data:image/png;base64") == 2
+    env.close()
+
+
+def test_capture_needs_a_running_simulation():
+    env = short_env()
+    env.reset()
+    env.close()
+    with pytest.raises(RuntimeError, match="no SUMO simulation"):
+        render.capture_frame()

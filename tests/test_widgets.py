@@ -1,0 +1,153 @@
+"""The functions behind the widgets (tsc_kit.widgets): ipywidgets swallows callback errors, tests do not."""
+
+import ipywidgets
+import matplotlib
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+
+import tsc_kit
+from tsc_kit import render, widgets
+from tsc_kit.state import empty_snapshot
+
+matplotlib.use("Agg")
+
+
+@pytest.fixture(scope="module")
+def rollouts():
+    """Two short heterogeneous rollouts on the same demand, recorded once for the module."""
+    env = tsc_kit.make_env(seed=5, traffic="heterogeneous", episode_s=200)
+    recorded = {}
+    for name, policy in {"flicker": lambda s: 1 - s.green, "hold": lambda s: s.green}.items():
+        render.record_episode(env, policy, every_s=None)
+        recorded[name] = env.snapshots
+    env.close()
+    return recorded
+
+
+# ----------------------------------------------------------------------------- scoring
+def test_score_reproduces_the_env_rewards():
+    for reward in ("momentum", "diff-waiting"):
+        env = tsc_kit.make_env(seed=2, traffic="heterogeneous", reward=reward, episode_s=100)
+        render.record_episode(env, lambda s: int(s.time_s // 15) % 2, every_s=None)
+        assert widgets.score(env.snapshots, reward) == pytest.approx(env.rewards, abs=1e-12)
+        assert widgets.score(env.snapshots, env.reward_fn) == pytest.approx(env.rewards, abs=1e-12)
+        env.close()
+
+
+def test_masses_rescale_the_momentum(rollouts):
+    snapshots = rollouts["flicker"]
+    momentum = widgets.score(snapshots, "momentum")
+    masses = widgets.masses_of(rollouts)
+    assert masses == {"car": 1500, "truck": 8000, "bus": 12000, "motorcycle": 200}
+    as_cars = widgets.score(snapshots, "momentum", {t: 1500.0 for t in masses})
+    assert as_cars == pytest.approx(widgets.score(snapshots, "speed"))
+    doubled = widgets.score(snapshots, "momentum", {t: 2 * m for t, m in masses.items()})
+    assert doubled == pytest.approx(2 * momentum)
+    assert widgets.score(snapshots, "queue", {"truck": 1e5}) == pytest.approx(widgets.score(snapshots, "queue"))
+
+
+def test_diff_waiting_telescopes(rollouts):
+    s = rollouts["hold"]
+    assert widgets.score(s, "diff-waiting").sum() == pytest.approx(s[0].total_waiting - s[-1].total_waiting)
+
+
+def test_score_of_a_hand_made_rollout():
+    before = empty_snapshot(veh_lane=np.array([0, 1]), speed=np.array([0.0, 10.0]), mass=np.array([1500.0, 3000.0]),
+                            waiting=np.array([4.0, 0.0]), veh_type=("car", "truck"))
+    now = empty_snapshot(veh_lane=np.array([0]), speed=np.array([2.0]), mass=np.array([1500.0]),
+                         waiting=np.array([1.0]), veh_type=("car",))
+    assert list(widgets.score([before, now], "momentum")) == [2.0]
+    assert list(widgets.score([before, now], "diff-waiting")) == [3.0]
+    assert list(widgets.score([before], "momentum")) == []
+
+
+def test_score_table(rollouts):
+    table = widgets.score_table(rollouts)
+    assert list(table.index) == ["flicker", "hold"] and list(table.columns) == list(tsc_kit.REWARDS)
+    assert table.loc["hold", "queue"] == pytest.approx(widgets.score(rollouts["hold"], "queue").mean())
+    small = widgets.score_table(rollouts, ["momentum"], masses={"truck": 1500})
+    assert list(small.columns) == ["momentum"]
+
+
+def test_combined_scores(rollouts):
+    plain = widgets.combined_scores(rollouts, {"momentum": 1.0}, normalise=False)
+    assert plain["hold"] == pytest.approx(widgets.score(rollouts["hold"], "momentum"))
+    mixed = widgets.combined_scores(rollouts, {"momentum": 1.0, "queue": 0.5, "waiting": 0.0}, normalise=False)
+    expected = widgets.score(rollouts["flicker"], "momentum") + 0.5 * widgets.score(rollouts["flicker"], "queue")
+    assert mixed["flicker"] == pytest.approx(expected)
+    scaled = widgets.combined_scores(rollouts, {"waiting": 1.0}, normalise=True)
+    pooled = np.concatenate(list(scaled.values()))
+    assert pooled.std() == pytest.approx(1.0)
+    nothing = widgets.combined_scores(rollouts, {"momentum": 0.0})
+    assert all(len(v) == len(rollouts[k]) - 1 and not v.any() for k, v in nothing.items())
+
+
+def test_reward_figure_names_the_preferred_rollout(rollouts):
+    fig = widgets.reward_figure(rollouts, {"momentum": 1.0, "queue": 0.0})
+    assert isinstance(fig, Figure) and len(fig.axes) == 2
+    means = {k: v.mean() for k, v in widgets.combined_scores(rollouts, {"momentum": 1.0}).items()}
+    assert fig.get_suptitle() == f"reward = 1·momentum: prefers {max(means, key=means.get)!r}"
+
+
+def test_reward_explorer_rescores_on_every_change(rollouts, monkeypatch):
+    calls = []
+    real = widgets.reward_figure
+    monkeypatch.setattr(widgets, "reward_figure", lambda *a, **k: calls.append((a, k)) or real(*a, **k))
+    box = widgets.reward_explorer(rollouts)
+    assert isinstance(box, ipywidgets.VBox) and len(calls) == 1
+    sliders = [c for c in box.children[0].children[0].children if isinstance(c, ipywidgets.FloatSlider)]
+    mass_sliders = [c for c in box.children[0].children[1].children if isinstance(c, ipywidgets.FloatSlider)]
+    assert [s.description for s in sliders] == [f"w {n}" for n in tsc_kit.REWARDS]
+    assert len(mass_sliders) == 4
+    sliders[3].value = 0.5  # queue
+    next(s for s in mass_sliders if s.description == "mass truck (kg)").value = 20000
+    (rollouts_arg, weights, masses, normalise, _), _ = calls[-1]
+    assert weights["queue"] == 0.5 and weights["momentum"] == 1.0 and masses["truck"] == 20000 and normalise
+
+
+# ----------------------------------------------------------------------------- stepping by hand
+def test_manual_step_follows_the_timing_rules():
+    env = tsc_kit.make_env(seed=3, episode_s=30)
+    first = widgets.manual_step(env, 1)  # starts an episode; a change before min green is refused
+    assert first["time_s"] == 5 and first["refused"] and first["green"] == 0
+    second = widgets.manual_step(env, 1)
+    assert not second["refused"] and second["green"] == 1
+    signals = list(env.series().signal)
+    assert signals[5:7] == [env.intersection.yellow(0, 1)] * 2 and signals[7] == env.intersection.greens[1]
+    for _ in range(4):
+        last = widgets.manual_step(env, 1)
+    assert last["done"] and last["time_s"] == 30
+    again = widgets.manual_step(env, 0)  # the episode was over: a new one starts
+    assert again["time_s"] == 5
+    env.close()
+
+
+def test_state_figure():
+    env = tsc_kit.make_env(seed=3, traffic="heterogeneous", episode_s=100)
+    env.reset()
+    for _ in range(8):
+        env.step(0)
+    fig = widgets.state_figure(env, history_s=30)
+    drawing, _colorbar, bars, timeline = fig.axes
+    assert drawing.get_title().startswith("t = 40 s")
+    heights = [p.get_height() for p in bars.patches]
+    obs = tsc_kit.observe(env.snapshots[-1])
+    assert heights == pytest.approx(list(obs[3:]))  # density of the 8 lanes, then their queue
+    assert timeline.get_xlim() == (10.0, 40.0)
+    env.close()
+
+
+def test_phase_stepper_buttons():
+    env = tsc_kit.make_env(seed=3, episode_s=100)
+    box = widgets.phase_stepper(env)
+    phase, steps, step_button, reset_button = box.children[0].children
+    assert env.snapshots[-1].time_s == 0 and phase.options == (("N-S", 0), ("E-W", 1))
+    steps.value = 3
+    phase.value = 1
+    step_button.click()
+    assert env.snapshots[-1].time_s == 15 and env.actions == [1, 1, 1]
+    assert "E-W" in box.children[1].value and "refused" in box.children[1].value
+    reset_button.click()
+    assert env.snapshots[-1].time_s == 0
+    env.close()

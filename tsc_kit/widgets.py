@@ -1,0 +1,230 @@
+"""ipywidgets for the lessons: step the intersection by hand, re-score recorded rollouts.
+
+An exception inside a widget callback does not fail a notebook run (ipywidgets swallows it into the
+widget state). So every widget here is a thin shell around plain functions of its inputs that
+return a figure or values; the notebooks call those once in a plain cell and tests/ unit-tests them.
+
+* :func:`phase_stepper` (notebook 01): choose the green phase, step ``delta_t`` seconds, watch the
+  drawing, the queues and the signal timeline change. Plain functions: :func:`manual_step`,
+  :func:`state_figure`.
+* :func:`reward_explorer` (notebook 02): sliders for the weights of the reward terms and for the
+  vehicle masses re-score recorded rollouts instantly. Plain functions: :func:`score`,
+  :func:`score_table`, :func:`combined_scores`, :func:`reward_figure`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+
+from .render import draw_intersection, phase_names, plot_signal_timeline
+from .rewards import REWARDS, get_reward
+from .state import Snapshot, observe
+
+Rollouts = Mapping[str, Sequence[Snapshot]]  # rollout name -> its snapshots, the reset one first
+
+
+# ----------------------------------------------------------------------------- notebook 01
+def _needs_reset(env) -> bool:
+    """True before the first reset and once the episode has reached its end."""
+    return not env.snapshots or env.snapshots[-1].time_s >= env.episode_s
+
+
+def manual_step(env, action: int) -> dict:
+    """One ``env.step(action)``, starting a new episode first if none is running (notebook 01).
+
+    Returns what the lesson looks at: the action, the reward, whether the change was refused
+    (minimum green), the phase shown after the step and the observation.
+    """
+    if _needs_reset(env):
+        env.reset()
+    obs, reward, terminated, truncated, info = env.step(int(action))
+    return dict(time_s=info["time_s"], action=int(action), reward=reward, refused=info["refused"],
+                green=info["green"], done=terminated or truncated, obs=obs)
+
+
+def state_figure(env, *, history_s: int = 120, radius_m: float = 100.0) -> Figure:
+    """The live intersection, the observation per incoming lane and the signal of the last
+    `history_s` seconds, in one figure (notebook 01). Needs a running episode."""
+    x = env.intersection
+    snapshot = env.snapshots[-1]
+    fig = Figure(figsize=(12, 6.2), layout="constrained")
+    grid = fig.add_gridspec(2, 2, width_ratios=(1.1, 1), height_ratios=(3, 1))
+    draw_intersection(intersection=x, ax=fig.add_subplot(grid[:, 0]), radius_m=radius_m)
+
+    ax = fig.add_subplot(grid[0, 1])
+    obs = observe(snapshot)
+    n_green, n = snapshot.n_green, snapshot.n_lanes
+    density, queue = obs[n_green + 1:n_green + 1 + n], obs[n_green + 1 + n:]
+    k = np.arange(n)
+    ax.bar(k - 0.2, density, 0.4, label="density d (vehicles / capacity)", color="#4c72b0")
+    ax.bar(k + 0.2, queue, 0.4, label="queue q (halting / capacity)", color="#dd8452")
+    ax.set_xticks(k, x.in_lanes, rotation=45, fontsize=8)
+    ax.set_ylim(0, max(0.3, float(obs[n_green + 1:].max()) * 1.15))
+    ax.set_ylabel("share of lane capacity")
+    names = phase_names(x)
+    ax.set_title(f"observation: phase = {names[snapshot.green]}, min green done = "
+                 f"{snapshot.min_green_ok}", fontsize=10)
+    ax.legend(fontsize=8, loc="upper left")
+
+    series = env.series()
+    recent = series[series.time_s > series.time_s.max() - history_s] if len(series) else series
+    t0 = float(recent.time_s.iloc[0] - 1) if len(recent) else 0.0
+    plot_signal_timeline(list(recent.signal), x, t0=t0, ax=fig.add_subplot(grid[1, 1]))
+    return fig
+
+
+def phase_stepper(env, *, radius_m: float = 100.0):
+    """Step the intersection by hand (notebook 01): pick a phase, press "step" (``delta_t`` s each).
+
+    The figure is :func:`state_figure`; the line above it comes from :func:`manual_step`.
+    """
+    import ipywidgets as w
+    from IPython.display import clear_output, display
+
+    names = phase_names(env.intersection)
+    phase = w.ToggleButtons(options=[(n, k) for k, n in enumerate(names)], description="green:")
+    steps = w.IntSlider(1, 1, 10, description="steps:")
+    step_button, reset_button = w.Button(description="step", icon="play"), w.Button(description="reset")
+    status, out = w.HTML(), w.Output()
+
+    def show(line: str) -> None:
+        with out:
+            clear_output(wait=True)
+            status.value = line
+            display(state_figure(env, radius_m=radius_m))
+
+    def on_step(_=None):
+        with out:  # an error shows up in the output area instead of vanishing
+            results = [manual_step(env, phase.value) for _ in range(steps.value)]
+            last = results[-1]
+            refused = sum(r["refused"] for r in results)
+            show(f"t = {last['time_s']:.0f} s: asked for <b>{names[phase.value]}</b>, "
+                 f"shown <b>{names[last['green']]}</b>, reward {last['reward']:.3f}"
+                 + (f", <span style='color:#c00'>{refused} change(s) refused (min green)</span>"
+                    if refused else "") + (" &mdash; episode over" if last["done"] else ""))
+
+    def on_reset(_=None):
+        with out:
+            env.reset()
+            show("new episode: t = 0 s")
+
+    step_button.on_click(on_step)
+    reset_button.on_click(on_reset)
+    if _needs_reset(env):
+        env.reset()
+    show(f"t = {env.snapshots[-1].time_s:.0f} s")
+    return w.VBox([w.HBox([phase, steps, step_button, reset_button]), status, out])
+
+
+# ----------------------------------------------------------------------------- notebook 02
+def score(snapshots: Sequence[Snapshot], reward: str | Callable,
+          masses: Mapping[str, float] | None = None) -> np.ndarray:
+    """The per-step rewards of a recorded rollout under `reward` (a name of REWARDS or a
+    function ``f(now, before)``), optionally with other vehicle masses (notebook 02).
+
+    Step k is scored on (snapshots[k], snapshots[k + 1]), exactly as the env did: with the env's
+    own reward, ``score(env.snapshots, env.reward_fn)`` equals ``env.rewards``.
+    """
+    f = get_reward(reward)
+    if masses:
+        snapshots = [s.with_masses(dict(masses)) for s in snapshots]
+    return np.array([f(now, before) for before, now in zip(snapshots[:-1], snapshots[1:])], dtype=float)
+
+
+def score_table(rollouts: Rollouts, rewards: Sequence[str] | None = None,
+                masses: Mapping[str, float] | None = None) -> pd.DataFrame:
+    """Mean per-step reward of every rollout (rows) under every reward (columns) (notebook 02)."""
+    rewards = list(rewards or REWARDS)
+    return pd.DataFrame({r: [score(s, r, masses).mean() for s in rollouts.values()] for r in rewards},
+                        index=pd.Index(list(rollouts), name="rollout"))
+
+
+def combined_scores(rollouts: Rollouts, weights: Mapping[str, float],
+                    masses: Mapping[str, float] | None = None, normalise: bool = True) -> dict[str, np.ndarray]:
+    """Per-step rewards of each rollout under the weighted sum of reward terms (notebook 02).
+
+    `weights` maps names of REWARDS to weights. With `normalise`, every term is first divided by its
+    spread (standard deviation over all steps of all rollouts), so that weights compare terms of
+    very different scales: a waiting time in thousands of seconds and a speed of a few m/s.
+    """
+    per_term = {}
+    for name, weight in weights.items():
+        if weight == 0:
+            continue
+        values = {k: score(s, name, masses) for k, s in rollouts.items()}
+        spread = np.concatenate(list(values.values())).std() if normalise else 1.0
+        per_term[name] = (weight / (spread if spread > 0 else 1.0), values)
+    return {k: sum((w * v[k] for w, v in per_term.values()), np.zeros(len(s) - 1))
+            for k, s in rollouts.items()}
+
+
+def reward_figure(rollouts: Rollouts, weights: Mapping[str, float],
+                  masses: Mapping[str, float] | None = None, normalise: bool = True,
+                  delta_t: float = 5.0, smooth: int = 6) -> Figure:
+    """The rollouts re-scored by a weighted reward: the reward over time (left, a rolling mean of
+    `smooth` steps) and its mean per step (right, the preferred rollout marked) (notebook 02)."""
+    scores = combined_scores(rollouts, weights, masses, normalise)
+    fig = Figure(figsize=(11, 3.8), layout="constrained")
+    left, right = fig.subplots(1, 2, width_ratios=(2, 1))
+    for name, values in scores.items():
+        t = delta_t * np.arange(1, len(values) + 1)
+        left.plot(t, pd.Series(values).rolling(smooth, min_periods=1).mean(), label=name, lw=1.2)
+    left.set_xlabel("time (s)")
+    left.set_ylabel("reward per step" + (" (normalised)" if normalise else ""))
+    left.legend(fontsize=8, ncol=2)
+    means = pd.Series({k: v.mean() for k, v in scores.items()})
+    best = means.idxmax()
+    right.barh(means.index, means.values, color=["#2a9d2a" if k == best else "#9aa5b1" for k in means.index])
+    right.invert_yaxis()
+    right.axvline(0, color="black", lw=0.6)
+    right.set_xlabel("mean reward per step")
+    terms = " + ".join(f"{w:g}·{n}" for n, w in weights.items() if w) or "0"
+    fig.suptitle(f"reward = {terms}: prefers {best!r}", fontsize=11)
+    return fig
+
+
+def masses_of(rollouts: Rollouts) -> dict[str, float]:
+    """The mass (kg) of each vehicle type seen in the rollouts."""
+    masses: dict[str, float] = {}
+    for snapshots in rollouts.values():
+        for s in snapshots:
+            for t, m in zip(s.veh_type, s.mass):
+                masses.setdefault(t, float(m))
+    return masses
+
+
+def reward_explorer(rollouts: Rollouts, weights: Mapping[str, float] | None = None,
+                    normalise: bool = True, delta_t: float = 5.0):
+    """Sliders for the weight of every reward term and the mass of every vehicle type; the
+    recorded rollouts are re-scored at every change (notebook 02). The figure is
+    :func:`reward_figure`."""
+    import ipywidgets as w
+    from IPython.display import clear_output, display
+
+    weights = {name: 0.0 for name in REWARDS} | dict(weights or {"momentum": 1.0})
+    style, layout = {"description_width": "110px"}, w.Layout(width="340px")
+    weight_sliders = {n: w.FloatSlider(v, min=0, max=2, step=0.05, description=f"w {n}",
+                                       continuous_update=False, style=style, layout=layout)
+                      for n, v in weights.items()}
+    mass_sliders = {t: w.FloatSlider(m, min=100, max=30000, step=100, description=f"mass {t} (kg)",
+                                     continuous_update=False, style=style, layout=layout, readout_format=".0f")
+                    for t, m in masses_of(rollouts).items()}
+    scale = w.Checkbox(normalise, description="normalise each term by its spread")
+    out = w.Output()
+
+    def update(_=None):
+        with out:
+            clear_output(wait=True)
+            display(reward_figure(rollouts, {n: s.value for n, s in weight_sliders.items()},
+                                  {t: s.value for t, s in mass_sliders.items()}, scale.value, delta_t))
+
+    for control in [*weight_sliders.values(), *mass_sliders.values(), scale]:
+        control.observe(update, "value")
+    update()
+    controls = w.HBox([w.VBox([w.HTML("<b>weights of the reward terms</b>"), *weight_sliders.values()]),
+                       w.VBox([w.HTML("<b>vehicle masses</b>"), *mass_sliders.values(), scale])])
+    return w.VBox([controls, out])
