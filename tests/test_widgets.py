@@ -151,3 +151,61 @@ def test_phase_stepper_buttons():
     reset_button.click()
     assert env.snapshots[-1].time_s == 0
     env.close()
+
+
+# ----------------------------------------------------------------------------- vehicle masses (notebook 04)
+def test_class_contributions_add_up_to_the_momentum(rollouts):
+    snapshots = rollouts["hold"]
+    parts = widgets.class_contributions(snapshots)
+    assert set(parts.index) == {"car", "truck", "bus", "motorcycle"}
+    assert parts.sum() == pytest.approx(widgets.score(snapshots, "momentum").mean())
+    as_cars = widgets.class_contributions(snapshots, {t: 1500.0 for t in parts.index})
+    assert as_cars.sum() == pytest.approx(widgets.score(snapshots, "speed").mean())
+    heavier = widgets.class_contributions(snapshots, {"bus": 24000.0})
+    assert heavier["bus"] == pytest.approx(2 * parts["bus"]) and heavier["car"] == pytest.approx(parts["car"])
+    fixed = widgets.class_contributions(snapshots, types=["bus", "bicycle"])
+    assert list(fixed.index) == ["bus", "bicycle"] and fixed["bicycle"] == 0
+
+
+def test_class_contributions_of_a_hand_made_step():
+    before = empty_snapshot()
+    now = empty_snapshot(veh_lane=np.array([0, 1]), speed=np.array([2.0, 4.0]), mass=np.array([1500.0, 12000.0]),
+                         waiting=np.zeros(2), veh_type=("car", "bus"))
+    parts = widgets.class_contributions([before, now, before])  # the last step has no vehicle: 0
+    assert parts.to_dict() == pytest.approx({"car": 0.5 * 2.0 / 2, "bus": 0.5 * 8 * 4.0 / 2})
+
+
+def test_class_shares(rollouts):
+    shares = widgets.class_shares(rollouts, co2_share={"car": 3, "truck": 1, "bus": 1, "motorcycle": 0})
+    assert list(shares.columns) == ["vehicles", "momentum", "speed", "CO2"]
+    assert shares.sum().to_numpy() == pytest.approx(np.ones(4))
+    assert shares.loc["car", "CO2"] == pytest.approx(0.6)
+    heavy = shares.loc[["truck", "bus"]].sum()
+    assert heavy["momentum"] > heavy["vehicles"] and shares.loc["motorcycle", "momentum"] < 0.05
+    assert "CO2" not in widgets.class_shares(rollouts).columns
+
+
+def test_mass_figure_names_the_preferred_rollout(rollouts):
+    fig = widgets.mass_figure(rollouts, {"truck": 20000.0})
+    assert isinstance(fig, Figure) and len(fig.axes) == 2
+    means = {k: widgets.score(s, "momentum", {"truck": 20000.0}).mean() for k, s in rollouts.items()}
+    assert fig.get_suptitle().endswith(f"the momentum prefers {max(means, key=means.get)!r}")
+    assert "truck 20,000" in fig.get_suptitle()
+    bars = fig.axes[0].patches
+    assert len(bars) == 4 * len(rollouts)
+
+
+def test_mass_explorer_rescores_on_every_change(rollouts, monkeypatch):
+    calls = []
+    real = widgets.mass_figure
+    monkeypatch.setattr(widgets, "mass_figure", lambda *a, **k: calls.append(a) or real(*a, **k))
+    box = widgets.mass_explorer(rollouts, co2_share={"car": 1.0})
+    assert isinstance(box, ipywidgets.VBox) and len(calls) == 1
+    sliders, reset = box.children[0].children
+    by_name = {s.description: s for s in sliders.children}
+    assert set(by_name) == {f"mass {t} (kg)" for t in ("car", "truck", "bus", "motorcycle")}
+    by_name["mass bus (kg)"].value = 24000
+    _, masses, co2 = calls[-1]
+    assert masses["bus"] == 24000 and masses["car"] == 1500 and co2 == {"car": 1.0}
+    reset.click()
+    assert calls[-1][1]["bus"] == 12000

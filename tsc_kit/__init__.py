@@ -8,16 +8,21 @@ import gymnasium as gym
 from .controllers import CONTROLLERS, Controller, make_controller, snapshot_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
 from .evaluate import evaluate, markdown_table, paper_table, summary_stats, summary_table
+from .experiments import PRESETS, reproduce
 from .metrics import METRICS
 from .plots import plot_all_series, plot_series
+from .render import FrameRecorder, animate_episode, draw_intersection, record_episode
 from .rewards import REWARDS, combine
 from .scenario import MIXES, Intersection
 from .state import Snapshot, observe
+from .train import TABLE_I, plot_learning_curves, train_dqn
 
 __all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "Snapshot",
            "TrafficSignalEnv", "combine", "make_env", "observe"]
 __all__ += ["CONTROLLERS", "Controller", "evaluate", "make_controller", "markdown_table", "paper_table",
             "plot_all_series", "plot_series", "snapshot_controller", "summary_stats", "summary_table"]
+__all__ += ["PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_dqn"]
+__all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "record_episode"]
 
 ENV_ID = "tsc_kit/Intersection-v0"
 if ENV_ID not in gym.registry:

@@ -14,6 +14,7 @@ import sys
 
 from .controllers import CONTROLLERS
 from .env import EVAL_SEEDS
+from .experiments import add_reproduce
 from .scenario import MIXES
 
 
@@ -70,6 +71,7 @@ def build_parser() -> argparse.ArgumentParser:
                                      description="tsc_kit: deep RL for traffic signal control, from the shell.")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     add_evaluate(subparsers)
+    add_reproduce(subparsers)
     return parser
 
 

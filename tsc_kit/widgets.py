@@ -10,6 +10,9 @@ return a figure or values; the notebooks call those once in a plain cell and tes
 * :func:`reward_explorer` (notebook 02): sliders for the weights of the reward terms and for the
   vehicle masses re-score recorded rollouts instantly. Plain functions: :func:`score`,
   :func:`score_table`, :func:`combined_scores`, :func:`reward_figure`.
+* :func:`mass_explorer` (notebook 04): sliders for the vehicle masses show which vehicle classes the
+  momentum reward is made of, beside their share of the vehicles and of the CO2. Plain functions:
+  :func:`class_contributions`, :func:`class_shares`, :func:`mass_figure`.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from matplotlib.figure import Figure
 
 from .render import draw_intersection, phase_names, plot_signal_timeline
 from .rewards import REWARDS, get_reward
+from .scenario import REFERENCE_MASS_KG
 from .state import Snapshot, observe
 
 Rollouts = Mapping[str, Sequence[Snapshot]]  # rollout name -> its snapshots, the reset one first
@@ -228,3 +232,118 @@ def reward_explorer(rollouts: Rollouts, weights: Mapping[str, float] | None = No
     controls = w.HBox([w.VBox([w.HTML("<b>weights of the reward terms</b>"), *weight_sliders.values()]),
                        w.VBox([w.HTML("<b>vehicle masses</b>"), *mass_sliders.values(), scale])])
     return w.VBox([controls, out])
+
+
+# ----------------------------------------------------------------------------- notebook 04
+def class_contributions(snapshots: Sequence[Snapshot], masses: Mapping[str, float] | None = None,
+                        types: Sequence[str] | None = None) -> pd.Series:
+    """The mean per-step momentum of a rollout split by vehicle type (notebook 04).
+
+    At step t the momentum is R_t = (1/M) sum_i (m_i / 1500 kg) v_i; the part of type c sums only its
+    vehicles (still divided by all M). The parts add up to ``score(snapshots, "momentum", masses).mean()``;
+    with every mass at 1500 kg they are the parts of the mass-blind ``speed`` reward.
+    """
+    if masses:
+        snapshots = [s.with_masses(dict(masses)) for s in snapshots]
+    steps = list(snapshots[1:])  # step k is scored on snapshots[k + 1], as score() does
+    types = list(types) if types is not None else list(dict.fromkeys(t for s in steps for t in s.veh_type))
+    totals = dict.fromkeys(types, 0.0)
+    for s in steps:
+        if len(s.speed) == 0:
+            continue
+        kinds = np.array(s.veh_type)
+        weighted = s.mass / REFERENCE_MASS_KG * s.speed / len(s.speed)
+        for t in types:
+            totals[t] += float(weighted[kinds == t].sum())
+    return pd.Series({t: v / max(len(steps), 1) for t, v in totals.items()}, name="momentum", dtype=float)
+
+
+def class_shares(rollouts: Rollouts, masses: Mapping[str, float] | None = None,
+                 co2_share: Mapping[str, float] | None = None) -> pd.DataFrame:
+    """Per vehicle type, pooled over the rollouts: its share of the vehicles on the incoming lanes
+    (vehicle-steps), of the momentum with `masses`, of the mass-blind speed and, if given, of the
+    CO2 (notebook 04). Each column sums to 1; the heaviest type (as recorded) first."""
+    recorded = masses_of(rollouts)
+    types = sorted(recorded, key=recorded.get, reverse=True)
+    counts = dict.fromkeys(types, 0)
+    for snapshots in rollouts.values():
+        for s in snapshots[1:]:
+            for t in s.veh_type:
+                counts[t] += 1
+    momentum = sum(class_contributions(s, masses, types) for s in rollouts.values())
+    speed = sum(class_contributions(s, dict.fromkeys(types, REFERENCE_MASS_KG), types) for s in rollouts.values())
+    table = pd.DataFrame({"vehicles": pd.Series(counts, dtype=float), "momentum": momentum, "speed": speed})
+    if co2_share is not None:
+        table["CO2"] = pd.Series(dict(co2_share), dtype=float).reindex(types).fillna(0.0)
+    table = table / table.sum().where(table.sum() > 0, 1.0)
+    table.index.name = "type"
+    return table
+
+
+def mass_figure(rollouts: Rollouts, masses: Mapping[str, float] | None = None,
+                co2_share: Mapping[str, float] | None = None) -> Figure:
+    """Which vehicles the momentum is made of, with these `masses` (notebook 04).
+
+    Left: the mean momentum per step of every rollout, stacked by vehicle type (the preferred
+    rollout in bold). Right: each type's share of the vehicles, of the momentum, of the mass-blind
+    speed and (if `co2_share` is given) of the CO2.
+    """
+    recorded = masses_of(rollouts)
+    types = sorted(recorded, key=recorded.get, reverse=True)
+    masses = {**recorded, **dict(masses or {})}
+    parts = pd.DataFrame({name: class_contributions(s, masses, types) for name, s in rollouts.items()}).T
+    shares = class_shares(rollouts, masses, co2_share)
+    colours = dict(zip(types, ["#4c72b0", "#8c564b", "#dd8452", "#55a868", "#8172b3", "#937860"]))
+
+    fig = Figure(figsize=(11, 3.8), layout="constrained")
+    left, right = fig.subplots(1, 2, width_ratios=(1.3, 1))
+    start = np.zeros(len(parts))
+    for t in types:
+        left.barh(parts.index, parts[t], left=start, color=colours.get(t), label=t)
+        start += parts[t].to_numpy()
+    best = parts.sum(axis=1).idxmax()
+    left.invert_yaxis()
+    for label in left.get_yticklabels():
+        label.set_fontweight("bold" if label.get_text() == best else "normal")
+    left.set_xlabel("mean momentum per step (m/s, in units of a 1500 kg car)")
+
+    k, width = np.arange(len(shares.columns)), 0.8 / len(types)
+    for j, t in enumerate(types):
+        right.bar(k + (j - (len(types) - 1) / 2) * width, shares.loc[t], width, color=colours.get(t), label=t)
+    right.set_xticks(k, list(shares.columns))
+    right.set_ylim(0, 1)
+    right.set_ylabel("share of the total")
+    right.legend(fontsize=8, loc="upper right")
+    shown = ", ".join(f"{t} {masses[t]:,.0f}" for t in types)
+    fig.suptitle(f"masses (kg): {shown}; the momentum prefers {best!r}", fontsize=10)
+    return fig
+
+
+def mass_explorer(rollouts: Rollouts, co2_share: Mapping[str, float] | None = None):
+    """A slider for the mass of every vehicle type; the recorded rollouts are re-scored and the
+    momentum split by type at every change (notebook 04). The figure is :func:`mass_figure`."""
+    import ipywidgets as w
+    from IPython.display import clear_output, display
+
+    recorded = masses_of(rollouts)
+    style, layout = {"description_width": "120px"}, w.Layout(width="380px")
+    sliders = {t: w.FloatSlider(recorded[t], min=100, max=30000, step=100, description=f"mass {t} (kg)",
+                                continuous_update=False, style=style, layout=layout, readout_format=".0f")
+               for t in sorted(recorded, key=recorded.get, reverse=True)}
+    reset = w.Button(description="masses as recorded")
+    out = w.Output()
+
+    def update(_=None):
+        with out:
+            clear_output(wait=True)
+            display(mass_figure(rollouts, {t: s.value for t, s in sliders.items()}, co2_share))
+
+    def on_reset(_=None):
+        for t, s in sliders.items():
+            s.value = recorded[t]
+
+    for slider in sliders.values():
+        slider.observe(update, "value")
+    reset.on_click(on_reset)
+    update()
+    return w.VBox([w.HBox([w.VBox(list(sliders.values())), reset]), out])

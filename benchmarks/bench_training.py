@@ -1,0 +1,91 @@
+"""DQN training speed and the wall time of each reproduction preset, on this machine.
+
+    python benchmarks/bench_training.py [--steps 4000] [--jobs 2] [--run class]
+
+Measures (1) Table I training steps per second on 1000 s episodes, one run alone and `--jobs` runs
+at once (one torch thread each, as the grid runs them), (2) the time of an evaluation episode,
+(3) the `smoke` preset end to end (measured). The `class` and `paper` presets are *estimated* from
+these measurements (each DQN task = its steps at the parallel speed + its evaluation episodes,
+tasks scheduled longest first on `--jobs` processes), unless `--run` names them: then they run
+for real, into a temporary folder. The machine is shared: other work slows every figure.
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from dataclasses import replace
+
+from joblib import Parallel, delayed
+
+from tsc_kit.experiments import PRESETS, Task, grid_tasks, reproduce, run_task
+
+
+def timed_tasks(tasks: list[Task], preset, jobs: int) -> tuple[list[dict], float]:
+    start = time.perf_counter()
+    results = Parallel(n_jobs=jobs, backend="loky")(delayed(run_task)(t, preset) for t in tasks)
+    return results, time.perf_counter() - start
+
+
+def estimate_s(preset, jobs: int, steps_per_s: float, episode_s: float, controller_episode_s: float,
+               task_overhead_s: float) -> float:
+    """Wall time of a preset: its tasks, longest first, each to the process that frees up first."""
+    curve_points = preset.total_timesteps // preset.eval_freq + 1 + bool(preset.total_timesteps % preset.eval_freq)
+    scale = preset.episode_s / 1000
+    dqn = (preset.total_timesteps / steps_per_s + task_overhead_s
+           + (curve_points * preset.n_curve_seeds + preset.n_eval_seeds) * episode_s * scale)
+    controller = preset.n_eval_seeds * controller_episode_s * scale + task_overhead_s
+    durations = sorted((dqn if t.train_seed is not None else controller for t in grid_tasks(preset)),
+                       reverse=True)
+    free = [0.0] * jobs
+    for d in durations:
+        free[free.index(min(free))] += d
+    return max(free)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=4000, help="training steps of each measured run")
+    parser.add_argument("--jobs", type=int, default=2, help="processes, as in reproduce --jobs")
+    parser.add_argument("--run", nargs="*", default=[], choices=["class", "paper"],
+                        help="presets to run for real instead of estimating them")
+    args = parser.parse_args()
+
+    bench = replace(PRESETS["paper"], name="bench", total_timesteps=args.steps, eval_freq=args.steps // 2,
+                    n_eval_seeds=3, n_curve_seeds=2)
+    episodes = 3 * bench.n_curve_seeds + bench.n_eval_seeds  # 3 curve points, then the final evaluation
+    alone, _ = timed_tasks([Task("homogeneous", "dqn-momentum", 0)], bench, 1)
+    together, _ = timed_tasks([Task("homogeneous", "dqn-momentum", s) for s in range(args.jobs)], bench,
+                              args.jobs)
+    controllers, _ = timed_tasks([Task("homogeneous", "max-pressure")], bench, 1)
+    rate1 = args.steps / alone[0]["train_s"]
+    rate = sum(args.steps / r["train_s"] for r in together) / len(together)
+    episode = sum(r["wall_s"] - r["train_s"] for r in together) / len(together) / episodes
+    controller_episode = controllers[0]["wall_s"] / bench.n_eval_seeds
+    print(f"DQN (Table I, train every step), 1000 s episodes, {args.steps:,} steps per run:")
+    print(f"  training steps/s, one run alone          : {rate1:6.0f}")
+    print(f"  training steps/s, each of {args.jobs} runs at once : {rate:6.0f}")
+    print(f"  evaluation episode of 1000 s, DQN        : {episode:6.2f} s")
+    print(f"  evaluation episode of 1000 s, controller : {controller_episode:6.2f} s")
+
+    with tempfile.TemporaryDirectory(prefix="tsc_kit_bench_") as tmp:
+        start = time.perf_counter()
+        reproduce("smoke", f"{tmp}/smoke", jobs=args.jobs, progress=False)
+        smoke_s = time.perf_counter() - start
+        print(f"preset smoke : {smoke_s:6.0f} s measured ({len(grid_tasks('smoke'))} tasks, --jobs {args.jobs})")
+        for name in ("class", "paper"):
+            preset = PRESETS[name]
+            runs = sum(t.train_seed is not None for t in grid_tasks(preset))
+            if name in args.run:
+                start = time.perf_counter()
+                reproduce(name, f"{tmp}/{name}", jobs=args.jobs, progress=False)
+                print(f"preset {name} : {(time.perf_counter() - start) / 60:6.1f} min measured")
+                continue
+            wall = estimate_s(preset, args.jobs, rate, episode, controller_episode, task_overhead_s=2.0)
+            print(f"preset {name} : {wall / 60:6.1f} min ESTIMATED from the runs above ({runs} DQN runs x "
+                  f"{preset.total_timesteps:,} steps at {rate:.0f} steps/s + evaluation, --jobs {args.jobs})")
+
+
+if __name__ == "__main__":
+    main()

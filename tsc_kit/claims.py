@@ -1,0 +1,248 @@
+"""The paper's claims, written as tests of a results table, checked on the paper's numbers and on ours.
+
+Every sentence of the paper's Sec. V that compares methods becomes a :class:`Claim`: a traffic mix,
+the paper's wording (shortened), where it is said, and a test of a stats table (the layout of
+:func:`tsc_kit.summary_stats`: rows named as in the paper, columns (metric, "mean" | "std")). The
+tests are small and readable: :func:`best`, :func:`worst`, :func:`beats`, :func:`less_variable`,
+:func:`ratio_between` and :func:`within_spread`. Rankings are taken among the six methods of the
+paper's tables (the kit's extra rows, fixed time, actuated and DQN-Speed, are not candidates), so a
+claim means here what it means in the paper.
+
+:func:`check_claims` runs every claim on the paper's own numbers (:func:`tsc_kit.evaluate.paper_stats`:
+every claim must hold there, or it is written down wrongly) and on the rows of a reproduction: once
+on the table (mean over training seeds), and once per training seed, to see how robust a verdict is.
+Nothing is hard-coded: rerun the grid and the verdicts follow the new CSVs. Introduced in notebook 05.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from .evaluate import TABLE_COLUMNS, paper_stats
+
+WAIT, QUEUE, DIFF, MBRF = "DQN-Wait", "DQN-Queue", "DQN-Diff", "Proposed (MBRF)"
+SPEED, MP, LQF = "DQN-Speed", "Max Pressure", "Longest Queue"
+PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
+_LARGER_BETTER = {column: larger for column, _, _, larger in TABLE_COLUMNS}
+_DECIMALS = {column: decimals for column, _, decimals, _ in TABLE_COLUMNS}
+_HEADERS = {column: header for column, header, *_ in TABLE_COLUMNS}
+
+
+class NotRun(KeyError):
+    """A claim names a method (or metric) that the results do not have."""
+
+
+def _mean(stats: pd.DataFrame, method: str, metric: str, what: str = "mean") -> float:
+    if method not in stats.index:
+        raise NotRun(method)
+    return float(stats.loc[method, (metric, what)])
+
+
+def _shown(stats: pd.DataFrame, method: str, metric: str) -> float:
+    """The mean as the table prints it (rankings compare printed values, as the paper's bold does)."""
+    return round(_mean(stats, method, metric), _DECIMALS.get(metric, 1))
+
+
+def _fmt(metric: str, value: float) -> str:
+    return f"{value:.{_DECIMALS.get(metric, 1)}f}"
+
+
+def _better(metric: str, a: float, b: float) -> bool:
+    """True if value `a` is strictly better than `b` on `metric`."""
+    return a > b if _LARGER_BETTER.get(metric, False) else a < b
+
+
+def _list(x) -> list[str]:
+    return [x] if isinstance(x, str) else list(x)
+
+
+@dataclass(frozen=True)
+class Test:
+    """A test of a stats table: ``test(stats) -> bool`` and ``test.evidence(stats) -> str``."""
+
+    kind: str
+    metrics: tuple[str, ...]
+    methods: tuple[str, ...]
+    others: tuple[str, ...] = ()
+    bounds: tuple[float, float] = (np.nan, np.nan)
+    per_seed: bool = True  # False for claims about the spread over seeds: one seed has none
+
+    def candidates(self, stats: pd.DataFrame) -> list[str]:
+        return [m for m in PAPER_METHODS if m in stats.index]
+
+    def __call__(self, stats: pd.DataFrame) -> bool:
+        return bool(all(self._holds(stats, metric) for metric in self.metrics))
+
+    def _holds(self, stats: pd.DataFrame, metric: str) -> bool:
+        (method, *_), values = self.methods, {}
+        if self.kind in ("best", "worst"):
+            _mean(stats, method, metric)
+            values = {m: _shown(stats, m, metric) for m in self.candidates(stats)}
+            mine = values.pop(method)
+            if self.kind == "best":  # ties count as best
+                return not any(_better(metric, v, mine) for v in values.values())
+            return not any(_better(metric, mine, v) for v in values.values())
+        if self.kind == "beats":
+            return all(_better(metric, _shown(stats, a, metric), _shown(stats, b, metric))
+                       for a in self.methods for b in self.others)
+        if self.kind == "less_variable":
+            return all(_mean(stats, a, metric, "std") < _mean(stats, b, metric, "std")
+                       for a in self.methods for b in self.others)
+        if self.kind == "ratio":
+            low, high = self.bounds
+            return low <= _mean(stats, method, metric) / _mean(stats, self.others[0], metric) <= high
+        if self.kind == "within_spread":
+            a, b = _mean(stats, method, metric), _mean(stats, self.others[0], metric)
+            spread = max(_mean(stats, method, metric, "std"), _mean(stats, self.others[0], metric, "std"))
+            return abs(a - b) < spread
+        raise ValueError(f"unknown kind of test {self.kind!r}")
+
+    def evidence(self, stats: pd.DataFrame) -> str:
+        """The numbers the verdict rests on, e.g. ``Throughput: Proposed (MBRF) 664; best other DQN-Diff 656``."""
+        parts = []
+        for metric in self.metrics:
+            head = _HEADERS.get(metric, metric)
+            if self.kind in ("best", "worst"):
+                method = self.methods[0]
+                values = {m: _mean(stats, m, metric) for m in self.candidates(stats) if m != method}
+                pick = max if (self.kind == "best") == _LARGER_BETTER.get(metric, False) else min
+                other = pick(values, key=values.get)
+                word = "best" if self.kind == "best" else "worst"
+                parts.append(f"{head}: {method} {_fmt(metric, _mean(stats, method, metric))}; "
+                             f"{word} other {other} {_fmt(metric, values[other])}")
+            elif self.kind == "less_variable":
+                shown = ", ".join(f"{m} ± {_fmt(metric, _mean(stats, m, metric, 'std'))}"
+                                  for m in [*self.methods, *self.others])
+                parts.append(f"{head} std: {shown}")
+            elif self.kind == "ratio":
+                a, b = _mean(stats, self.methods[0], metric), _mean(stats, self.others[0], metric)
+                parts.append(f"{head}: {self.methods[0]} / {self.others[0]} = {a / b:.2f}")
+            elif self.kind == "within_spread":
+                shown = ", ".join(f"{m} {_fmt(metric, _mean(stats, m, metric))} ± "
+                                  f"{_fmt(metric, _mean(stats, m, metric, 'std'))}"
+                                  for m in [*self.methods, *self.others])
+                parts.append(f"{head}: {shown}")
+            else:
+                shown = ", ".join(f"{m} {_fmt(metric, _mean(stats, m, metric))}"
+                                  for m in [*self.methods, *self.others])
+                parts.append(f"{head}: {shown}")
+        return "; ".join(parts)
+
+
+def best(metric: str, method: str) -> Test:
+    """`method` has the best mean of `metric` (largest throughput, smallest otherwise); ties count."""
+    return Test("best", (metric,), (method,))
+
+
+def worst(metric: str, method: str) -> Test:
+    """`method` has the worst mean of `metric` among the paper's methods."""
+    return Test("worst", (metric,), (method,))
+
+
+def beats(metrics: str | Sequence[str], winners: str | Sequence[str], losers: str | Sequence[str]) -> Test:
+    """Every one of `winners` has a strictly better mean than every one of `losers`, on every metric."""
+    return Test("beats", tuple(_list(metrics)), tuple(_list(winners)), tuple(_list(losers)))
+
+
+def less_variable(metrics: str | Sequence[str], method: str, others: str | Sequence[str]) -> Test:
+    """`method`'s standard deviation over seeds is smaller than each of `others`' (not per seed)."""
+    return Test("less_variable", tuple(_list(metrics)), (method,), tuple(_list(others)), per_seed=False)
+
+
+def ratio_between(metric: str, method: str, other: str, low: float, high: float) -> Test:
+    """low <= mean(method) / mean(other) <= high."""
+    return Test("ratio", (metric,), (method,), (other,), (float(low), float(high)))
+
+
+def within_spread(metric: str, method: str, other: str) -> Test:
+    """The two means differ by less than the larger of the two standard deviations (not per seed)."""
+    return Test("within_spread", (metric,), (method,), (other,), per_seed=False)
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One claim of the paper: its traffic mix, its wording, where it is made, and its test."""
+
+    traffic: str  # "homogeneous" (Table I) or "heterogeneous" (Table II)
+    text: str
+    where: str
+    test: Callable[[pd.DataFrame], bool] = field(repr=False)
+    in_paper: bool = True  # False: a hypothesis the kit tests but the paper's tables cannot
+
+
+CLAIMS: tuple[Claim, ...] = (
+    # homogeneous traffic, Table I and Sec. V-A to V-D
+    Claim("homogeneous", "DQN-Diff has the lowest waiting time", "V-A", best("waiting_time_s", DIFF)),
+    Claim("homogeneous", "MBRF waits far less than DQN-Wait and the classical controllers", "V-A",
+          beats("waiting_time_s", MBRF, [WAIT, MP, LQF])),
+    Claim("homogeneous", "DQN-Wait builds the longest queues", "V-A", worst("queue_length", WAIT)),
+    Claim("homogeneous", "MBRF has the shortest queues", "V-A", best("queue_length", MBRF)),
+    Claim("homogeneous", "MBRF has the highest throughput", "V-A", best("throughput", MBRF)),
+    Claim("homogeneous", "the classical controllers complete fewer vehicles than DQN-Queue, DQN-Diff and "
+          "MBRF", "V-A", beats("throughput", [QUEUE, DIFF, MBRF], [MP, LQF])),
+    Claim("homogeneous", "DQN-Wait has the lowest travel time", "V-B", best("travel_time_s", WAIT)),
+    Claim("homogeneous", "MBRF's travel time is below DQN-Queue's and DQN-Diff's", "V-B",
+          beats("travel_time_s", MBRF, [QUEUE, DIFF])),
+    Claim("homogeneous", "MBRF emits the least CO2", "V-C", best("co2_g", MBRF)),
+    Claim("homogeneous", "MBRF emits about half of DQN-Wait's CO2 (-49 %)", "V-C",
+          ratio_between("co2_g", MBRF, WAIT, 0.4, 0.6)),
+    Claim("homogeneous", "the classical controllers emit more CO2 than MBRF", "V-C",
+          beats("co2_g", MBRF, [MP, LQF])),
+    Claim("homogeneous", "MBRF varies less over seeds than DQN-Queue and DQN-Diff (throughput, CO2)", "V-D",
+          less_variable(["throughput", "co2_g"], MBRF, [QUEUE, DIFF])),
+    # heterogeneous traffic, Table II and Sec. V-E
+    Claim("heterogeneous", "MBRF has the highest throughput", "V-E", best("throughput", MBRF)),
+    Claim("heterogeneous", "MBRF emits the least CO2", "V-E", best("co2_g", MBRF)),
+    Claim("heterogeneous", "DQN-Diff has the lowest waiting time", "Table II", best("waiting_time_s", DIFF)),
+    Claim("heterogeneous", "DQN-Diff's and MBRF's queues differ by less than their spread", "V-E",
+          within_spread("queue_length", DIFF, MBRF)),
+    Claim("heterogeneous", "Max Pressure has the lowest travel time", "V-E", best("travel_time_s", MP)),
+    Claim("heterogeneous", "Max Pressure is worse than MBRF in waiting, queue, throughput and CO2", "V-E",
+          beats(["waiting_time_s", "queue_length", "throughput", "co2_g"], MBRF, MP)),
+    Claim("heterogeneous", "DQN-Wait has the lowest throughput", "Table II", worst("throughput", WAIT)),
+    Claim("heterogeneous", "weighting by mass lowers CO2: MBRF emits less than the mass-blind DQN-Speed",
+          "III-C", beats("co2_g", MBRF, SPEED), in_paper=False),
+)
+
+
+def _verdict(test, stats: pd.DataFrame) -> tuple[bool | None, str]:
+    try:
+        return test(stats), (test.evidence(stats) if hasattr(test, "evidence") else "")
+    except NotRun as missing:
+        return None, f"not run: {missing.args[0]}"
+
+
+def check_claims(rows: Mapping[str, pd.DataFrame], claims: Sequence[Claim] = CLAIMS,
+                 labels: dict | None = None) -> pd.DataFrame:
+    """Every claim on the paper's numbers and on a reproduction's rows; one row per claim.
+
+    `rows` maps a traffic mix to its per-episode rows (:func:`tsc_kit.shipped.load_rows`). Columns:
+    ``traffic``, ``where`` (section of the paper), ``claim``, ``paper`` (True if it holds on the
+    paper's own table; None for a hypothesis the paper's tables cannot test), ``here`` (True / False
+    on the reproduction's table; None if a method it needs was not run), ``seeds`` (for how many
+    training seeds it holds, e.g. "2/3"; empty for claims about the spread over seeds) and
+    ``evidence`` (the reproduction's numbers behind the verdict).
+    """
+    from .shipped import seed_stats
+
+    out = []
+    for claim in claims:
+        row = {"traffic": claim.traffic, "where": claim.where, "claim": claim.text,
+               "paper": None, "here": None, "seeds": "", "evidence": "not run"}
+        if claim.in_paper:
+            row["paper"] = _verdict(claim.test, paper_stats(claim.traffic))[0]
+        if claim.traffic in rows:
+            mine = rows[claim.traffic]
+            row["here"], row["evidence"] = _verdict(claim.test, seed_stats(mine, labels))
+            if row["here"] is not None and getattr(claim.test, "per_seed", True):
+                trained, seeds = mine["train_seed"].notna(), sorted(mine["train_seed"].dropna().unique())
+                held = [_verdict(claim.test, seed_stats(mine[~trained | (mine["train_seed"] == s)], labels))[0]
+                        for s in seeds]
+                row["seeds"] = f"{sum(bool(h) for h in held)}/{len(seeds)}"
+        out.append(row)
+    table = pd.DataFrame(out, columns=["traffic", "where", "claim", "paper", "here", "seeds", "evidence"])
+    return table.astype({"paper": object, "here": object})

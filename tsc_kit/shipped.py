@@ -1,0 +1,112 @@
+"""The shipped reproduction: the results the kit's own pipeline produced, read back for the lessons.
+
+``python -m tsc_kit reproduce --preset paper --out results/paper`` trained and evaluated the grid of
+the paper's Tables I and II (see :mod:`tsc_kit.experiments` for every file it writes); the repository
+ships that folder. Notebooks 03-05 read it through this module, never through the working directory
+(nbmake runs a notebook with ``notebooks/`` as its working directory):
+
+* :func:`results_dir` is ``results/paper`` of the repository, or the folder named by the environment
+  variable ``TSC_KIT_RESULTS`` (point it at your own ``reproduce --out`` folder and every lesson reads
+  your results instead), or the folder you pass;
+* :func:`load_rows`, :func:`load_curves`, :func:`load_series`, :func:`load_training`,
+  :func:`run_info` and :func:`checkpoint` read its files;
+* :func:`seed_stats` gives the numbers behind Tables I and II (mean +- std over training seeds of each
+  seed's mean over the evaluation episodes), the unformatted twin of
+  :func:`tsc_kit.experiments.seed_table`.
+
+Introduced in notebook 03.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import pandas as pd
+
+from .experiments import LABELS, checkpoint_path
+from .metrics import METRICS
+
+REPOSITORY = Path(__file__).resolve().parent.parent
+SHIPPED_DIR = REPOSITORY / "results" / "paper"  # what the repository ships
+ENV_VAR = "TSC_KIT_RESULTS"  # set it to read another reproduction's folder instead
+
+
+def results_dir(path: str | Path | None = None, *, check: bool = True) -> Path:
+    """The folder of a reproduction: `path`, else ``$TSC_KIT_RESULTS``, else the shipped ``results/paper``.
+
+    With `check`, a folder without ``homogeneous.csv`` raises a FileNotFoundError that says how to
+    make one.
+    """
+    chosen = Path(path) if path is not None else Path(os.environ.get(ENV_VAR) or SHIPPED_DIR)
+    chosen = chosen.expanduser().resolve()
+    if check and not (chosen / "homogeneous.csv").is_file():
+        raise FileNotFoundError(
+            f"{chosen} holds no reproduction (no homogeneous.csv). Make one with "
+            f"`python -m tsc_kit reproduce --preset smoke --out {chosen}` (or --preset class / paper), "
+            f"or set {ENV_VAR} to the --out folder of a reproduction.")
+    return chosen
+
+
+def load_rows(traffic: str = "homogeneous", results: str | Path | None = None) -> pd.DataFrame:
+    """The per-episode rows of one traffic mix: ``method``, ``train_seed`` (empty for controllers),
+    ``eval_seed`` and the metric columns of :func:`tsc_kit.evaluate`."""
+    path = results_dir(results) / f"{traffic}.csv"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} does not exist: the reproduction did not run {traffic!r} traffic.")
+    rows = pd.read_csv(path)
+    rows["train_seed"] = rows["train_seed"].astype("Int64")
+    return rows
+
+
+def load_curves(traffic: str | None = None, results: str | Path | None = None) -> pd.DataFrame:
+    """The learning curves (``learning_curves.csv``) with a ``policy`` column, ready for
+    :func:`tsc_kit.plot_learning_curves`; only those of `traffic` if given."""
+    curves = pd.read_csv(results_dir(results) / "learning_curves.csv")
+    if traffic is not None:
+        curves = curves[curves["traffic"] == traffic].reset_index(drop=True)
+    return curves.rename(columns={"method": "policy", "eval_seed": "seed"})
+
+
+def load_series(traffic: str = "homogeneous", results: str | Path | None = None) -> pd.DataFrame:
+    """The per-second curves of every evaluation episode (every 10th second), with ``policy`` and
+    ``seed`` columns, ready for :func:`tsc_kit.plot_series` and :func:`tsc_kit.plot_all_series`."""
+    series = pd.read_csv(results_dir(results) / f"series_{traffic}.csv.gz")
+    return series.rename(columns={"method": "policy", "eval_seed": "seed"})
+
+
+def load_training(results: str | Path | None = None) -> pd.DataFrame:
+    """One row per training episode of every DQN run (``training_episodes.csv``)."""
+    return pd.read_csv(results_dir(results) / "training_episodes.csv")
+
+
+def run_info(results: str | Path | None = None) -> dict:
+    """``run.json``: the preset (steps, seeds, episode length), the versions and the wall time."""
+    return json.loads((results_dir(results) / "run.json").read_text())
+
+
+def checkpoint(traffic: str, reward: str, seed: int, results: str | Path | None = None) -> Path:
+    """The trained model of one DQN run, ``checkpoints/<traffic>/dqn-<reward>_seed<seed>.zip``."""
+    path = checkpoint_path(results_dir(results), traffic, reward, seed)
+    if not path.is_file():
+        raise FileNotFoundError(f"no checkpoint {path}: the reproduction did not train dqn-{reward} "
+                                f"with seed {seed} in {traffic} traffic.")
+    return path
+
+
+def seed_stats(rows: pd.DataFrame, labels: dict | None = None) -> pd.DataFrame:
+    """Mean and std of every Table I metric per method, as :func:`tsc_kit.summary_stats` lays them out.
+
+    DQN methods: over the training seeds, of each seed's mean over its evaluation episodes (the
+    paper: "averaged across three random seeds"). Controllers, which are not trained: over the
+    evaluation episodes. Rows are named as in the paper (``Proposed (MBRF)``, ``Max Pressure``...);
+    ``tsc_kit.experiments.seed_table(rows)`` is this table formatted.
+    """
+    from .evaluate import summary_stats
+
+    metrics = list(METRICS)
+    trained = rows["train_seed"].notna()
+    per_seed = rows[trained].groupby(["method", "train_seed"], sort=False)[metrics].mean().reset_index()
+    df = pd.concat([per_seed, rows[~trained]], ignore_index=True)
+    return summary_stats(df.rename(columns={"method": "policy"}), labels={**LABELS, **(labels or {})})

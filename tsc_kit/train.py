@@ -1,0 +1,235 @@
+"""DQN training with the paper's Table I hyperparameters, learning curves and checkpoints.
+
+:func:`train_dqn` returns a stable-baselines3 ``DQN``. Its defaults are Table I of the paper as the
+public reference configuration it follows (sumo-rl's ``experiments/dqn_2way-single-intersection.py``)
+spells it in stable-baselines3's names; everything the paper and the reference leave out is
+stable-baselines3's default, written down in :data:`TABLE_I`:
+
+| Table I                         | stable-baselines3                                                  |
+|---------------------------------|--------------------------------------------------------------------|
+| learning rate 0.001             | ``learning_rate=1e-3`` (Adam)                                      |
+| discount factor 0.99            | ``gamma=0.99``                                                     |
+| target network every 500 steps  | ``target_update_interval=500`` (a hard copy, ``tau=1``)            |
+| epsilon-greedy 0.05 -> 0.01     | ``exploration_initial_eps=0.05``, ``exploration_final_eps=0.01``,  |
+|                                 | linear over the first ``exploration_fraction=0.1`` of the steps    |
+| replay buffer                   | ``buffer_size=1_000_000`` (holds every step), ``batch_size=32``    |
+| (reference) learn from step 0   | ``learning_starts=0``, ``train_freq=1``, ``gradient_steps=1``      |
+| MLP 2 x 64, ReLU                | ``net_arch=[64, 64]``, ``activation_fn=ReLU``                      |
+| episodes of 1000 s              | ``make_env(episode_s=1000)``: 200 decisions of 5 s                 |
+| evaluation every 10,000 steps   | ``eval_freq=10_000`` on held-out seeds -> ``model.learning_curve`` |
+
+Adam runs as PyTorch's fused kernel (``fused=True``): the same algorithm; it made whole training
+steps about 15 % faster on the development machine. Training uses one torch thread
+(``torch_threads=1``), so parallel runs do not fight over the cores, and ``seed`` fixes
+everything: the same seed gives the same weights.
+
+**How the learning curve is measured.** libsumo runs one simulation per process, so an evaluation
+episode cannot run beside the training episode in the same process. Instead the policy's weights
+are copied every ``eval_freq`` steps (and at steps 0 and the last) and, once training is over,
+each copy is evaluated greedily on the held-out ``eval_seeds``: the same numbers an evaluation
+during training would give, without a second process. Introduced in notebook 04.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import pandas as pd
+
+from .env import EVAL_SEEDS, make_env
+from .metrics import METRICS
+
+TABLE_I = {
+    "learning_rate": 1e-3,
+    "gamma": 0.99,
+    "target_update_interval": 500,
+    "exploration_initial_eps": 0.05,
+    "exploration_final_eps": 0.01,
+    "exploration_fraction": 0.1,  # not in the paper: stable-baselines3's default, as in the reference
+    "learning_starts": 0,
+    "train_freq": 1,
+    "gradient_steps": 1,
+    "buffer_size": 1_000_000,  # stable-baselines3's default: every step of a 100,000-step run fits
+    "batch_size": 32,  # stable-baselines3's default
+}
+NET_ARCH = (64, 64)
+EVAL_FREQ = 10_000  # Table I: evaluation every 10,000 steps
+CURVE_SEEDS = EVAL_SEEDS[:3]  # held-out demand seeds of the learning curve
+_NOT_SAVED = ["learning_curve", "training_episodes", "train_seconds"]  # kept out of the .zip files
+
+
+@contextlib.contextmanager
+def _torch_threads(n: int | None):
+    """Run the block with `n` torch threads (None: leave torch alone), then restore the number."""
+    import torch
+
+    before = torch.get_num_threads()
+    if n is not None:
+        torch.set_num_threads(int(n))
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
+
+
+def _recorder(eval_freq: int, checkpoint_dir: Path | None, name: str):
+    """The callback that copies the weights every `eval_freq` steps and logs the training episodes."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Recorder(BaseCallback):
+        def __init__(self):
+            super().__init__()
+            self.snapshots: list[tuple[int, dict]] = []  # (timesteps, policy state_dict)
+            self.episodes: list[dict] = []
+            self._seed = None
+
+        def _snapshot(self) -> None:
+            steps = int(self.num_timesteps)
+            if self.snapshots and self.snapshots[-1][0] == steps:
+                return
+            state = {k: v.detach().clone() for k, v in self.model.policy.state_dict().items()}
+            self.snapshots.append((steps, state))
+            if checkpoint_dir is not None:
+                self.model.save(checkpoint_dir / f"{name}_{steps}_steps.zip", exclude=_NOT_SAVED)
+
+        def _episode_seed(self):
+            return (self.training_env.reset_infos[0] or {}).get("episode_seed")
+
+        def _on_training_start(self) -> None:
+            self._seed = self._episode_seed()
+            self._snapshot()
+
+        def _on_step(self) -> bool:
+            info = self.locals["infos"][0]
+            if "episode" in info:  # Monitor's end-of-episode record; the env already reset
+                self.episodes.append({"timesteps": int(self.num_timesteps), "episode_seed": self._seed,
+                                      "return": float(info["episode"]["r"]),
+                                      **{k: info[k] for k in METRICS if k in info}})
+                self._seed = self._episode_seed()
+            if self.num_timesteps % eval_freq == 0:
+                self._snapshot()
+            return True
+
+        def _on_training_end(self) -> None:
+            self._snapshot()
+
+    return Recorder()
+
+
+def train_dqn(reward: str | Callable = "momentum", traffic: str | dict = "homogeneous", seed: int = 0,
+              total_timesteps: int = 100_000, *, eval_freq: int = EVAL_FREQ,
+              eval_seeds: Sequence[int] = CURVE_SEEDS, checkpoint_dir: str | Path | None = None,
+              save_path: str | Path | None = None, progress_bar: bool = True,
+              torch_threads: int | None = 1, verbose: int = 0, env_options: dict | None = None,
+              **dqn_options):
+    """Train a DQN agent with the paper's Table I settings; returns the stable-baselines3 ``DQN``.
+
+    `reward` is a name of :data:`tsc_kit.REWARDS` or your own ``f(now, before)``; `traffic` a mix
+    name or a mix. Every training episode draws a new demand seed (below 1,000,000; the first one
+    is `seed`). Every `eval_freq` steps the weights are kept and, after training, evaluated
+    greedily on `eval_seeds` (held out, >= 1,000,000): ``model.learning_curve`` holds one row per
+    (timesteps, seed) with the metric columns, ``model.training_episodes`` one row per training
+    episode (its demand seed, return and metrics). ``eval_seeds=()`` skips the evaluation.
+
+    `checkpoint_dir` keeps a ``.zip`` of the model at every evaluation point, `save_path` the
+    final model (load either with ``DQN.load`` or pass it to :func:`tsc_kit.evaluate`).
+    `env_options` go to :func:`tsc_kit.make_env` for training and evaluation alike (e.g.
+    ``{"episode_s": 200}``); other keywords override :data:`TABLE_I` or go to ``DQN`` itself.
+    Training starts SUMO in this process, replacing any simulation open here. Notebook 04.
+    """
+    import torch
+    from stable_baselines3 import DQN
+
+    from .evaluate import evaluate
+
+    if int(total_timesteps) < 1 or int(eval_freq) < 1:
+        raise ValueError(f"total_timesteps={total_timesteps} and eval_freq={eval_freq} must be positive.")
+    env_options = dict(env_options or {})
+    env = make_env(reward, traffic, **env_options)  # unknown reward / traffic names fail here
+    name = f"dqn-{env.reward_name}_seed{seed}"
+    options = {**TABLE_I, **dqn_options}
+    policy_kwargs = {"net_arch": list(NET_ARCH), "activation_fn": torch.nn.ReLU,
+                     "optimizer_kwargs": {"fused": True}, **options.pop("policy_kwargs", {})}
+    if checkpoint_dir is not None:
+        checkpoint_dir = Path(checkpoint_dir)
+        checkpoint_dir.mkdir(parents=True, exist_ok=True)
+
+    with _torch_threads(torch_threads):
+        model = DQN("MlpPolicy", env, seed=seed, device="cpu", verbose=verbose,
+                    policy_kwargs=policy_kwargs, **options)
+        recorder = _recorder(int(eval_freq), checkpoint_dir, name)
+        start = time.perf_counter()
+        model.learn(int(total_timesteps), callback=recorder, progress_bar=progress_bar)
+        model.train_seconds = time.perf_counter() - start
+        env.close()
+        model._last_obs = None  # the next learn() resets the env: its simulation is closed
+
+        curves = []
+        if len(eval_seeds):
+            final = model.policy.state_dict()
+            for steps, state in recorder.snapshots:
+                model.policy.load_state_dict(state)
+                rows = evaluate(model, traffic, seeds=eval_seeds, name=f"dqn-{env.reward_name}",
+                                **env_options)
+                curves.append(rows.assign(timesteps=steps))
+            model.policy.load_state_dict(final)
+    model.learning_curve = _tidy(curves, seed)
+    model.training_episodes = pd.DataFrame(recorder.episodes).assign(train_seed=seed)
+    if save_path is not None:
+        save_path = Path(save_path)
+        save_path.parent.mkdir(parents=True, exist_ok=True)
+        model.save(save_path, exclude=_NOT_SAVED)
+    return model
+
+
+def _tidy(curves: list[pd.DataFrame], seed: int) -> pd.DataFrame:
+    columns = ["policy", "traffic", "train_seed", "timesteps", "seed", *METRICS]
+    if not curves:
+        return pd.DataFrame(columns=columns)
+    return pd.concat(curves, ignore_index=True).assign(train_seed=seed)[columns]
+
+
+def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = None,
+                         labels: dict | None = None, band: bool = True):
+    """Learning curves: each metric against training steps, one line per policy; the Figure.
+
+    `curves` is ``model.learning_curve`` (several concatenated, or the ``learning_curves.csv`` of
+    a reproduction). The line is the mean over evaluation episodes; the band +- one standard
+    deviation over training seeds (of each seed's mean), or over episodes for a single seed.
+    """
+    import matplotlib.pyplot as plt
+
+    from .evaluate import METHOD_LABELS, TABLE_COLUMNS
+
+    headers = {column: header for column, header, *_ in TABLE_COLUMNS}
+    metrics = list(headers) if metrics is None else list(metrics)
+    unknown = [m for m in metrics if m not in METRICS]
+    if unknown:
+        raise ValueError(f"unknown metrics {unknown}; choose from {list(METRICS)}.")
+    names = {**METHOD_LABELS, **(labels or {})}
+    columns = min(len(metrics), 3)
+    rows = -(-len(metrics) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns, 3.5 * rows), squeeze=False)
+    for ax, metric in zip(axes.flat, metrics):
+        for policy, df in curves.groupby("policy", sort=False):
+            per_seed = df.groupby(["timesteps", "train_seed"])[metric].mean().unstack()
+            if per_seed.shape[1] > 1:
+                mean, std = per_seed.mean(axis=1), per_seed.std(axis=1, ddof=1)
+            else:
+                by_step = df.groupby("timesteps")[metric]
+                mean, std = by_step.mean(), by_step.std(ddof=1).fillna(0.0)
+            (line,) = ax.plot(mean.index, mean.to_numpy(), marker=".", label=names.get(policy, policy))
+            if band:
+                ax.fill_between(mean.index, (mean - std).to_numpy(), (mean + std).to_numpy(),
+                                color=line.get_color(), alpha=0.2, linewidth=0)
+        ax.set_xlabel("training steps")
+        ax.set_title(headers.get(metric, metric), fontsize=10)
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[len(metrics):]:
+        ax.set_visible(False)
+    axes.flat[0].legend(fontsize=8)
+    fig.tight_layout()
+    return fig
