@@ -82,14 +82,16 @@ PRESETS = {
                     episode_s=100, train_seeds=(0, 1),
                     purpose="CI: every code path in under a minute on 2 cores; the numbers mean nothing "
                             "(600 steps, 100 s episodes, 2 training seeds)"),
-    "class": Preset("class", total_timesteps=15_000, eval_freq=5_000, n_eval_seeds=5, n_curve_seeds=2,
+    "class": Preset("class", total_timesteps=12_000, eval_freq=3_000, n_eval_seeds=5, n_curve_seeds=2,
                     purpose="a lecture break: about 15 minutes on 2 cores"),
     "paper": Preset("paper", total_timesteps=50_000, eval_freq=10_000, n_eval_seeds=10, n_curve_seeds=3,
                     purpose="the full grid, within 60 minutes on 2 cores"),
 }
 # Steps: the paper does not say how many. Its reference configuration trains 100,000; here the
 # learning curves flatten by about 10,000 steps (50 episodes), so `paper` trains 50,000 (250
-# episodes, 5x that) to fit 27 runs into an hour on 2 cores, and `class` 15,000.
+# episodes, 5x that) to fit 27 runs into an hour on 2 cores, and `class` 12,000 (60 episodes).
+# Measured on the shared 2-core machine: paper 39.4 min; class 20.9 min at 15,000 steps while two
+# other processes took a core's worth of CPU, hence 12,000 (benchmarks/bench_training.py).
 
 
 def get_preset(preset: str | Preset) -> Preset:

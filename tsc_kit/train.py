@@ -27,7 +27,7 @@ everything: the same seed gives the same weights.
 episode cannot run beside the training episode in the same process. Instead the policy's weights
 are copied every ``eval_freq`` steps (and at steps 0 and the last) and, once training is over,
 each copy is evaluated greedily on the held-out ``eval_seeds``: the same numbers an evaluation
-during training would give, without a second process. Introduced in notebook 04.
+during training would give, without a second process. Introduced in notebook 03.
 """
 
 from __future__ import annotations
@@ -138,7 +138,7 @@ def train_dqn(reward: str | Callable = "momentum", traffic: str | dict = "homoge
     final model (load either with ``DQN.load`` or pass it to :func:`tsc_kit.evaluate`).
     `env_options` go to :func:`tsc_kit.make_env` for training and evaluation alike (e.g.
     ``{"episode_s": 200}``); other keywords override :data:`TABLE_I` or go to ``DQN`` itself.
-    Training starts SUMO in this process, replacing any simulation open here. Notebook 04.
+    Training starts SUMO in this process, replacing any simulation open here. Notebook 03.
     """
     import torch
     from stable_baselines3 import DQN
