@@ -258,6 +258,19 @@ def _ordered(df: pd.DataFrame, traffic: str, keys: Iterable[str]) -> pd.DataFram
     return df.sort_values(["_order", *keys], kind="stable").drop(columns="_order").reset_index(drop=True)
 
 
+def seed_means(rows: pd.DataFrame) -> pd.DataFrame:
+    """One row per (DQN method, training seed): its mean over the evaluation episodes.
+
+    Controllers have no training seed: their rows stay one per evaluation episode. The result is
+    what Tables I/II average over (column ``policy``, as :func:`tsc_kit.summary_table` expects).
+    """
+    metrics = list(METRICS)
+    trained = rows["train_seed"].notna()
+    per_seed = rows[trained].groupby(["method", "train_seed"], sort=False)[metrics].mean().reset_index()
+    df = pd.concat([per_seed, rows[~trained]], ignore_index=True)
+    return df.rename(columns={"method": "policy"})
+
+
 def seed_table(rows: pd.DataFrame) -> pd.DataFrame:
     """Tables I/II: mean +- std over training seeds of each seed's mean over its evaluation episodes.
 
@@ -266,11 +279,7 @@ def seed_table(rows: pd.DataFrame) -> pd.DataFrame:
     """
     from .evaluate import summary_table
 
-    metrics = list(METRICS)
-    dqn = rows[rows["train_seed"].notna()]
-    per_seed = dqn.groupby(["method", "train_seed"], sort=False)[metrics].mean().reset_index()
-    df = pd.concat([per_seed, rows[rows["train_seed"].isna()]], ignore_index=True)
-    return summary_table(df.rename(columns={"method": "policy"}), labels=LABELS)
+    return summary_table(seed_means(rows), labels=LABELS)
 
 
 def episode_table(rows: pd.DataFrame) -> pd.DataFrame:

@@ -25,8 +25,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .experiments import LABELS, checkpoint_path
-from .metrics import METRICS
+from .experiments import LABELS, checkpoint_path, seed_means
 
 REPOSITORY = Path(__file__).resolve().parent.parent
 SHIPPED_DIR = REPOSITORY / "results" / "paper"  # what the repository ships
@@ -105,8 +104,4 @@ def seed_stats(rows: pd.DataFrame, labels: dict | None = None) -> pd.DataFrame:
     """
     from .evaluate import summary_stats
 
-    metrics = list(METRICS)
-    trained = rows["train_seed"].notna()
-    per_seed = rows[trained].groupby(["method", "train_seed"], sort=False)[metrics].mean().reset_index()
-    df = pd.concat([per_seed, rows[~trained]], ignore_index=True)
-    return summary_stats(df.rename(columns={"method": "policy"}), labels={**LABELS, **(labels or {})})
+    return summary_stats(seed_means(rows), labels={**LABELS, **(labels or {})})
