@@ -23,13 +23,14 @@ import pandas as pd
 
 from .env import EVAL_SEEDS, make_env
 from .metrics import METRICS
+from .sumo import StepHook
 
 VEHICLE_COLUMNS = ("vehicle", "type", "depart_s", "last_s", "completed", "co2_g", "waiting_s")
 CLASS_COLUMNS = ("policy", "traffic", "seed", "type", "vehicles", "completed", "co2_g", "co2_per_vehicle_g",
                  "waiting_s")
 
 
-class VehicleRecorder:
+class VehicleRecorder(StepHook):
     """Per-vehicle CO2, waiting time and completion while SUMO runs; start it after ``env.reset()``::
 
         obs, info = env.reset(seed=1_000_000)
@@ -45,54 +46,21 @@ class VehicleRecorder:
         self._co2_mg: dict[str, float] = {}
         self._waiting: dict[str, float] = {}
         self._completed: set[str] = set()
-        self._listener = self._listener_id = None
-        self._error: BaseException | None = None
 
-    def _on_step(self) -> None:
-        try:
-            import libsumo
-
-            raw = libsumo._libsumo  # the functions behind libsumo's wrappers: half the cost per call
-            t, dt = raw.simulation_getTime(), raw.simulation_getDeltaT()
-            self._completed.update(raw.simulation_getArrivedIDList())
-            for vid in raw.vehicle_getIDList():
-                if vid not in self._type:
-                    self._type[vid] = raw.vehicle_getTypeID(vid)
-                    self._depart[vid] = raw.vehicle_getDeparture(vid)
-                    self._co2_mg[vid] = 0.0
-                self._last[vid] = t
-                self._co2_mg[vid] += raw.vehicle_getCO2Emission(vid) * dt  # mg/s over the step
-                self._waiting[vid] = raw.vehicle_getAccumulatedWaitingTime(vid)
-        except BaseException as error:  # an exception must not cross into SUMO's C++ step
-            self._error = self._error or error
-
-    def __enter__(self) -> VehicleRecorder:
+    def on_step(self) -> None:
         import libsumo
 
-        if not libsumo.simulation.isLoaded():
-            raise RuntimeError("no SUMO simulation is running; call env.reset() before recording.")
-        recorder = self
-
-        class _Listener(libsumo.StepListener):
-            def step(self, t):
-                recorder._on_step()
-                return True
-
-        self._listener = _Listener()
-        self._listener_id = libsumo.addStepListener(self._listener)
-        return self
-
-    def __exit__(self, *exc) -> None:
-        import libsumo
-
-        if self._listener_id is not None:
-            try:
-                libsumo.removeStepListener(self._listener_id)
-            except Exception:  # the simulation is already gone
-                pass
-        self._listener = self._listener_id = None
-        if self._error is not None and exc[0] is None:
-            raise RuntimeError(f"recording the vehicles failed: {self._error}") from self._error
+        raw = libsumo._libsumo  # the functions behind libsumo's wrappers: half the cost per call
+        t, dt = raw.simulation_getTime(), raw.simulation_getDeltaT()
+        self._completed.update(raw.simulation_getArrivedIDList())
+        for vid in raw.vehicle_getIDList():
+            if vid not in self._type:
+                self._type[vid] = raw.vehicle_getTypeID(vid)
+                self._depart[vid] = raw.vehicle_getDeparture(vid)
+                self._co2_mg[vid] = 0.0
+            self._last[vid] = t
+            self._co2_mg[vid] += raw.vehicle_getCO2Emission(vid) * dt  # mg/s over the step
+            self._waiting[vid] = raw.vehicle_getAccumulatedWaitingTime(vid)
 
     def vehicles(self) -> pd.DataFrame:
         """One row per vehicle that entered the network: ``vehicle``, ``type``, ``depart_s``,

@@ -33,6 +33,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 
 from .scenario import HALTING_SPEED, NET_FILE, Intersection
+from .sumo import StepHook
 
 SPEED_CMAP = "RdYlGn"  # red = stopped, green = at the speed limit
 MAX_SPEED = 13.89  # m/s, the arms' speed limit (50 km/h): the top of the colour scale
@@ -141,7 +142,7 @@ def capture_frame(tl_id: str | None = None) -> Frame:
     )
 
 
-class FrameRecorder:
+class FrameRecorder(StepHook):
     """Records a :class:`Frame` every `every_s` simulation seconds while SUMO runs (notebook 01).
 
     It listens to SUMO's steps (a libsumo StepListener), so it sees every second inside
@@ -159,40 +160,14 @@ class FrameRecorder:
             raise ValueError(f"every_s={every_s!r}: record every 1, 2, 3... whole seconds.")
         self.every_s, self.tl_id = int(every_s), tl_id
         self.frames: list[Frame] = []
-        self._listener = None
-        self._listener_id: int | None = None
-        self._error: BaseException | None = None
 
-    def _on_step(self) -> None:
-        try:
-            if round(_libsumo().simulation.getTime()) % self.every_s == 0:
-                self.frames.append(capture_frame(self.tl_id))
-        except BaseException as error:  # an exception must not cross into SUMO's C++ step
-            self._error = self._error or error
+    def on_step(self) -> None:
+        if round(_libsumo().simulation.getTime()) % self.every_s == 0:
+            self.frames.append(capture_frame(self.tl_id))
 
     def __enter__(self) -> FrameRecorder:
-        ls = _libsumo()
-        self.frames.append(capture_frame(self.tl_id))
-        recorder = self
-
-        class _Listener(ls.StepListener):
-            def step(self, t):
-                recorder._on_step()
-                return True
-
-        self._listener = _Listener()
-        self._listener_id = ls.addStepListener(self._listener)
-        return self
-
-    def __exit__(self, *exc) -> None:
-        if self._listener_id is not None:
-            try:
-                _libsumo().removeStepListener(self._listener_id)
-            except Exception:  # the simulation is already gone
-                pass
-        self._listener = self._listener_id = None
-        if self._error is not None and exc[0] is None:
-            raise RuntimeError(f"recording a frame failed: {self._error}") from self._error
+        self.frames.append(capture_frame(self.tl_id))  # the current second too
+        return super().__enter__()
 
 
 def record_episode(env, policy: Callable, *, seed: int | None = None, every_s: int | None = 1,

@@ -10,6 +10,7 @@ Introduced in notebook 00.
 
 from __future__ import annotations
 
+import contextlib
 import os
 from pathlib import Path
 
@@ -66,3 +67,45 @@ def close(owner: object | None = None) -> None:
         libsumo.close()
     except Exception:  # already closed by SUMO itself (an error inside the simulation)
         pass
+
+
+class StepHook:
+    """Base of the recorders that run after every simulation second, used as a context manager.
+
+    A subclass writes ``on_step()``; it runs inside SUMO's own step (a libsumo StepListener), so it
+    sees every second inside ``env.step`` without changing the environment. An exception there is
+    kept and raised when the ``with`` block ends: it must not cross into SUMO's C++ step.
+    """
+
+    def on_step(self) -> None:
+        raise NotImplementedError
+
+    def __enter__(self):
+        os.environ.setdefault("SUMO_HOME", str(sumo_home()))
+        import libsumo
+
+        if not libsumo.simulation.isLoaded():
+            raise RuntimeError("no SUMO simulation is running; call env.reset() before recording.")
+        hook, self._error = self, None
+
+        class _Listener(libsumo.StepListener):
+            def step(self, t):
+                try:
+                    hook.on_step()
+                except BaseException as error:
+                    hook._error = hook._error or error
+                return True
+
+        self._listener = _Listener()
+        self._listener_id = libsumo.addStepListener(self._listener)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        import libsumo
+
+        with contextlib.suppress(Exception):  # the simulation may be gone already
+            libsumo.removeStepListener(self._listener_id)
+        self._listener = None
+        if self._error is not None and exc[0] is None:
+            raise RuntimeError(f"{type(self).__name__} failed during a simulation step: {self._error}") \
+                from self._error
