@@ -3,8 +3,11 @@
     python benchmarks/bench_env.py [--repeats 7]
 
 Prints the median wall time of a 1000 s episode, SUMO's start included, (a) stepped by plain libsumo
-with SUMO's static signal program and nothing read, and (b) run by the kit's env (reset: demand file
-and SUMO start, then 200 random actions) with every metric on. Target: (b) within 1.3x of (a).
+with SUMO's static signal program and nothing read, (a') stepped by plain libsumo replaying the signal
+states the env showed (the same traffic, so the same work inside SUMO), and (b) run by the kit's env
+(reset: demand file and SUMO start, then 200 random actions) with every metric on. Target: (b) within
+1.3x of (a). Random switching makes more stop-and-go than the static program, which SUMO itself pays
+for: (b) / (a') is the kit's own overhead.
 The machine is shared and noisy: compare the ratio, not seconds.
 """
 
@@ -21,13 +24,16 @@ from tsc_kit import sumo
 from tsc_kit.scenario import NET_FILE
 
 
-def plain_episode(route_file: str, seconds: int) -> float:
+def plain_episode(route_file: str, seconds: int, signals: list[str] | None = None, seed: int = 0) -> float:
+    """Plain libsumo stepping; with `signals`, the same signal states are replayed second by second."""
     import libsumo
 
     start = time.perf_counter()
-    sumo.start(["-n", str(NET_FILE), "-r", route_file, "--seed", "0", "--no-step-log", "--no-warnings",
+    sumo.start(["-n", str(NET_FILE), "-r", route_file, "--seed", str(seed), "--no-step-log", "--no-warnings",
                 "--time-to-teleport", "-1"], owner="benchmark")
-    for _ in range(seconds):
+    for k in range(seconds):
+        if signals is not None:
+            libsumo.trafficlight.setRedYellowGreenState("C", signals[k])
         libsumo.simulationStep()
     elapsed = time.perf_counter() - start
     sumo.close()
@@ -50,16 +56,21 @@ def main() -> None:
     args = parser.parse_args()
     env = tsc_kit.make_env(reward="momentum", traffic="homogeneous")
     seed = tsc_kit.EVAL_SEEDS[0]
-    env_times, plain_times = [], []
-    for _ in range(args.repeats):  # interleaved, so both see the same machine load
+    env_times, plain_times, replay_times = [], [], []
+    for _ in range(args.repeats):  # interleaved, so all three see the same machine load
         env_times.append(env_episode(env, seed))
         route_file = str(env._workdir / "demand.rou.xml")  # the demand that episode used
-        plain_times.append(plain_episode(route_file, env.episode_s))
+        signals = list(env.series()["signal"])  # what the signal showed, second by second
+        plain_times.append(plain_episode(route_file, env.episode_s, seed=seed))
+        replay_times.append(plain_episode(route_file, env.episode_s, signals, seed=seed))
     env.close()
     env_s, plain_s = statistics.median(env_times), statistics.median(plain_times)
-    print(f"plain libsumo stepping, 1000 s episode : {plain_s:.3f} s (median of {args.repeats})")
-    print(f"tsc_kit env, random actions, metrics on: {env_s:.3f} s (median of {args.repeats})")
-    print(f"ratio env / plain                      : {env_s / plain_s:.2f}x (target <= 1.3x)")
+    replay_s = statistics.median(replay_times)
+    print(f"plain libsumo stepping, static program : {plain_s:.3f} s (median of {args.repeats})")
+    print(f"plain libsumo, the env's signal replayed: {replay_s:.3f} s (same traffic as the env)")
+    print(f"tsc_kit env, random actions, metrics on: {env_s:.3f} s")
+    print(f"ratio env / plain static program       : {env_s / plain_s:.2f}x (target <= 1.3x)")
+    print(f"ratio env / plain with the same signal : {env_s / replay_s:.2f}x (the kit's own overhead)")
 
 
 if __name__ == "__main__":
