@@ -4,9 +4,11 @@ Timing (all keywords of :func:`make_env`, in whole seconds): every decision last
 Asking for another green inserts a ``yellow_s`` = 2 s yellow first, which counts inside the step;
 a change asked for before the current green has run ``min_green_s`` = 5 s is refused and the green
 goes on. No green ever lasts more than ``max_green_s`` = 50 s: when it is reached the signal moves on
-to the next green by itself, whatever the agent asks. SUMO advances one second at a time, and the
-metrics see every second. An episode is ``episode_s`` = 1000 s: ``reset()`` starts at t = 0 and the
-200th step reaches t = 1000 with ``truncated=True``. Introduced in notebook 01.
+to the next green by itself, whatever the agent asks. The rules are :class:`tsc_kit.timing.Timing`
+and its :class:`~tsc_kit.timing.SignalClock`, pure and tested without SUMO; the env runs the clock
+and SUMO side by side, one second at a time, and the metrics see every second. An episode is
+``episode_s`` = 1000 s: ``reset()`` starts at t = 0 and the 200th step reaches t = 1000 with
+``truncated=True``. Introduced in notebook 01.
 """
 
 from __future__ import annotations
@@ -33,30 +35,10 @@ from .scenario import (
     write_demand,
 )
 from .state import Snapshot, observe
+from .timing import SignalClock, Timing
 
 TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)
 EVAL_SEEDS = tuple(range(TRAIN_SEEDS_BELOW, TRAIN_SEEDS_BELOW + 10))  # disjoint from training
-
-
-def check_timing(delta_t: int, yellow_s: int, min_green_s: int, max_green_s: int, episode_s: int) -> None:
-    """Raise a ValueError that names the impossible timing, if any."""
-    values = dict(delta_t=delta_t, yellow_s=yellow_s, min_green_s=min_green_s,
-                  max_green_s=max_green_s, episode_s=episode_s)
-    for name, value in values.items():
-        if isinstance(value, bool) or not float(value).is_integer():
-            raise ValueError(f"{name}={value!r}: timings are whole seconds (SUMO steps 1 s at a time).")
-    if delta_t <= 0 or episode_s <= 0:
-        raise ValueError(f"delta_t={delta_t} and episode_s={episode_s} must both be positive.")
-    if not 0 <= yellow_s <= delta_t:
-        raise ValueError(f"yellow_s={yellow_s} must be between 0 and delta_t={delta_t}: "
-                         "the yellow is inserted inside one decision step.")
-    if min_green_s < 0 or max_green_s <= 0:
-        raise ValueError(f"min_green_s={min_green_s} must be >= 0 and max_green_s={max_green_s} > 0.")
-    if min_green_s > max_green_s:
-        raise ValueError(f"min_green_s={min_green_s} is above max_green_s={max_green_s}; "
-                         "lower the minimum or raise the maximum.")
-    if episode_s % delta_t:
-        raise ValueError(f"episode_s={episode_s} is not a multiple of delta_t={delta_t}.")
 
 
 class TrafficSignalEnv(gym.Env):
@@ -77,7 +59,7 @@ class TrafficSignalEnv(gym.Env):
                  min_green_s: int = 5, max_green_s: int = 50, episode_s: int = 1000,
                  demand_ranges: dict | None = None, tls_program: str | None = None,
                  sumo_args: tuple[str, ...] = ()):
-        check_timing(delta_t, yellow_s, min_green_s, max_green_s, episode_s)
+        self.timing = Timing(delta_t, yellow_s, min_green_s, max_green_s, episode_s)
         self.reward_name = reward if isinstance(reward, str) else getattr(reward, "__name__", "custom")
         self.reward_fn = get_reward(reward)
         self.mix = resolve_mix(traffic)
@@ -90,8 +72,6 @@ class TrafficSignalEnv(gym.Env):
         missing = {m.direction.lower() for m in self.intersection.movements} - set(self.demand_ranges) - {"t"}
         if missing and self.route_file is None:
             raise ValueError(f"demand_ranges lacks the directions {sorted(missing)}.")
-        self.delta_t, self.yellow_s = int(delta_t), int(yellow_s)
-        self.min_green_s, self.max_green_s, self.episode_s = int(min_green_s), int(max_green_s), int(episode_s)
         if tls_program not in (None, "actuated"):
             raise ValueError(f"tls_program={tls_program!r}: use None (the agent controls the signal) "
                              "or 'actuated' (SUMO's own actuated program; actions are ignored).")
@@ -106,9 +86,18 @@ class TrafficSignalEnv(gym.Env):
         self.observation_space = gym.spaces.Box(0.0, 1.0, (n_green + 1 + 2 * n_lanes,), np.float32)
         self._workdir = Path(tempfile.mkdtemp(prefix="tsc_kit_"))
         weakref.finalize(self, shutil.rmtree, self._workdir, True)  # removed with the env
+        self.clock = SignalClock(self.intersection.greens, self.timing)
         self._running = False
         self.episode_seed: int | None = None
+        self.recorder: EpisodeRecorder | None = None
         self.snapshots: list[Snapshot] = []
+
+    # the timing rules, read from self.timing
+    delta_t = property(lambda self: self.timing.delta_t)
+    yellow_s = property(lambda self: self.timing.yellow_s)
+    min_green_s = property(lambda self: self.timing.min_green_s)
+    max_green_s = property(lambda self: self.timing.max_green_s)
+    episode_s = property(lambda self: self.timing.episode_s)
 
     # ------------------------------------------------------------------ gymnasium API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -127,18 +116,17 @@ class TrafficSignalEnv(gym.Env):
                     "--waiting-time-memory", str(self.episode_s + 1), "--time-to-teleport", "-1",
                     "--no-step-log", "--no-warnings", "--duration-log.disable",
                     "--xml-validation", "never", *self._program_args(), *self.sumo_args], owner=self)
-        import libsumo
-
-        self._ls = libsumo
-        self._raw = libsumo._libsumo  # the functions behind libsumo's wrappers: half the cost per call
-        self._edges = [e for e in libsumo.edge.getIDList()]  # internal edges included
+        self._step = sumo.libsumo().simulationStep  # (it also runs the StepHooks' listeners)
+        self._raw = sumo.fast()
+        self._edges = list(self._raw.edge_getIDList())  # internal edges included
         self._depart: dict[str, float] = {}
         self.recorder = EpisodeRecorder()
-        self._green, self._target, self._green_time, self._yellow_left = 0, 0, 0, 0
+        self.clock.reset()
+        self._shown = None  # the state last sent to SUMO
         if self.tls_program:
-            libsumo.trafficlight.setProgram(self.intersection.tl_id, self.tls_program)
+            self._raw.trafficlight_setProgram(self.intersection.tl_id, self.tls_program)
         else:
-            self._set_signal(self.intersection.greens[0])
+            self._show(self.clock.state)
         self._time = 0
         self._running = True
         self.snapshots = [self._snapshot()]
@@ -151,16 +139,11 @@ class TrafficSignalEnv(gym.Env):
         if not self.action_space.contains(action):
             raise ValueError(f"action {action!r} is not a green phase; choose 0..{self.action_space.n - 1}.")
         action = int(action)
-        refused = False
-        if self.tls_program:
-            pass  # SUMO's own program drives the signal; the action is ignored
-        elif action != self._green and self._yellow_left == 0:
-            if self._green_time >= self.min_green_s:
-                self._change_to(action)
-            else:
-                refused = True
+        # SUMO's own program (tls_program) ignores the action
+        refused = False if self.tls_program else self.clock.request(action)
         for _ in range(self.delta_t):
             self._second()
+        self.recorder.phase_switches = self.clock.switches
         before, now = self.snapshots[-1], self._snapshot()
         reward = float(self.reward_fn(now, before))
         self.snapshots.append(now)
@@ -169,7 +152,7 @@ class TrafficSignalEnv(gym.Env):
         truncated = self._time >= self.episode_s
         info = {"time_s": float(self._time), "green": now.green, "refused": refused}
         if truncated:
-            self.recorder.backlog = len(self._ls.simulation.getPendingVehicles())
+            self.recorder.backlog = len(self._raw.simulation_getPendingVehicles())
             info.update(self.recorder.metrics())
             self._running = False
         return observe(now), reward, False, truncated, info
@@ -182,65 +165,38 @@ class TrafficSignalEnv(gym.Env):
     # ------------------------------------------------------------------ results
     def metrics(self) -> dict[str, float]:
         """The metrics of the episode so far (final once the episode is truncated)."""
-        return self.recorder.metrics()
+        return self._recorded().metrics()
 
     def series(self):
         """Per-second curves of the episode so far, a pandas DataFrame (see tsc_kit.metrics)."""
-        return self.recorder.series()
+        return self._recorded().series()
 
-    # ------------------------------------------------------------------ signal logic
-    def _set_signal(self, state: str) -> None:
-        self._ls.trafficlight.setRedYellowGreenState(self.intersection.tl_id, state)
+    def _recorded(self) -> EpisodeRecorder:
+        if self.recorder is None:
+            raise RuntimeError("no episode has run yet, so there are no metrics: call env.reset() first.")
+        return self.recorder
 
-    def _change_to(self, target: int) -> None:
-        """Start the change to green `target`: a yellow first, if there is one."""
-        self._target = target
-        if self.yellow_s == 0:
-            self._end_yellow()
-        else:
-            self._yellow_left = self.yellow_s
-            self._set_signal(self.intersection.yellow(self._green, target))
-
-    def _end_yellow(self) -> None:
-        self._green, self._green_time = self._target, 0
-        self.recorder.phase_switches += 1
-        self._set_signal(self.intersection.greens[self._green])
+    # ------------------------------------------------------------------ one second
+    def _show(self, state: str) -> None:
+        if state != self._shown:
+            self._raw.trafficlight_setRedYellowGreenState(self.intersection.tl_id, state)
+            self._shown = state
 
     def _program_args(self) -> list[str]:
         return ["--additional-files", str(ACTUATED_FILE)] if self.tls_program else []
 
-    def _follow_program(self, signal: str) -> None:
-        """Track greens, yellows and switches of a signal that SUMO's own program drives."""
-        greens = self.intersection.greens
-        if signal in greens:
-            green = greens.index(signal)
-            if green != self._green:
-                self._green, self._green_time = green, 0
-                self.recorder.phase_switches += 1
-            self._green_time += 1
-            self._yellow_left = 0
-        else:
-            self._yellow_left, self._green_time = 1, 0
-            self._target = (self._green + 1) % len(greens)
-
     def _second(self) -> None:
-        """One simulation second: the signal rules, SUMO's step, and the metrics' record."""
-        ls = self._ls
-        if not self.tls_program and self._yellow_left == 0 and self._green_time >= self.max_green_s:
-            self._change_to((self._green + 1) % len(self.intersection.greens))  # max green reached
-        signal = self._raw.trafficlight_getRedYellowGreenState(self.intersection.tl_id)  # shown this second
-        ls.simulationStep()
-        self._time += 1
-        if self.tls_program:
-            self._follow_program(signal)
-        elif self._yellow_left > 0:
-            self._yellow_left -= 1
-            if self._yellow_left == 0:
-                self._end_yellow()
-        else:
-            self._green_time += 1
-
+        """One simulation second: the signal clock, SUMO's step, and the metrics' record."""
         raw = self._raw
+        if self.tls_program:  # SUMO's program drives the signal; the clock follows it
+            signal = raw.trafficlight_getRedYellowGreenState(self.intersection.tl_id)
+            self.clock.follow(signal)
+        else:
+            signal = self.clock.second()
+            self._show(signal)
+        self._step()
+        self._time += 1
+
         for vid in raw.simulation_getDepartedIDList():
             self._depart[vid] = raw.vehicle_getDeparture(vid)
         arrived = raw.simulation_getArrivedIDList()
@@ -264,10 +220,10 @@ class TrafficSignalEnv(gym.Env):
             lanes.extend([k] * len(on_lane))
         return Snapshot(
             time_s=float(self._time),
-            green=self._target if self._yellow_left else self._green,
+            green=self.clock.next_green,
             n_green=len(x.greens),
-            green_time_s=float(self._green_time if not self._yellow_left else 0),
-            min_green_ok=self._yellow_left == 0 and self._green_time >= self.min_green_s,
+            green_time_s=float(self.clock.green_time_s),
+            min_green_ok=self.clock.min_green_ok,
             lane_capacity=x.in_capacity,
             out_vehicles=np.array([raw.lane_getLastStepVehicleNumber(o) for o in x.out_lanes]),
             out_halting=np.array([raw.lane_getLastStepHaltingNumber(o) for o in x.out_lanes]),

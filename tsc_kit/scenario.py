@@ -18,7 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-ASSETS = Path(__file__).resolve().parent.parent / "sumo_assets"
+from .paths import ASSETS
+from .timing import yellow_between
+
 NET_FILE = ASSETS / "intersection.net.xml"
 VTYPES_FILE = ASSETS / "vtypes.xml"
 ACTUATED_FILE = ASSETS / "actuated.add.xml"  # SUMO's actuated program for the same two phases
@@ -76,8 +78,7 @@ class Intersection:
 
     def yellow(self, green: int, target: int) -> str:
         """Yellow state between two greens: links that lose their green show yellow."""
-        now, nxt = self.greens[green], self.greens[target]
-        return "".join("y" if a in "Gg" and b not in "Gg" else a for a, b in zip(now, nxt))
+        return yellow_between(self.greens[green], self.greens[target])
 
     def served(self, green: int) -> list[Movement]:
         """Movements that have green (G or g) in a green phase."""

@@ -26,9 +26,8 @@ from pathlib import Path
 import pandas as pd
 
 from .experiments import LABELS, checkpoint_path, seed_means
+from .paths import SHIPPED_RESULTS
 
-REPOSITORY = Path(__file__).resolve().parent.parent
-SHIPPED_DIR = REPOSITORY / "results" / "paper"  # what the repository ships
 ENV_VAR = "TSC_KIT_RESULTS"  # set it to read another reproduction's folder instead
 
 
@@ -38,7 +37,7 @@ def results_dir(path: str | Path | None = None, *, check: bool = True) -> Path:
     With `check`, a folder without ``homogeneous.csv`` raises a FileNotFoundError that says how to
     make one.
     """
-    chosen = Path(path) if path is not None else Path(os.environ.get(ENV_VAR) or SHIPPED_DIR)
+    chosen = Path(path) if path is not None else Path(os.environ.get(ENV_VAR) or SHIPPED_RESULTS)
     chosen = chosen.expanduser().resolve()
     if check and not (chosen / "homogeneous.csv").is_file():
         raise FileNotFoundError(

@@ -36,17 +36,47 @@ def binary(name: str) -> Path:
     return path
 
 
+def libsumo():
+    """The libsumo module, with SUMO_HOME set from the wheel first (nobody has to set it)."""
+    os.environ.setdefault("SUMO_HOME", str(sumo_home()))
+    import libsumo
+
+    return libsumo
+
+
+class _Flat:
+    """``vehicle_getSpeed(id)`` and friends through libsumo's public API (the slow path)."""
+
+    def __init__(self, module):
+        self._module = module
+
+    def __getattr__(self, name: str):
+        domain, _, function = name.partition("_")
+        return getattr(getattr(self._module, domain), function)
+
+
+def fast():
+    """libsumo's flat functions, ``vehicle_getSpeed(id)``, ``lane_getLastStepHaltingNumber(id)``...
+
+    They are the C++ calls behind libsumo's Python wrappers (its private module ``_libsumo``), at
+    half the cost per call; the kit's hot loops use them. This is the one place that touches the
+    private module; should a libsumo release drop it, the same names go through the public API
+    (a test says so loudly).
+    """
+    module = libsumo()
+    raw = getattr(module, "_libsumo", None)
+    return raw if hasattr(raw, "vehicle_getSpeed") else _Flat(module)
+
+
 def start(args: list[str], owner: object) -> None:
     """Start a libsumo simulation with SUMO command-line `args` on behalf of `owner`.
 
     A simulation that is already running (someone else's or the owner's own) is closed first.
     """
     global _owner
-    os.environ.setdefault("SUMO_HOME", str(sumo_home()))
-    import libsumo
-
+    ls = libsumo()
     close()
-    libsumo.start(["sumo", *args])
+    ls.start(["sumo", *args])
     _owner = owner
 
 
@@ -60,11 +90,9 @@ def close(owner: object | None = None) -> None:
     global _owner
     if _owner is None or (owner is not None and _owner is not owner):
         return
-    import libsumo
-
     _owner = None
     try:
-        libsumo.close()
+        libsumo().close()
     except Exception:  # already closed by SUMO itself (an error inside the simulation)
         pass
 
@@ -81,14 +109,12 @@ class StepHook:
         raise NotImplementedError
 
     def __enter__(self):
-        os.environ.setdefault("SUMO_HOME", str(sumo_home()))
-        import libsumo
-
-        if not libsumo.simulation.isLoaded():
+        ls = libsumo()
+        if not ls.simulation.isLoaded():
             raise RuntimeError("no SUMO simulation is running; call env.reset() before recording.")
         hook, self._error = self, None
 
-        class _Listener(libsumo.StepListener):
+        class _Listener(ls.StepListener):
             def step(self, t):
                 try:
                     hook.on_step()
@@ -97,14 +123,12 @@ class StepHook:
                 return True
 
         self._listener = _Listener()
-        self._listener_id = libsumo.addStepListener(self._listener)
+        self._listener_id = ls.addStepListener(self._listener)
         return self
 
     def __exit__(self, *exc) -> None:
-        import libsumo
-
         with contextlib.suppress(Exception):  # the simulation may be gone already
-            libsumo.removeStepListener(self._listener_id)
+            libsumo().removeStepListener(self._listener_id)
         self._listener = None
         if self._error is not None and exc[0] is None:
             raise RuntimeError(f"{type(self).__name__} failed during a simulation step: {self._error}") \
