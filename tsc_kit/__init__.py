@@ -7,20 +7,25 @@ import gymnasium as gym
 
 from .controllers import CONTROLLERS, Controller, make_controller, snapshot_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
-from .evaluate import evaluate, markdown_table, paper_table, summary_stats, summary_table
+from .episode import as_policy, run_episode
+from .evaluate import evaluate
 from .experiments import PRESETS, reproduce
 from .metrics import METRICS
 from .plots import plot_all_series, plot_series
 from .render import FrameRecorder, animate_episode, draw_intersection, record_episode
-from .rewards import REWARDS, combine
+from .rewards import REWARDS, combine, score, score_table
 from .scenario import MIXES, Intersection
 from .state import Snapshot, observe
+from .tables import LABELS, markdown_table, paper_table, seed_table, summary_stats, summary_table
+from .timing import SignalClock, Timing
 from .train import TABLE_I, plot_learning_curves, train_dqn
 
-__all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "Snapshot",
-           "TrafficSignalEnv", "combine", "make_env", "observe"]
-__all__ += ["CONTROLLERS", "Controller", "evaluate", "make_controller", "markdown_table", "paper_table",
-            "plot_all_series", "plot_series", "snapshot_controller", "summary_stats", "summary_table"]
+__all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "Snapshot", "Timing",
+           "TrafficSignalEnv", "combine", "make_env", "observe", "score", "score_table"]
+__all__ += ["CONTROLLERS", "Controller", "as_policy", "evaluate", "make_controller", "run_episode",
+            "snapshot_controller"]
+__all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_series", "seed_table",
+            "summary_stats", "summary_table"]
 __all__ += ["PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_dqn"]
 __all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "record_episode"]
 

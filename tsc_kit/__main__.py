@@ -46,7 +46,9 @@ def add_evaluate(subparsers) -> None:
 def run_evaluate(args: argparse.Namespace) -> int:
     import pandas as pd
 
-    from .evaluate import as_policy, evaluate, markdown_table, summary_table
+    from .episode import as_policy
+    from .evaluate import evaluate
+    from .tables import markdown_table, summary_table
 
     for policy in args.policies:  # every name is checked before any simulation starts
         as_policy(policy)

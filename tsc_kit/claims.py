@@ -8,7 +8,7 @@ tests are small and readable: :func:`best`, :func:`worst`, :func:`beats`, :func:
 paper's tables (the kit's extra rows, fixed time, actuated and DQN-Speed, are not candidates), so a
 claim means here what it means in the paper.
 
-:func:`check_claims` runs every claim on the paper's own numbers (:func:`tsc_kit.evaluate.paper_stats`:
+:func:`check_claims` runs every claim on the paper's own numbers (:func:`tsc_kit.tables.paper_stats`:
 every claim must hold there, or it is written down wrongly) and on the rows of a reproduction: once
 on the table (mean over training seeds), and once per training seed, to see how robust a verdict is.
 Nothing is hard-coded: rerun the grid and the verdicts follow the new CSVs. Introduced in notebook 05.
@@ -22,11 +22,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from .evaluate import TABLE_COLUMNS, paper_stats
+from .tables import DIFF, LQF, MBRF, MP, PAPER_METHODS, QUEUE, SPEED, TABLE_COLUMNS, WAIT, paper_stats, seed_stats
 
-WAIT, QUEUE, DIFF, MBRF = "DQN-Wait", "DQN-Queue", "DQN-Diff", "Proposed (MBRF)"
-SPEED, MP, LQF = "DQN-Speed", "Max Pressure", "Longest Queue"
-PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
 _LARGER_BETTER = {column: larger for column, _, _, larger in TABLE_COLUMNS}
 _DECIMALS = {column: decimals for column, _, decimals, _ in TABLE_COLUMNS}
 _HEADERS = {column: header for column, header, *_ in TABLE_COLUMNS}
@@ -227,8 +224,6 @@ def check_claims(rows: Mapping[str, pd.DataFrame], claims: Sequence[Claim] = CLA
     training seeds it holds, e.g. "2/3"; empty for claims about the spread over seeds) and
     ``evidence`` (the reproduction's numbers behind the verdict).
     """
-    from .shipped import seed_stats
-
     out = []
     for claim in claims:
         row = {"traffic": claim.traffic, "where": claim.where, "claim": claim.text,

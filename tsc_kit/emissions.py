@@ -8,8 +8,8 @@ unchanged) and keeps, for every vehicle that entered the network, its type, the 
 (SUMO's emission model, HBEFA 4.2 classes of ``sumo_assets/vtypes.xml``), its accumulated waiting time
 and whether it completed its trip. The CO2 of all vehicles adds up to the ``co2_g`` metric.
 
-* :func:`run_episode` runs one evaluation episode of any policy :func:`tsc_kit.evaluate` accepts and
-  returns its metrics and the per-vehicle table;
+* :func:`record_vehicles` runs one evaluation episode of any policy (:func:`tsc_kit.run_episode`
+  with a :class:`VehicleRecorder` hooked in) and returns its metrics and the per-vehicle table;
 * :func:`co2_by_class` does it over seeds and sums per vehicle type: vehicles, completed trips, CO2,
   CO2 per vehicle, mean waiting time;
 * :func:`class_summary` pools seeds and adds each class's share of the vehicles and of the CO2.
@@ -21,12 +21,13 @@ from collections.abc import Sequence
 
 import pandas as pd
 
-from .env import EVAL_SEEDS, make_env
+from .env import EVAL_SEEDS
+from .episode import as_policy, policy_env, run_episode
 from .metrics import METRICS
-from .sumo import StepHook
+from .sumo import StepHook, fast
 
 VEHICLE_COLUMNS = ("vehicle", "type", "depart_s", "last_s", "completed", "co2_g", "waiting_s")
-CLASS_COLUMNS = ("policy", "traffic", "seed", "type", "vehicles", "completed", "co2_g", "co2_per_vehicle_g",
+CLASS_COLUMNS = ("method", "traffic", "eval_seed", "type", "vehicles", "completed", "co2_g", "co2_per_vehicle_g",
                  "waiting_s")
 
 
@@ -48,9 +49,7 @@ class VehicleRecorder(StepHook):
         self._completed: set[str] = set()
 
     def on_step(self) -> None:
-        import libsumo
-
-        raw = libsumo._libsumo  # the functions behind libsumo's wrappers: half the cost per call
+        raw = fast()
         t, dt = raw.simulation_getTime(), raw.simulation_getDeltaT()
         self._completed.update(raw.simulation_getArrivedIDList())
         for vid in raw.vehicle_getIDList():
@@ -78,28 +77,15 @@ class VehicleRecorder(StepHook):
         }, columns=list(VEHICLE_COLUMNS))
 
 
-def run_episode(policy, traffic: str | dict = "heterogeneous", seed: int = EVAL_SEEDS[0], *,
-                name: str | None = None, **env_options) -> tuple[dict, pd.DataFrame]:
-    """One evaluation episode of `policy` (anything :func:`tsc_kit.evaluate` accepts) with a
+def record_vehicles(policy, traffic: str | dict = "heterogeneous", seed: int = EVAL_SEEDS[0], *,
+                    name: str | None = None, **env_options) -> tuple[dict, pd.DataFrame]:
+    """One evaluation episode of `policy` (any kind :func:`tsc_kit.run_episode` takes) with a
     :class:`VehicleRecorder`: (the episode's metrics, the per-vehicle table). SUMO runs here."""
-    from .evaluate import _one_torch_thread, as_policy
-
     pol = as_policy(policy, name).load()
-    env = make_env(reward="queue", traffic=traffic, seed=seed, **{**env_options, **pol.env_options})
-    try:
-        with _one_torch_thread(pol):
-            obs, _ = env.reset(seed=seed)
-            pol.reset(env)
-            with VehicleRecorder() as recorder:
-                done = False
-                while not done:
-                    obs, _, terminated, truncated, info = env.step(pol.act(obs, env.snapshots[-1]))
-                    done = terminated or truncated
-        metrics = {k: info[k] for k in METRICS}
-        vehicles = recorder.vehicles()
-    finally:
-        env.close()
-    return metrics, vehicles
+    recorder = VehicleRecorder()
+    with policy_env(pol, traffic, seed, **env_options) as env:
+        info = run_episode(env, pol, seed=seed, hooks=[recorder])
+    return {k: info[k] for k in METRICS}, recorder.vehicles()
 
 
 def class_table(vehicles: pd.DataFrame, types: Sequence[str] | None = None) -> pd.DataFrame:
@@ -127,13 +113,12 @@ def co2_by_class(policy, traffic: str | dict = "heterogeneous", seeds: Sequence[
                  name: str | None = None, **env_options) -> pd.DataFrame:
     """CO2 per vehicle class of `policy`, one row per (seed, vehicle type) (notebook 04).
 
-    Columns: ``policy``, ``traffic``, ``seed``, ``type``, ``vehicles`` (that entered the network),
+    Columns: ``method``, ``traffic``, ``eval_seed``, ``type``, ``vehicles`` (that entered the network),
     ``completed``, ``co2_g`` (their total), ``co2_per_vehicle_g`` and ``waiting_s`` (mean accumulated
     waiting time per vehicle). The ``co2_g`` of one seed's rows add up to that episode's ``co2_g``
     metric. `seeds` default to :data:`tsc_kit.EVAL_SEEDS`; other keywords go to
     :func:`tsc_kit.make_env`.
     """
-    from .evaluate import as_policy
     from .scenario import resolve_mix
 
     pol = as_policy(policy, name)
@@ -144,26 +129,26 @@ def co2_by_class(policy, traffic: str | dict = "heterogeneous", seeds: Sequence[
     traffic_name = traffic if isinstance(traffic, str) else "custom"
     parts = []
     for seed in seeds:
-        _, vehicles = run_episode(pol, traffic, seed, **env_options)
+        _, vehicles = record_vehicles(pol, traffic, seed, **env_options)
         table = class_table(vehicles, types).reset_index()
-        parts.append(table.assign(policy=pol.name, traffic=traffic_name, seed=seed))
+        parts.append(table.assign(method=pol.name, traffic=traffic_name, eval_seed=seed))
     return pd.concat(parts, ignore_index=True)[list(CLASS_COLUMNS)]
 
 
 def class_summary(by_class: pd.DataFrame) -> pd.DataFrame:
-    """Pool the seeds of :func:`co2_by_class` rows (several policies concatenated): per (policy, type)
+    """Pool the seeds of :func:`co2_by_class` rows (several methods concatenated): per (method, type)
     the vehicles, CO2 (g, mean per episode), CO2 per vehicle (g), mean waiting (s, per vehicle), and
     each class's share of the policy's vehicles and of its CO2."""
     df = by_class.assign(waiting_total=by_class["waiting_s"] * by_class["vehicles"])
-    keys = ["policy", "type"]
+    keys = ["method", "type"]
     g = df.groupby(keys, sort=False)
-    episodes = df.groupby("policy", sort=False)["seed"].nunique()
+    episodes = df.groupby("method", sort=False)["eval_seed"].nunique()
     out = pd.DataFrame({"vehicles": g["vehicles"].sum(), "co2_g": g["co2_g"].sum(),
                         "waiting_total": g["waiting_total"].sum()})
     out["co2_per_vehicle_g"] = out["co2_g"] / out["vehicles"].where(out["vehicles"] > 0)
     out["waiting_s"] = out["waiting_total"] / out["vehicles"].where(out["vehicles"] > 0)
-    policy = out.index.get_level_values("policy")
-    out["vehicle_share"] = out["vehicles"] / out.groupby(level="policy")["vehicles"].transform("sum")
-    out["co2_share"] = out["co2_g"] / out.groupby(level="policy")["co2_g"].transform("sum")
-    out["co2_g"] = out["co2_g"] / episodes.reindex(policy).to_numpy()
+    method = out.index.get_level_values("method")
+    out["vehicle_share"] = out["vehicles"] / out.groupby(level="method")["vehicles"].transform("sum")
+    out["co2_share"] = out["co2_g"] / out.groupby(level="method")["co2_g"].transform("sum")
+    out["co2_g"] = out["co2_g"] / episodes.reindex(method).to_numpy()
     return out[["vehicles", "vehicle_share", "co2_g", "co2_share", "co2_per_vehicle_g", "waiting_s"]]

@@ -36,6 +36,8 @@ import pandas as pd
 
 from .env import EVAL_SEEDS
 from .metrics import METRICS
+from .tables import markdown_table, paper_table, seed_table, summary_table
+from .timing import Timing
 
 TRAFFICS = ("homogeneous", "heterogeneous")
 GRID_REWARDS = {
@@ -44,13 +46,6 @@ GRID_REWARDS = {
 }
 GRID_CONTROLLERS = ("max-pressure", "lqf", "fixed-time", "actuated")
 TRAIN_SEEDS = (0, 1, 2)  # the paper: "each experiment is repeated across 3 random seeds"
-LABELS = {  # the paper's row names
-    "dqn-waiting": "DQN-Wait",
-    "dqn-queue": "DQN-Queue",
-    "dqn-diff-waiting": "DQN-Diff",
-    "dqn-speed": "DQN-Speed",
-    "dqn-momentum": "Proposed (MBRF)",
-}
 CSV_COLUMNS = ("method", "train_seed", "eval_seed", *METRICS)
 SERIES_EVERY_S = 10  # the per-second curves are kept every 10th second
 
@@ -67,6 +62,11 @@ class Preset:
     episode_s: int = 1000
     train_seeds: tuple[int, ...] = TRAIN_SEEDS
     purpose: str = ""
+
+    @property
+    def episodes(self) -> int:
+        """Training episodes per DQN run (decision steps come from the env's default Timing)."""
+        return self.total_timesteps // Timing(episode_s=self.episode_s).steps
 
     @property
     def eval_seeds(self) -> tuple[int, ...]:
@@ -171,8 +171,7 @@ def run_task(task: Task, preset: str | Preset) -> dict:
         rows, series = evaluate(policy, task.traffic, seeds=preset.eval_seeds, series=True,
                                 name=task.method, **env_options)
         out["wall_s"] = time.perf_counter() - start
-    out["rows"] = rows.rename(columns={"policy": "method", "seed": "eval_seed"}).assign(
-        train_seed=pd.array([task.train_seed] * len(rows), dtype="Int64"))
+    out["rows"] = rows.assign(train_seed=pd.array([task.train_seed] * len(rows), dtype="Int64"))
     series = series[series["time_s"] % SERIES_EVERY_S == 0].reset_index(drop=True)  # small enough to ship
     out["series"] = series.assign(train_seed=pd.array([task.train_seed] * len(series), dtype="Int64"))
     return out
@@ -258,35 +257,9 @@ def _ordered(df: pd.DataFrame, traffic: str, keys: Iterable[str]) -> pd.DataFram
     return df.sort_values(["_order", *keys], kind="stable").drop(columns="_order").reset_index(drop=True)
 
 
-def seed_means(rows: pd.DataFrame) -> pd.DataFrame:
-    """One row per (DQN method, training seed): its mean over the evaluation episodes.
-
-    Controllers have no training seed: their rows stay one per evaluation episode. The result is
-    what Tables I/II average over (column ``policy``, as :func:`tsc_kit.summary_table` expects).
-    """
-    metrics = list(METRICS)
-    trained = rows["train_seed"].notna()
-    per_seed = rows[trained].groupby(["method", "train_seed"], sort=False)[metrics].mean().reset_index()
-    df = pd.concat([per_seed, rows[~trained]], ignore_index=True)
-    return df.rename(columns={"method": "policy"})
-
-
-def seed_table(rows: pd.DataFrame) -> pd.DataFrame:
-    """Tables I/II: mean +- std over training seeds of each seed's mean over its evaluation episodes.
-
-    Controllers have no training seed: theirs is the mean +- std over the evaluation episodes.
-    `rows` are the rows of one traffic's CSV.
-    """
-    from .evaluate import summary_table
-
-    return summary_table(seed_means(rows), labels=LABELS)
-
-
 def episode_table(rows: pd.DataFrame) -> pd.DataFrame:
-    """The same layout, mean +- std over every evaluation episode (all seeds pooled)."""
-    from .evaluate import summary_table
-
-    return summary_table(rows.rename(columns={"method": "policy"}), labels=LABELS)
+    """Tables I/II's layout, mean +- std over every evaluation episode (all training seeds pooled)."""
+    return summary_table(rows)
 
 
 def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float = float("nan"),
@@ -297,7 +270,6 @@ def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float 
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
-    from .evaluate import markdown_table, paper_table
     from .plots import FIGURES, plot_all_series, plot_series
     from .train import plot_learning_curves
 
@@ -306,7 +278,7 @@ def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float 
     by_traffic: dict[str, pd.DataFrame] = {}
     notes = [f"# tsc_kit reproduction, preset `{preset.name}`", "",
              f"{preset.purpose}. DQN: {preset.total_timesteps:,} training steps per run "
-             f"({preset.total_timesteps * 5 // preset.episode_s:,} episodes of {preset.episode_s} s), "
+             f"({preset.episodes:,} episodes of {preset.episode_s} s), "
              f"training seeds {list(preset.train_seeds)}; every policy evaluated greedily on "
              f"{preset.n_eval_seeds} held-out demand seeds ({preset.eval_seeds[0]}...). "
              f"Wall time {wall_s / 60:.1f} min on {where}.", ""]
@@ -327,21 +299,20 @@ def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float 
                   markdown_table(episode_table(rows)), "",
                   f"The paper's Table {number}:", "", markdown_table(paper_table(traffic)), ""]
 
-        series = _ordered(pd.concat([r["series"] for r in mine], ignore_index=True).rename(
-            columns={"policy": "method"}), traffic, ["train_seed", "seed", "time_s"])
-        series.rename(columns={"seed": "eval_seed"}).to_csv(out / f"series_{traffic}.csv.gz", index=False)
-        curves = series.rename(columns={"method": "policy"})
+        series = _ordered(pd.concat([r["series"] for r in mine], ignore_index=True), traffic,
+                          ["train_seed", "eval_seed", "time_s"])
+        series.to_csv(out / f"series_{traffic}.csv.gz", index=False)
         for k, metric in enumerate(FIGURES, 3):
-            ax = plot_series(curves, metric, labels=LABELS)
+            ax = plot_series(series, metric)
             ax.set_title(f"{traffic}: {ax.get_title()}", fontsize=10)
             ax.figure.savefig(figures / f"{traffic}_fig{k}_{metric}.png", dpi=110, bbox_inches="tight")
             plt.close(ax.figure)
-        fig = plot_all_series(curves, labels=LABELS)
+        fig = plot_all_series(series)
         fig.savefig(figures / f"{traffic}_figs3-7.png", dpi=90, bbox_inches="tight")
         plt.close(fig)
         learning = [r["curve"] for r in mine if r["curve"] is not None]
         if learning:
-            fig = plot_learning_curves(pd.concat(learning, ignore_index=True), labels=LABELS)
+            fig = plot_learning_curves(pd.concat(learning, ignore_index=True))
             fig.suptitle(f"{traffic}: learning curves (greedy policy, {preset.n_curve_seeds} held-out "
                          "demand seed(s) per point)", fontsize=10, y=1.02)
             fig.savefig(figures / f"{traffic}_learning_curves.png", dpi=110, bbox_inches="tight")
@@ -356,8 +327,8 @@ def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float 
         return pd.concat([_ordered(df[df["traffic"] == t], t, columns[:2]) for t in TRAFFICS],
                          ignore_index=True)
 
-    frame("curve", ["train_seed", "timesteps", "seed", *METRICS]).rename(
-        columns={"seed": "eval_seed"}).to_csv(out / "learning_curves.csv", index=False)
+    frame("curve", ["train_seed", "timesteps", "eval_seed", *METRICS]).to_csv(out / "learning_curves.csv",
+                                                                             index=False)
     frame("episodes", ["train_seed", "timesteps", "episode_seed", "return", *METRICS]).to_csv(
         out / "training_episodes.csv", index=False)
     tasks = pd.DataFrame([{**asdict(r["task"]), "wall_s": round(r["wall_s"], 2),

@@ -1,7 +1,7 @@
 """Figures of evaluation results: the per-second curves behind the paper's Figs. 3-7.
 
-The input is the `curves` DataFrame of ``tsc_kit.evaluate(policy, series=True)`` (several policies
-concatenated with ``pd.concat``). Each figure draws one line per policy, the mean over seeds at
+The input is the `curves` DataFrame of ``tsc_kit.evaluate(policy, series=True)`` (several methods
+concatenated with ``pd.concat``). Each figure draws one line per method, the mean over seeds at
 every second, and a band of +- one standard deviation over seeds. Functions return the matplotlib
 Axes or Figure, so a notebook can restyle or save them. Introduced in notebook 03.
 """
@@ -12,7 +12,7 @@ from collections.abc import Sequence
 
 import pandas as pd
 
-from .evaluate import METHOD_LABELS
+from .tables import label as method_label
 
 FIGURES = {  # column of the curves -> (the paper's figure, y-axis label)
     "waiting_time_s": ("Fig. 3", "average waiting time (s)"),
@@ -25,7 +25,7 @@ FIGURES = {  # column of the curves -> (the paper's figure, y-axis label)
 
 def plot_series(curves: pd.DataFrame, metric: str = "throughput", ax=None, band: bool = True,
                 labels: dict | None = None):
-    """One line per policy of `metric` over the episode (mean over seeds), a +-1 std band; the Axes.
+    """One line per method of `metric` over the episode (mean over seeds), a +-1 std band; the Axes.
 
     `metric` is one of :data:`FIGURES`: ``waiting_time_s`` and ``travel_time_s`` are running means
     over the vehicles so far, ``throughput`` and ``co2_g`` running totals, ``queue_length`` the
@@ -35,17 +35,16 @@ def plot_series(curves: pd.DataFrame, metric: str = "throughput", ax=None, band:
 
     if metric not in FIGURES:
         raise ValueError(f"unknown metric {metric!r}; choose one of {list(FIGURES)}.")
-    missing = {"policy", "seed", "time_s", metric} - set(curves.columns)
+    missing = {"method", "eval_seed", "time_s", metric} - set(curves.columns)
     if missing:
         raise ValueError(f"curves lack the columns {sorted(missing)}: pass the second result of "
                          "tsc_kit.evaluate(policy, series=True).")
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 3.5))
-    names = {**METHOD_LABELS, **(labels or {})}
-    for policy, df in curves.groupby("policy", sort=False):
+    for method, df in curves.groupby("method", sort=False):
         by_time = df.groupby("time_s")[metric]
         mean, std = by_time.mean(), by_time.std(ddof=1).fillna(0.0)
-        (line,) = ax.plot(mean.index, mean.to_numpy(), label=names.get(policy, policy))
+        (line,) = ax.plot(mean.index, mean.to_numpy(), label=method_label(method, labels))
         if band:
             ax.fill_between(mean.index, (mean - std).to_numpy(), (mean + std).to_numpy(),
                             color=line.get_color(), alpha=0.2, linewidth=0)

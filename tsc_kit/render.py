@@ -17,9 +17,8 @@ Introduced in notebook 00 (drawing, animation) and notebook 01 (signal timeline,
 
 from __future__ import annotations
 
-import contextlib
 import itertools
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -32,8 +31,9 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 
+from .episode import run_episode
 from .scenario import HALTING_SPEED, NET_FILE, Intersection
-from .sumo import StepHook
+from .sumo import StepHook, libsumo
 
 SPEED_CMAP = "RdYlGn"  # red = stopped, green = at the speed limit
 MAX_SPEED = 13.89  # m/s, the arms' speed limit (50 km/h): the top of the colour scale
@@ -95,21 +95,10 @@ def make_frame(vehicles: Sequence[dict], time_s: float = 0.0, signal: str = "") 
                  column("length", length), column("width", width))
 
 
-def _libsumo():
-    import os
-
-    from .sumo import sumo_home
-
-    os.environ.setdefault("SUMO_HOME", str(sumo_home()))
-    import libsumo
-
-    return libsumo
-
-
 def sumo_running() -> bool:
     """True while a libsumo simulation is loaded in this process."""
     try:
-        return bool(_libsumo().simulation.isLoaded())
+        return bool(libsumo().simulation.isLoaded())
     except Exception:
         return False
 
@@ -117,7 +106,7 @@ def sumo_running() -> bool:
 def capture_frame(tl_id: str | None = None) -> Frame:
     """The live simulation as a :class:`Frame`: every vehicle, and the signal of `tl_id`
     (the first traffic light if None). Needs a running simulation (after ``env.reset()``)."""
-    ls = _libsumo()
+    ls = libsumo()
     if not ls.simulation.isLoaded():
         raise RuntimeError("no SUMO simulation is running; call env.reset() first, or pass a Frame.")
     if tl_id is None:
@@ -162,7 +151,7 @@ class FrameRecorder(StepHook):
         self.frames: list[Frame] = []
 
     def on_step(self) -> None:
-        if round(_libsumo().simulation.getTime()) % self.every_s == 0:
+        if round(libsumo().simulation.getTime()) % self.every_s == 0:
             self.frames.append(capture_frame(self.tl_id))
 
     def __enter__(self) -> FrameRecorder:
@@ -170,29 +159,14 @@ class FrameRecorder(StepHook):
         return super().__enter__()
 
 
-def record_episode(env, policy: Callable, *, seed: int | None = None, every_s: int | None = 1,
+def record_episode(env, policy, *, seed: int | None = None, every_s: int = 1,
                    steps: int | None = None) -> list[Frame]:
-    """Reset `env` (with `seed`), run `policy` for `steps` decision steps (default: the whole
-    episode) and return the frames, one every `every_s` seconds (notebook 00).
-
-    `policy` is a function of the Snapshot returning the green phase, e.g.
-    ``lambda snapshot: 0``, or a stable-baselines3 model (its ``predict(obs)`` is used).
-    With ``every_s=None`` nothing is recorded (and [] returned): the episode just runs. Afterwards
-    the env still holds the episode's ``snapshots``, ``actions``, ``rewards``, ``series()`` and
-    ``metrics()``.
-    """
-    obs, _ = env.reset(seed=seed)
-    recorder = FrameRecorder(every_s=every_s, tl_id=env.intersection.tl_id) if every_s else None
-    with recorder or contextlib.nullcontext():
-        for _ in itertools.count() if steps is None else range(steps):
-            if hasattr(policy, "predict"):
-                action = int(policy.predict(obs, deterministic=True)[0])
-            else:
-                action = int(policy(env.snapshots[-1]))
-            obs, _, terminated, truncated, _ = env.step(action)
-            if terminated or truncated:
-                break
-    return recorder.frames if recorder else []
+    """Run an episode of `policy` on `env` (:func:`tsc_kit.run_episode`: reset with `seed`, `steps`
+    decisions, default the whole episode) and return its frames, one every `every_s` seconds
+    (notebook 00). `policy` is any kind the runner takes, e.g. ``lambda snapshot: 0``."""
+    recorder = FrameRecorder(every_s=every_s, tl_id=env.intersection.tl_id)
+    run_episode(env, policy, seed=seed, steps=steps, hooks=[recorder])
+    return recorder.frames
 
 
 # ----------------------------------------------------------------------------- geometry

@@ -3,22 +3,28 @@
 Every reward is a function ``reward(now, before) -> float`` of two Snapshots: the intersection at
 the end of this step and at the end of the previous one. They see only the vehicles on the
 incoming lanes of the intersection (the paper's "intersection region"). A custom reward is any
-such callable; one that takes a single argument gets ``now`` only.
+such callable; one with a single required argument (``f(now)``, ``f(now, scale=2.0)``) gets ``now`` only.
 
-A weighted sum is one line: ``combine(momentum=1.0, queue=0.05)``. Introduced in notebook 02.
+A weighted sum is one line: ``combine(momentum=1.0, queue=0.05)``. And since rewards are pure
+functions of Snapshots, a recorded rollout (``env.snapshots``) can be re-scored under any reward,
+weights or vehicle masses without running SUMO again: :func:`score`, :func:`score_table`,
+:func:`combined_scores`, and :func:`class_contributions` (the momentum split by vehicle type).
+Introduced in notebook 02.
 """
 
 from __future__ import annotations
 
 import inspect
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
+import pandas as pd
 
 from .scenario import REFERENCE_MASS_KG
 from .state import Snapshot
 
 Reward = Callable[[Snapshot, Snapshot], float]
+Rollouts = Mapping[str, Sequence[Snapshot]]  # rollout name -> its snapshots, the reset one first
 
 
 def momentum(now: Snapshot, before: Snapshot | None = None) -> float:
@@ -75,11 +81,21 @@ def get_reward(reward: str | Callable) -> Reward:
         return REWARDS[reward]
     if not callable(reward):
         raise TypeError(f"reward must be a name or a callable, got {type(reward).__name__}.")
+    return (lambda now, before: reward(now)) if _one_required_argument(reward) else reward
+
+
+def _one_required_argument(fn: Callable) -> bool:
+    """True for ``f(now)`` and ``f(now, scale=2.0)``; False for ``f(now, before)`` and ``f(*args)``."""
     try:
-        one_argument = len(inspect.signature(reward).parameters) == 1
+        parameters = list(inspect.signature(fn).parameters.values())
     except (TypeError, ValueError):  # builtins without a signature
-        one_argument = False
-    return (lambda now, before: reward(now)) if one_argument else reward
+        return False
+    P = inspect.Parameter
+    if any(p.kind is P.VAR_POSITIONAL for p in parameters):
+        return False
+    required = [p for p in parameters if p.kind in (P.POSITIONAL_ONLY, P.POSITIONAL_OR_KEYWORD)
+                and p.default is P.empty]
+    return len(required) == 1
 
 
 def combine(**weights: float) -> Reward:
@@ -89,3 +105,94 @@ def combine(**weights: float) -> Reward:
     """
     terms = [(get_reward(name.replace("_", "-")), w) for name, w in weights.items()]
     return lambda now, before: float(sum(w * f(now, before) for f, w in terms))
+
+
+# ----------------------------------------------------------------------------- re-scoring rollouts
+def score(snapshots: Sequence[Snapshot], reward: str | Callable,
+          masses: Mapping[str, float] | None = None) -> np.ndarray:
+    """The per-step rewards of a recorded rollout under `reward` (a name or ``f(now, before)``),
+    optionally with other masses per vehicle type (notebook 02).
+
+    Step k is scored on (snapshots[k], snapshots[k + 1]), exactly as the env did: with the env's
+    own reward, ``score(env.snapshots, env.reward_fn)`` equals ``env.rewards``.
+    """
+    f = get_reward(reward)
+    if masses:
+        snapshots = [s.with_masses(dict(masses)) for s in snapshots]
+    return np.array([f(now, before) for before, now in zip(snapshots[:-1], snapshots[1:])], dtype=float)
+
+
+def score_table(rollouts: Rollouts, rewards: Sequence[str] | None = None,
+                masses: Mapping[str, float] | None = None) -> pd.DataFrame:
+    """Mean per-step reward of every rollout (rows) under every reward (columns) (notebook 02)."""
+    rewards = list(rewards or REWARDS)
+    return pd.DataFrame({r: [score(s, r, masses).mean() for s in rollouts.values()] for r in rewards},
+                        index=pd.Index(list(rollouts), name="rollout"))
+
+
+def combined_scores(rollouts: Rollouts, weights: Mapping[str, float],
+                    masses: Mapping[str, float] | None = None, normalise: bool = True) -> dict[str, np.ndarray]:
+    """Per-step rewards of each rollout under the weighted sum of named rewards (notebook 02).
+
+    With `normalise`, every term is first divided by its spread (standard deviation over all steps
+    of all rollouts), so that weights compare terms of very different scales: a waiting time in
+    thousands of seconds and a speed of a few m/s.
+    """
+    per_term = []
+    for name, weight in weights.items():
+        if weight == 0:
+            continue
+        values = {k: score(s, name, masses) for k, s in rollouts.items()}
+        spread = np.concatenate(list(values.values())).std() if normalise else 1.0
+        per_term.append((weight / (spread if spread > 0 else 1.0), values))
+    return {k: sum((w * v[k] for w, v in per_term), np.zeros(len(s) - 1)) for k, s in rollouts.items()}
+
+
+def masses_of(rollouts: Rollouts) -> dict[str, float]:
+    """The mass (kg) of each vehicle type seen in the rollouts."""
+    masses: dict[str, float] = {}
+    for snapshots in rollouts.values():
+        for s in snapshots:
+            for t, m in zip(s.veh_type, s.mass):
+                masses.setdefault(t, float(m))
+    return masses
+
+
+def class_contributions(snapshots: Sequence[Snapshot], masses: Mapping[str, float] | None = None,
+                        types: Sequence[str] | None = None) -> pd.Series:
+    """The mean per-step momentum of a rollout split by vehicle type (notebook 04).
+
+    The part of type c is the momentum reward itself with every other type's mass set to 0: its
+    vehicles' (m_i / 1500 kg) v_i, still divided by all M vehicles. So the parts add up to
+    ``score(snapshots, "momentum", masses).mean()``; with every mass at 1500 kg they are the parts
+    of the mass-blind ``speed`` reward.
+    """
+    seen = list(dict.fromkeys(t for s in snapshots[1:] for t in s.veh_type))
+    types = seen if types is None else list(types)
+    parts = {}
+    for t in types:
+        only_t = {**dict(masses or {}), **{other: 0.0 for other in seen if other != t}}
+        parts[t] = score(snapshots, "momentum", only_t).mean() if len(snapshots) > 1 and t in seen else 0.0
+    return pd.Series(parts, name="momentum", dtype=float)
+
+
+def class_shares(rollouts: Rollouts, masses: Mapping[str, float] | None = None,
+                 co2_share: Mapping[str, float] | None = None) -> pd.DataFrame:
+    """Per vehicle type, pooled over the rollouts: its share of the vehicles on the incoming lanes
+    (vehicle-steps), of the momentum with `masses`, of the mass-blind speed and, if given, of the
+    CO2 (notebook 04). Each column sums to 1; the heaviest type (as recorded) first."""
+    recorded = masses_of(rollouts)
+    types = sorted(recorded, key=recorded.get, reverse=True)
+    counts = dict.fromkeys(types, 0)
+    for snapshots in rollouts.values():
+        for s in snapshots[1:]:
+            for t in s.veh_type:
+                counts[t] += 1
+    momentum = sum(class_contributions(s, masses, types) for s in rollouts.values())
+    speed = sum(class_contributions(s, dict.fromkeys(types, REFERENCE_MASS_KG), types) for s in rollouts.values())
+    table = pd.DataFrame({"vehicles": pd.Series(counts, dtype=float), "momentum": momentum, "speed": speed})
+    if co2_share is not None:
+        table["CO2"] = pd.Series(dict(co2_share), dtype=float).reindex(types).fillna(0.0)
+    table = table / table.sum().where(table.sum() > 0, 1.0)
+    table.index.name = "type"
+    return table

@@ -10,9 +10,8 @@ ships that folder. Notebooks 03-05 read it through this module, never through th
   your results instead), or the folder you pass;
 * :func:`load_rows`, :func:`load_curves`, :func:`load_series`, :func:`load_training`,
   :func:`run_info` and :func:`checkpoint` read its files;
-* :func:`seed_stats` gives the numbers behind Tables I and II (mean +- std over training seeds of each
-  seed's mean over the evaluation episodes), the unformatted twin of
-  :func:`tsc_kit.experiments.seed_table`.
+* :func:`tsc_kit.tables.seed_stats` and :func:`~tsc_kit.tables.seed_table` turn its rows into Tables I
+  and II.
 
 Introduced in notebook 03.
 """
@@ -25,7 +24,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .experiments import LABELS, checkpoint_path, seed_means
+from .experiments import checkpoint_path
 from .paths import SHIPPED_RESULTS
 
 ENV_VAR = "TSC_KIT_RESULTS"  # set it to read another reproduction's folder instead
@@ -41,7 +40,8 @@ def results_dir(path: str | Path | None = None, *, check: bool = True) -> Path:
     chosen = chosen.expanduser().resolve()
     if check and not (chosen / "homogeneous.csv").is_file():
         raise FileNotFoundError(
-            f"{chosen} holds no reproduction (no homogeneous.csv). Make one with "
+            f"{chosen} holds no reproduction (no homogeneous.csv). The kit's own ships in its wheel "
+            "(tsc_kit/results/paper) and in the repository's results/paper. Make one with "
             f"`python -m tsc_kit reproduce --preset smoke --out {chosen}` (or --preset class / paper), "
             f"or set {ENV_VAR} to the --out folder of a reproduction.")
     return chosen
@@ -59,19 +59,18 @@ def load_rows(traffic: str = "homogeneous", results: str | Path | None = None) -
 
 
 def load_curves(traffic: str | None = None, results: str | Path | None = None) -> pd.DataFrame:
-    """The learning curves (``learning_curves.csv``) with a ``policy`` column, ready for
-    :func:`tsc_kit.plot_learning_curves`; only those of `traffic` if given."""
+    """The learning curves (``learning_curves.csv``), ready for :func:`tsc_kit.plot_learning_curves`;
+    only those of `traffic` if given."""
     curves = pd.read_csv(results_dir(results) / "learning_curves.csv")
     if traffic is not None:
         curves = curves[curves["traffic"] == traffic].reset_index(drop=True)
-    return curves.rename(columns={"method": "policy", "eval_seed": "seed"})
+    return curves
 
 
 def load_series(traffic: str = "homogeneous", results: str | Path | None = None) -> pd.DataFrame:
-    """The per-second curves of every evaluation episode (every 10th second), with ``policy`` and
-    ``seed`` columns, ready for :func:`tsc_kit.plot_series` and :func:`tsc_kit.plot_all_series`."""
-    series = pd.read_csv(results_dir(results) / f"series_{traffic}.csv.gz")
-    return series.rename(columns={"method": "policy", "eval_seed": "seed"})
+    """The per-second curves of every evaluation episode (every 10th second), ready for
+    :func:`tsc_kit.plot_series` and :func:`tsc_kit.plot_all_series`."""
+    return pd.read_csv(results_dir(results) / f"series_{traffic}.csv.gz")
 
 
 def load_training(results: str | Path | None = None) -> pd.DataFrame:
@@ -91,16 +90,3 @@ def checkpoint(traffic: str, reward: str, seed: int, results: str | Path | None 
         raise FileNotFoundError(f"no checkpoint {path}: the reproduction did not train dqn-{reward} "
                                 f"with seed {seed} in {traffic} traffic.")
     return path
-
-
-def seed_stats(rows: pd.DataFrame, labels: dict | None = None) -> pd.DataFrame:
-    """Mean and std of every Table I metric per method, as :func:`tsc_kit.summary_stats` lays them out.
-
-    DQN methods: over the training seeds, of each seed's mean over its evaluation episodes (the
-    paper: "averaged across three random seeds"). Controllers, which are not trained: over the
-    evaluation episodes. Rows are named as in the paper (``Proposed (MBRF)``, ``Max Pressure``...);
-    ``tsc_kit.experiments.seed_table(rows)`` is this table formatted.
-    """
-    from .evaluate import summary_stats
-
-    return summary_stats(seed_means(rows), labels={**LABELS, **(labels or {})})

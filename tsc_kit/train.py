@@ -119,6 +119,19 @@ def _recorder(eval_freq: int, checkpoint_dir: Path | None, name: str):
     return Recorder()
 
 
+def forget_last_observation(model) -> None:
+    """Make the model's next ``learn()`` start with ``env.reset()``: its simulation is gone.
+
+    stable-baselines3 keeps the last observation in a private attribute and resets the env only
+    when it is None; this is the one place the kit touches SB3's private state, and
+    tests/test_train.py fails loudly if SB3 renames it.
+    """
+    if not hasattr(model, "_last_obs"):
+        raise RuntimeError("stable-baselines3 no longer has model._last_obs; update "
+                           "tsc_kit.train.forget_last_observation for this version.")
+    model._last_obs = None
+
+
 def train_dqn(reward: str | Callable = "momentum", traffic: str | dict = "homogeneous", seed: int = 0,
               total_timesteps: int = 100_000, *, eval_freq: int = EVAL_FREQ,
               eval_seeds: Sequence[int] = CURVE_SEEDS, checkpoint_dir: str | Path | None = None,
@@ -165,7 +178,7 @@ def train_dqn(reward: str | Callable = "momentum", traffic: str | dict = "homoge
         model.learn(int(total_timesteps), callback=recorder, progress_bar=progress_bar)
         model.train_seconds = time.perf_counter() - start
         env.close()
-        model._last_obs = None  # the next learn() resets the env: its simulation is closed
+        forget_last_observation(model)  # the evaluation below replaces the simulation
 
         curves = []
         if len(eval_seeds):
@@ -186,7 +199,7 @@ def train_dqn(reward: str | Callable = "momentum", traffic: str | dict = "homoge
 
 
 def _tidy(curves: list[pd.DataFrame], seed: int) -> pd.DataFrame:
-    columns = ["policy", "traffic", "train_seed", "timesteps", "seed", *METRICS]
+    columns = ["method", "traffic", "train_seed", "timesteps", "eval_seed", *METRICS]
     if not curves:
         return pd.DataFrame(columns=columns)
     return pd.concat(curves, ignore_index=True).assign(train_seed=seed)[columns]
@@ -194,7 +207,7 @@ def _tidy(curves: list[pd.DataFrame], seed: int) -> pd.DataFrame:
 
 def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = None,
                          labels: dict | None = None, band: bool = True):
-    """Learning curves: each metric against training steps, one line per policy; the Figure.
+    """Learning curves: each metric against training steps, one line per method; the Figure.
 
     `curves` is ``model.learning_curve`` (several concatenated, or the ``learning_curves.csv`` of
     a reproduction). The line is the mean over evaluation episodes; the band +- one standard
@@ -202,26 +215,25 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
     """
     import matplotlib.pyplot as plt
 
-    from .evaluate import METHOD_LABELS, TABLE_COLUMNS
+    from .tables import TABLE_COLUMNS, label
 
     headers = {column: header for column, header, *_ in TABLE_COLUMNS}
     metrics = list(headers) if metrics is None else list(metrics)
     unknown = [m for m in metrics if m not in METRICS]
     if unknown:
         raise ValueError(f"unknown metrics {unknown}; choose from {list(METRICS)}.")
-    names = {**METHOD_LABELS, **(labels or {})}
     columns = min(len(metrics), 3)
     rows = -(-len(metrics) // columns)
     fig, axes = plt.subplots(rows, columns, figsize=(5 * columns, 3.5 * rows), squeeze=False)
     for ax, metric in zip(axes.flat, metrics):
-        for policy, df in curves.groupby("policy", sort=False):
+        for method, df in curves.groupby("method", sort=False):
             per_seed = df.groupby(["timesteps", "train_seed"])[metric].mean().unstack()
             if per_seed.shape[1] > 1:
                 mean, std = per_seed.mean(axis=1), per_seed.std(axis=1, ddof=1)
             else:
                 by_step = df.groupby("timesteps")[metric]
                 mean, std = by_step.mean(), by_step.std(ddof=1).fillna(0.0)
-            (line,) = ax.plot(mean.index, mean.to_numpy(), marker=".", label=names.get(policy, policy))
+            (line,) = ax.plot(mean.index, mean.to_numpy(), marker=".", label=label(method, labels))
             if band:
                 ax.fill_between(mean.index, (mean - std).to_numpy(), (mean + std).to_numpy(),
                                 color=line.get_color(), alpha=0.2, linewidth=0)

@@ -1,34 +1,32 @@
-"""ipywidgets for the lessons: step the intersection by hand, re-score recorded rollouts.
+"""ipywidgets for the lessons and their figures: step the intersection by hand, re-score rollouts.
 
-An exception inside a widget callback does not fail a notebook run (ipywidgets swallows it into the
-widget state). So every widget here is a thin shell around plain functions of its inputs that
-return a figure or values; the notebooks call those once in a plain cell and tests/ unit-tests them.
+The re-scoring itself lives beside the rewards (:mod:`tsc_kit.rewards`); this module holds only the
+widgets and the figures they show. An exception inside a widget callback does not fail a notebook
+run (ipywidgets swallows it into the widget state). So every widget here is a thin shell around
+plain functions of its inputs that return a figure or values; the notebooks call those once in a
+plain cell and tests/ unit-tests them.
 
 * :func:`phase_stepper` (notebook 01): choose the green phase, step ``delta_t`` seconds, watch the
   drawing, the queues and the signal timeline change. Plain functions: :func:`manual_step`,
   :func:`state_figure`.
 * :func:`reward_explorer` (notebook 02): sliders for the weights of the reward terms and for the
-  vehicle masses re-score recorded rollouts instantly. Plain functions: :func:`score`,
-  :func:`score_table`, :func:`combined_scores`, :func:`reward_figure`.
+  vehicle masses re-score recorded rollouts instantly. Plain function: :func:`reward_figure`.
 * :func:`mass_explorer` (notebook 04): sliders for the vehicle masses show which vehicle classes the
-  momentum reward is made of, beside their share of the vehicles and of the CO2. Plain functions:
-  :func:`class_contributions`, :func:`class_shares`, :func:`mass_figure`.
+  momentum reward is made of, beside their share of the vehicles and of the CO2. Plain function:
+  :func:`mass_figure`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
 from .render import draw_intersection, phase_names, plot_signal_timeline
-from .rewards import REWARDS, get_reward
-from .scenario import REFERENCE_MASS_KG
-from .state import Snapshot, observe
-
-Rollouts = Mapping[str, Sequence[Snapshot]]  # rollout name -> its snapshots, the reset one first
+from .rewards import REWARDS, Rollouts, class_contributions, class_shares, combined_scores, masses_of
+from .state import observe
 
 
 # ----------------------------------------------------------------------------- notebook 01
@@ -125,47 +123,6 @@ def phase_stepper(env, *, radius_m: float = 100.0):
 
 
 # ----------------------------------------------------------------------------- notebook 02
-def score(snapshots: Sequence[Snapshot], reward: str | Callable,
-          masses: Mapping[str, float] | None = None) -> np.ndarray:
-    """The per-step rewards of a recorded rollout under `reward` (a name of REWARDS or a
-    function ``f(now, before)``), optionally with other vehicle masses (notebook 02).
-
-    Step k is scored on (snapshots[k], snapshots[k + 1]), exactly as the env did: with the env's
-    own reward, ``score(env.snapshots, env.reward_fn)`` equals ``env.rewards``.
-    """
-    f = get_reward(reward)
-    if masses:
-        snapshots = [s.with_masses(dict(masses)) for s in snapshots]
-    return np.array([f(now, before) for before, now in zip(snapshots[:-1], snapshots[1:])], dtype=float)
-
-
-def score_table(rollouts: Rollouts, rewards: Sequence[str] | None = None,
-                masses: Mapping[str, float] | None = None) -> pd.DataFrame:
-    """Mean per-step reward of every rollout (rows) under every reward (columns) (notebook 02)."""
-    rewards = list(rewards or REWARDS)
-    return pd.DataFrame({r: [score(s, r, masses).mean() for s in rollouts.values()] for r in rewards},
-                        index=pd.Index(list(rollouts), name="rollout"))
-
-
-def combined_scores(rollouts: Rollouts, weights: Mapping[str, float],
-                    masses: Mapping[str, float] | None = None, normalise: bool = True) -> dict[str, np.ndarray]:
-    """Per-step rewards of each rollout under the weighted sum of reward terms (notebook 02).
-
-    `weights` maps names of REWARDS to weights. With `normalise`, every term is first divided by its
-    spread (standard deviation over all steps of all rollouts), so that weights compare terms of
-    very different scales: a waiting time in thousands of seconds and a speed of a few m/s.
-    """
-    per_term = {}
-    for name, weight in weights.items():
-        if weight == 0:
-            continue
-        values = {k: score(s, name, masses) for k, s in rollouts.items()}
-        spread = np.concatenate(list(values.values())).std() if normalise else 1.0
-        per_term[name] = (weight / (spread if spread > 0 else 1.0), values)
-    return {k: sum((w * v[k] for w, v in per_term.values()), np.zeros(len(s) - 1))
-            for k, s in rollouts.items()}
-
-
 def reward_figure(rollouts: Rollouts, weights: Mapping[str, float],
                   masses: Mapping[str, float] | None = None, normalise: bool = True,
                   delta_t: float = 5.0, smooth: int = 6) -> Figure:
@@ -189,16 +146,6 @@ def reward_figure(rollouts: Rollouts, weights: Mapping[str, float],
     terms = " + ".join(f"{w:g}·{n}" for n, w in weights.items() if w) or "0"
     fig.suptitle(f"reward = {terms}: prefers {best!r}", fontsize=11)
     return fig
-
-
-def masses_of(rollouts: Rollouts) -> dict[str, float]:
-    """The mass (kg) of each vehicle type seen in the rollouts."""
-    masses: dict[str, float] = {}
-    for snapshots in rollouts.values():
-        for s in snapshots:
-            for t, m in zip(s.veh_type, s.mass):
-                masses.setdefault(t, float(m))
-    return masses
 
 
 def reward_explorer(rollouts: Rollouts, weights: Mapping[str, float] | None = None,
@@ -235,51 +182,6 @@ def reward_explorer(rollouts: Rollouts, weights: Mapping[str, float] | None = No
 
 
 # ----------------------------------------------------------------------------- notebook 04
-def class_contributions(snapshots: Sequence[Snapshot], masses: Mapping[str, float] | None = None,
-                        types: Sequence[str] | None = None) -> pd.Series:
-    """The mean per-step momentum of a rollout split by vehicle type (notebook 04).
-
-    At step t the momentum is R_t = (1/M) sum_i (m_i / 1500 kg) v_i; the part of type c sums only its
-    vehicles (still divided by all M). The parts add up to ``score(snapshots, "momentum", masses).mean()``;
-    with every mass at 1500 kg they are the parts of the mass-blind ``speed`` reward.
-    """
-    if masses:
-        snapshots = [s.with_masses(dict(masses)) for s in snapshots]
-    steps = list(snapshots[1:])  # step k is scored on snapshots[k + 1], as score() does
-    types = list(types) if types is not None else list(dict.fromkeys(t for s in steps for t in s.veh_type))
-    totals = dict.fromkeys(types, 0.0)
-    for s in steps:
-        if len(s.speed) == 0:
-            continue
-        kinds = np.array(s.veh_type)
-        weighted = s.mass / REFERENCE_MASS_KG * s.speed / len(s.speed)
-        for t in types:
-            totals[t] += float(weighted[kinds == t].sum())
-    return pd.Series({t: v / max(len(steps), 1) for t, v in totals.items()}, name="momentum", dtype=float)
-
-
-def class_shares(rollouts: Rollouts, masses: Mapping[str, float] | None = None,
-                 co2_share: Mapping[str, float] | None = None) -> pd.DataFrame:
-    """Per vehicle type, pooled over the rollouts: its share of the vehicles on the incoming lanes
-    (vehicle-steps), of the momentum with `masses`, of the mass-blind speed and, if given, of the
-    CO2 (notebook 04). Each column sums to 1; the heaviest type (as recorded) first."""
-    recorded = masses_of(rollouts)
-    types = sorted(recorded, key=recorded.get, reverse=True)
-    counts = dict.fromkeys(types, 0)
-    for snapshots in rollouts.values():
-        for s in snapshots[1:]:
-            for t in s.veh_type:
-                counts[t] += 1
-    momentum = sum(class_contributions(s, masses, types) for s in rollouts.values())
-    speed = sum(class_contributions(s, dict.fromkeys(types, REFERENCE_MASS_KG), types) for s in rollouts.values())
-    table = pd.DataFrame({"vehicles": pd.Series(counts, dtype=float), "momentum": momentum, "speed": speed})
-    if co2_share is not None:
-        table["CO2"] = pd.Series(dict(co2_share), dtype=float).reindex(types).fillna(0.0)
-    table = table / table.sum().where(table.sum() > 0, 1.0)
-    table.index.name = "type"
-    return table
-
-
 def mass_figure(rollouts: Rollouts, masses: Mapping[str, float] | None = None,
                 co2_share: Mapping[str, float] | None = None) -> Figure:
     """Which vehicles the momentum is made of, with these `masses` (notebook 04).

@@ -1,0 +1,167 @@
+"""Running an episode: every kind of policy under one convention, with recorders hooked in. Notebook 00.
+
+A *policy* picks the green phase at every decision step. The kit takes five kinds, and gives each
+what it is made for:
+
+* a controller name (``"max-pressure"``, ``"lqf"``, ``"fixed-time"``, ``"actuated"``) or a
+  :class:`~tsc_kit.controllers.Controller`: ``act(snapshot)``;
+* a plain function: ``f(snapshot) -> green phase``, like the controllers (it sees the
+  :class:`~tsc_kit.state.Snapshot`; ``tsc_kit.observe(snapshot)`` is what an agent sees);
+* a stable-baselines3 model, or the path of a saved one: ``predict(observation)``, greedily.
+
+:func:`run_episode` is the kit's one episode runner: evaluation, CO2 per vehicle, recorded frames
+and the learning curves all go through it. `hooks` are :class:`tsc_kit.sumo.StepHook` recorders
+(frames, per-vehicle emissions) that see every simulated second while it runs.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import itertools
+import zipfile
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .controllers import CONTROLLERS, Controller, make_controller
+from .env import make_env
+
+
+@dataclass
+class Policy:
+    """Anything a policy can be, turned into one thing: ``act(obs, snapshot) -> green phase``.
+
+    `source` is what worker processes rebuild it from: a controller name, a saved model's path, a
+    controller object or a function (these two are pickled to the workers).
+    """
+
+    name: str
+    source: object
+    kind: str  # "controller", "function" or "model"
+    env_options: dict = field(default_factory=dict)  # keywords the policy needs from make_env
+    _impl: object = None
+    model_class: object = None  # the stable-baselines3 class that loads a saved model (DQN if None)
+
+    def load(self) -> Policy:
+        """Build the controller or load the model (done in the process that runs the episodes)."""
+        if self._impl is None:
+            if self.kind == "controller" and isinstance(self.source, str):
+                self._impl = make_controller(self.source)
+            elif self.kind == "model" and isinstance(self.source, (str, Path)):
+                self._impl = load_model(self.source, self.model_class)
+            else:
+                self._impl = self.source
+        return self
+
+    def reset(self, env) -> None:
+        """Called at the start of every episode: controllers read the env, models are checked."""
+        impl = self.load()._impl
+        if self.kind == "controller":
+            impl.reset(env)
+        elif self.kind == "model" and hasattr(impl, "observation_space"):
+            expected, got = env.observation_space.shape, impl.observation_space.shape
+            if expected != got or env.action_space.n != impl.action_space.n:
+                raise ValueError(f"model {self.name!r} takes observations of shape {got} and "
+                                 f"{impl.action_space.n} actions; this environment has {expected} and "
+                                 f"{env.action_space.n}: was it trained on another intersection?")
+
+    def act(self, obs: np.ndarray, snapshot) -> int:
+        impl = self._impl
+        if self.kind == "controller":
+            action = impl.act(snapshot)
+        elif self.kind == "model":
+            action, _ = impl.predict(obs, deterministic=True)
+        else:
+            action = impl(snapshot)
+        return int(np.asarray(action).reshape(-1)[0])
+
+
+def load_model(path: str | Path, model_class=None):
+    """A saved stable-baselines3 model (DQN unless `model_class` says otherwise), on the CPU."""
+    if model_class is None:
+        from stable_baselines3 import DQN
+
+        model_class = DQN
+    try:
+        return model_class.load(str(path), device="cpu")
+    except (OSError, ValueError, KeyError, RuntimeError, zipfile.BadZipFile) as error:
+        raise ValueError(f"could not load {path} as a stable-baselines3 {model_class.__name__} model: "
+                         f"{error}") from None
+
+
+def as_policy(policy, name: str | None = None) -> Policy:
+    """A controller name, Controller, function of the Snapshot, SB3 model or model path -> Policy.
+
+    An unknown name is a ValueError that lists the controller names, before SUMO starts.
+    """
+    if isinstance(policy, Policy):
+        return policy
+    if isinstance(policy, str) and policy in CONTROLLERS:
+        return Policy(name or policy, policy, "controller", dict(CONTROLLERS[policy].env_options))
+    if isinstance(policy, (str, Path)):
+        path = Path(policy)
+        if not path.is_file() and path.with_suffix(".zip").is_file():
+            path = path.with_suffix(".zip")
+        if path.is_file():
+            return Policy(name or path.stem, str(path.resolve()), "model")
+        raise ValueError(f"unknown policy {str(policy)!r}: not a controller name (choose one of "
+                         f"{sorted(CONTROLLERS)}) nor the path of a saved model.")
+    if isinstance(policy, Controller):
+        return Policy(name or policy.name, policy, "controller", dict(policy.env_options))
+    if hasattr(policy, "predict"):
+        return Policy(name or type(policy).__name__, policy, "model", _impl=policy)
+    if callable(policy):
+        return Policy(name or getattr(policy, "__name__", "custom"), policy, "function")
+    raise TypeError(f"cannot run a {type(policy).__name__} as a policy: pass a controller name "
+                    f"{sorted(CONTROLLERS)}, a Controller, a function snapshot -> green phase, a "
+                    "stable-baselines3 model or the path of a saved model.")
+
+
+@contextlib.contextmanager
+def one_torch_thread(policy: Policy):
+    """Run models with one torch thread, in workers and in this process alike: identical results."""
+    if policy.kind != "model":
+        yield
+        return
+    import torch
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
+
+
+def run_episode(env, policy, *, seed: int | None = None, steps: int | None = None,
+                hooks: Sequence = ()) -> dict:
+    """Reset `env` (with `seed`), run `policy` for `steps` decisions (default: to the episode's end).
+
+    `hooks` (:class:`tsc_kit.sumo.StepHook` recorders such as :class:`tsc_kit.render.FrameRecorder`)
+    record from the reset on. Returns the last step's ``info``: the episode's metrics once it is
+    over. Afterwards `env` still holds its ``snapshots``, ``actions``, ``rewards``, ``series()`` and
+    ``metrics()``. SUMO runs in this process (replacing any simulation open here).
+    """
+    pol = as_policy(policy).load()
+    with one_torch_thread(pol), contextlib.ExitStack() as recording:
+        obs, info = env.reset(seed=seed)
+        pol.reset(env)
+        for hook in hooks:
+            recording.enter_context(hook)
+        for _ in itertools.count() if steps is None else range(steps):
+            obs, _, terminated, truncated, info = env.step(pol.act(obs, env.snapshots[-1]))
+            if terminated or truncated:
+                break
+    return info
+
+
+@contextlib.contextmanager
+def policy_env(policy: Policy, traffic="homogeneous", seed: int | None = None, **env_options):
+    """A fresh environment for `policy` (with the keywords it needs), closed afterwards."""
+    env = make_env(reward="queue", traffic=traffic, seed=seed, **{**env_options, **policy.env_options})
+    try:
+        yield env
+    finally:
+        env.close()

@@ -1,0 +1,175 @@
+"""The paper's tables: the one column vocabulary, method labels, summaries, the paper's own numbers.
+
+Every table of the kit (evaluate(), the reproduction CSVs, learning curves, the lessons) uses the
+same columns: ``method`` (``"max-pressure"``, ``"dqn-momentum"``...), ``traffic``, ``train_seed``
+(empty for controllers, which are not trained), ``eval_seed`` and the metrics of
+:data:`tsc_kit.METRICS`. :data:`LABELS` names each method as the paper's rows do.
+
+* :func:`summary_stats` / :func:`summary_table`: Table I's layout, mean +- std over episodes;
+* :func:`seed_means`, :func:`seed_stats` / :func:`seed_table`: the paper's averaging, mean +- std
+  over training seeds of each seed's mean over its evaluation episodes;
+* :func:`paper_stats` / :func:`paper_table`: the paper's Tables I and II, to compare;
+* :func:`markdown_table`: any of them as markdown. Introduced in notebook 03.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import pandas as pd
+
+from .metrics import METRICS
+
+# Table I: (metric column, header in the paper, decimals, True if larger is better)
+TABLE_COLUMNS = (
+    ("waiting_time_s", "Waiting (s)", 1, False),
+    ("queue_length", "Queue", 1, False),
+    ("throughput", "Throughput", 0, True),
+    ("travel_time_s", "Travel (s)", 1, False),
+    ("co2_g", "CO2 (g)", 1, False),
+)
+LABELS = {  # method -> row name in the tables (the paper's, where the paper has the method)
+    "dqn-waiting": "DQN-Wait",
+    "dqn-queue": "DQN-Queue",
+    "dqn-diff-waiting": "DQN-Diff",
+    "dqn-speed": "DQN-Speed",
+    "dqn-momentum": "Proposed (MBRF)",
+    "max-pressure": "Max Pressure",
+    "lqf": "Longest Queue",
+    "fixed-time": "Fixed time (Webster)",
+    "actuated": "SUMO actuated",
+}
+WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
+PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
+
+
+def label(method: str, labels: Mapping[str, str] | None = None) -> str:
+    """The row name of `method`: from `labels`, else :data:`LABELS`, else the method itself."""
+    return {**LABELS, **(labels or {})}.get(method, method)
+
+
+# ----------------------------------------------------------------------------- summaries
+def _as_rows(results) -> pd.DataFrame:
+    if isinstance(results, Mapping):
+        return pd.concat([df.assign(method=name) for name, df in results.items()], ignore_index=True)
+    if isinstance(results, pd.DataFrame):
+        return results
+    return pd.concat(list(results), ignore_index=True)
+
+
+def summary_stats(results, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
+    """Mean and std (over rows, ddof=1) of each Table I metric, one row per method.
+
+    `results`: evaluate() rows of one or more methods (a DataFrame with a ``method`` column, a list
+    of them, or a dict name -> DataFrame). Columns are (metric, "mean" | "std") plus ("episodes", "").
+    Rows keep the order in which methods first appear, named by :func:`label`.
+    """
+    df = _as_rows(results)
+    order = list(dict.fromkeys(df["method"]))
+    metrics = [c for c, *_ in TABLE_COLUMNS]
+    grouped = df.groupby("method", sort=False)[metrics]
+    stats = pd.concat({"mean": grouped.mean(), "std": grouped.std(ddof=1)}, axis=1)
+    stats = stats.swaplevel(axis=1)[[(m, s) for m in metrics for s in ("mean", "std")]]
+    stats[("episodes", "")] = df.groupby("method", sort=False).size()
+    stats = stats.loc[order]
+    stats.index = pd.Index([label(m, labels) for m in order], name="Method")
+    return stats
+
+
+def format_stats(stats: pd.DataFrame) -> pd.DataFrame:
+    """Stats as the paper prints them: "mean ± std" cells, the best of each column in ``**`` bold."""
+    table = pd.DataFrame(index=stats.index)
+    for column, header, decimals, larger_better in TABLE_COLUMNS:
+        mean, std = stats[(column, "mean")], stats[(column, "std")]
+        shown = mean.round(decimals)
+        best = shown.max() if larger_better else shown.min()
+        cells = []
+        for m, s, r in zip(mean, std, shown):
+            text = f"{m:.{decimals}f}" if pd.isna(s) else f"{m:.{decimals}f} ± {s:.{decimals}f}"
+            cells.append(f"**{text}**" if r == best and len(mean) > 1 else text)
+        table[header] = cells
+    return table
+
+
+def summary_table(results, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
+    """The paper's Table I layout: Method | Waiting (s) | Queue | Throughput | Travel (s) | CO2 (g).
+
+    Each cell is "mean ± std" over the rows (the mean alone for a single row); the best value of
+    each column (largest throughput, smallest of the others) is wrapped in ``**``, markdown's bold,
+    as the paper prints it. `labels` renames methods, e.g. ``{"dqn-momentum": "MBRF"}``.
+    """
+    return format_stats(summary_stats(results, labels))
+
+
+def seed_means(rows: pd.DataFrame) -> pd.DataFrame:
+    """One row per (DQN method, training seed): its mean over the evaluation episodes.
+
+    Controllers have no training seed: their rows stay one per evaluation episode. The result is
+    what Tables I/II average over.
+    """
+    trained = rows["train_seed"].notna()
+    per_seed = rows[trained].groupby(["method", "train_seed"], sort=False)[list(METRICS)].mean().reset_index()
+    return pd.concat([per_seed, rows[~trained]], ignore_index=True)
+
+
+def seed_stats(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
+    """Tables I/II unformatted: mean and std over training seeds of each seed's mean over its
+    evaluation episodes (the paper: "averaged across three random seeds"); controllers, which are
+    not trained, over their evaluation episodes. `rows`: one traffic's rows of a reproduction."""
+    return summary_stats(seed_means(rows), labels)
+
+
+def seed_table(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
+    """Tables I/II as the paper prints them: :func:`seed_stats`, formatted."""
+    return format_stats(seed_stats(rows, labels))
+
+
+def markdown_table(table: pd.DataFrame) -> str:
+    """A summary_table() (or any DataFrame of strings) as a markdown table."""
+    header = [table.index.name or "", *map(str, table.columns)]
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(["---"] + [":---:"] * len(table.columns)) + "|"]
+    for name, row in table.iterrows():
+        lines.append("| " + " | ".join([str(name), *map(str, row)]) + " |")
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------- the paper's numbers
+PAPER = {  # Tables I (homogeneous) and II (heterogeneous): row -> (mean, std) per TABLE_COLUMNS
+    "homogeneous": {
+        WAIT: [(320.1, 0.2), (79.8, 0.0), (381, 1), (22.6, 0.2), (28362.1, 78.7)],
+        QUEUE: [(9.3, 3.6), (13.6, 2.1), (654, 5), (49.5, 3.7), (16818.4, 1040.4)],
+        DIFF: [(4.4, 0.5), (13.6, 2.5), (656, 9), (47.8, 5.1), (16219.6, 1776.7)],
+        MBRF: [(16.7, 11.0), (13.0, 2.6), (664, 4), (41.9, 1.2), (14337.1, 673.5)],
+        MP: [(323.6, 77.5), (58.1, 10.9), (348, 201), (26.5, 2.0), (22437.0, 406.5)],
+        LQF: [(314.1, 95.5), (64.4, 5.7), (323, 196), (35.7, 7.8), (24486.5, 1611.7)],
+    },
+    "heterogeneous": {
+        WAIT: [(296.2, 4.4), (57.8, 2.3), (231, 3), (62.3, 3.3), (20571.3, 722.9)],
+        QUEUE: [(16.1, 11.7), (22.1, 13.8), (429, 60), (65.0, 15.4), (15257.9, 6722.6)],
+        DIFF: [(10.5, 13.1), (15.1, 12.7), (455, 61), (53.9, 13.8), (12808.6, 6742.3)],
+        MBRF: [(11.8, 7.0), (15.2, 10.1), (519, 108), (49.6, 8.6), (12545.0, 5310.9)],
+        MP: [(298.4, 100.1), (52.3, 6.7), (348, 193), (36.6, 9.0), (22052.7, 2345.2)],
+        LQF: [(275.7, 102.7), (57.2, 5.1), (356, 188), (44.3, 6.9), (23632.1, 2767.4)],
+    },
+}
+
+
+def paper_stats(traffic: str = "homogeneous") -> pd.DataFrame:
+    """The paper's numbers (Table I homogeneous, Table II heterogeneous) as summary_stats() lays them out."""
+    if traffic not in PAPER:
+        raise ValueError(f"the paper reports traffic {sorted(PAPER)}, not {traffic!r}.")
+    rows = {}
+    for method, values in PAPER[traffic].items():
+        row = {("episodes", ""): 3}
+        for (column, *_), (mean, std) in zip(TABLE_COLUMNS, values):
+            row[(column, "mean")], row[(column, "std")] = mean, std
+        rows[method] = row
+    stats = pd.DataFrame.from_dict(rows, orient="index")
+    stats.columns = pd.MultiIndex.from_tuples(stats.columns)
+    stats.index.name = "Method"
+    return stats
+
+
+def paper_table(traffic: str = "homogeneous") -> pd.DataFrame:
+    """The paper's Table I (or II for ``"heterogeneous"``) in the layout of summary_table()."""
+    return format_stats(paper_stats(traffic))
