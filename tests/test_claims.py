@@ -6,7 +6,7 @@ import pytest
 import tsc_kit
 from tsc_kit import claims
 from tsc_kit.claims import CLAIMS, MBRF, MP, QUEUE, WAIT, check_claims
-from tsc_kit.evaluate import paper_stats
+from tsc_kit.tables import paper_stats
 
 
 def stats(values: dict, metric="throughput", std=None) -> pd.DataFrame:

@@ -13,7 +13,7 @@ SHORT = {"episode_s": 200}
 
 @pytest.fixture(scope="module")
 def episode():
-    return emissions.run_episode("fixed-time", "heterogeneous", seed=1_000_003, **SHORT)
+    return emissions.record_vehicles("fixed-time", "heterogeneous", seed=1_000_003, **SHORT)
 
 
 def test_the_vehicles_add_up_to_the_episode_metrics(episode):
@@ -47,14 +47,14 @@ def test_co2_by_class_and_summary():
     by_class = pd.concat([emissions.co2_by_class(p, seeds=[1_000_000, 1_000_001], **SHORT)
                           for p in ("max-pressure", "fixed-time")], ignore_index=True)
     assert list(by_class.columns) == list(CLASS_COLUMNS) and len(by_class) == 2 * 2 * 4
-    totals = by_class.groupby(["policy", "seed"])["co2_g"].sum()
+    totals = by_class.groupby(["method", "eval_seed"])["co2_g"].sum()
     rows = tsc_kit.evaluate("max-pressure", "heterogeneous", seeds=[1_000_000, 1_000_001], **SHORT)
     assert totals["max-pressure"].to_numpy() == pytest.approx(rows["co2_g"].to_numpy(), rel=1e-9)
     summary = emissions.class_summary(by_class)
     assert summary.loc["max-pressure", "vehicle_share"].sum() == pytest.approx(1.0)
     assert summary.loc["fixed-time", "co2_share"].sum() == pytest.approx(1.0)
     assert summary.loc["max-pressure", "co2_g"].sum() == pytest.approx(totals["max-pressure"].mean())
-    mp = by_class[by_class.policy == "max-pressure"]
+    mp = by_class[by_class.method == "max-pressure"]
     waited = (mp.waiting_s * mp.vehicles).groupby(mp.type).sum() / mp.groupby("type").vehicles.sum()
     assert summary.loc["max-pressure", "waiting_s"].to_dict() == pytest.approx(waited.to_dict())
     with pytest.raises(ValueError, match="seeds is empty"):
@@ -63,9 +63,9 @@ def test_co2_by_class_and_summary():
 
 def test_a_custom_mix_and_a_model():
     mix = {"car": (0.5, 1500.0), "bus": (0.5, 20000.0)}
-    by_class = emissions.co2_by_class(lambda obs: 0, mix, seeds=[1_000_002], name="always N-S", **SHORT)
+    by_class = emissions.co2_by_class(lambda snapshot: 0, mix, seeds=[1_000_002], name="always N-S", **SHORT)
     assert list(by_class["type"]) == ["car", "bus"] and set(by_class["traffic"]) == {"custom"}
-    assert set(by_class["policy"]) == {"always N-S"}
+    assert set(by_class["method"]) == {"always N-S"}
 
 
 def test_the_mass_changes_the_reward_but_not_the_traffic():

@@ -231,6 +231,37 @@ def test_malformed_files_are_refused(tmp_path):
         tsc_kit.make_env(route_file=NET_FILE)
 
 
+def test_metrics_before_the_first_reset_say_what_to_do():
+    """Bug: env.metrics() / env.series() before reset() raised AttributeError."""
+    env = tsc_kit.make_env(episode_s=20)
+    with pytest.raises(RuntimeError, match="call env.reset"):
+        env.metrics()
+    with pytest.raises(RuntimeError, match="call env.reset"):
+        env.series()
+    env.reset(seed=0)
+    assert env.metrics()["throughput"] == 0 and len(env.series()) == 0
+    env.close()
+
+
+def test_the_libsumo_fast_path_is_in_use_and_agrees_with_the_public_api():
+    """sumo.fast() is libsumo's private flat module; this fails loudly if a libsumo release drops it."""
+    import libsumo
+
+    raw = sumo.fast()
+    assert raw is libsumo._libsumo, "libsumo changed: tsc_kit.sumo.fast() falls back to the slow public API"
+    env = tsc_kit.make_env(episode_s=50)
+    env.reset(seed=1)
+    for _ in range(6):
+        env.step(0)
+    slow = sumo._Flat(libsumo)
+    lane = env.intersection.in_lanes[0]
+    assert raw.lane_getLastStepVehicleIDs(lane) == slow.lane_getLastStepVehicleIDs(lane)
+    vehicles = libsumo.vehicle.getIDList()
+    assert vehicles and [raw.vehicle_getSpeed(v) for v in vehicles] == [slow.vehicle_getSpeed(v) for v in vehicles]
+    assert raw.trafficlight_getRedYellowGreenState("C") == libsumo.trafficlight.getRedYellowGreenState("C")
+    env.close()
+
+
 def test_bad_action_is_refused():
     env = tsc_kit.make_env(episode_s=20)
     env.reset(seed=0)

@@ -8,8 +8,9 @@ import pytest
 import tsc_kit
 from tsc_kit import sumo
 from tsc_kit.__main__ import main
-from tsc_kit.evaluate import evaluate, markdown_table, paper_table, summary_stats, summary_table
+from tsc_kit.evaluate import evaluate
 from tsc_kit.metrics import METRICS
+from tsc_kit.tables import markdown_table, paper_table, summary_stats, summary_table
 
 SEEDS = tsc_kit.EVAL_SEEDS[:2]
 SHORT = {"episode_s": 150}  # short episodes keep the file fast
@@ -17,15 +18,15 @@ SHORT = {"episode_s": 150}  # short episodes keep the file fast
 
 def test_one_row_per_episode_with_the_metric_columns():
     results = evaluate("max-pressure", seeds=SEEDS, **SHORT)
-    assert list(results.columns) == ["policy", "traffic", "seed", *METRICS]
-    assert results["seed"].tolist() == list(SEEDS)
-    assert (results["policy"] == "max-pressure").all() and (results["traffic"] == "homogeneous").all()
+    assert list(results.columns) == ["method", "traffic", "eval_seed", *METRICS]
+    assert results["eval_seed"].tolist() == list(SEEDS)
+    assert (results["method"] == "max-pressure").all() and (results["traffic"] == "homogeneous").all()
     assert (results["throughput"] > 0).all() and (results["phase_switches"] > 0).all()
 
 
 def test_default_seeds_are_the_evaluation_seeds_disjoint_from_training():
     results = evaluate("fixed-time", episode_s=20)
-    assert results["seed"].tolist() == list(tsc_kit.EVAL_SEEDS)
+    assert results["eval_seed"].tolist() == list(tsc_kit.EVAL_SEEDS)
     assert min(tsc_kit.EVAL_SEEDS) >= 1_000_000  # training seeds are below
 
 
@@ -58,15 +59,19 @@ def test_every_controller_runs_and_the_actuated_one_is_sumos_program():
         assert row["throughput"] > 0 and row["phase_switches"] >= 1, name
 
 
-def test_a_function_of_the_observation_and_a_controller_object_are_policies():
-    def always_north_south(obs):
+def test_a_function_of_the_snapshot_and_a_controller_object_are_policies():
+    seen = []
+
+    def always_north_south(snapshot):
+        seen.append(snapshot)
         return 0
 
     starved = evaluate(always_north_south, seeds=SEEDS[:1], **SHORT).iloc[0]
-    assert starved["policy"] == "always_north_south"
+    assert starved["method"] == "always_north_south"
+    assert all(isinstance(s, tsc_kit.Snapshot) for s in seen) and len(seen) == SHORT["episode_s"] // 5
     assert starved["phase_switches"] > 0  # the env ends a green at max_green_s, whatever is asked
     mp = evaluate(tsc_kit.make_controller("max-pressure"), seeds=SEEDS[:1], name="MP", **SHORT)
-    assert mp.loc[0, "policy"] == "MP"
+    assert mp.loc[0, "method"] == "MP"
     assert mp.loc[0, "queue_length"] < starved["queue_length"]
 
 
@@ -79,8 +84,8 @@ def test_a_model_and_its_saved_file_act_greedily_and_alike(tmp_path):
     live = evaluate(model, seeds=SEEDS[:1], episode_s=50)
     model.save(tmp_path / "agent.zip")
     saved = evaluate(tmp_path / "agent", seeds=SEEDS[:1], episode_s=50)  # the .zip is found
-    assert live.loc[0, "policy"] == "DQN" and saved.loc[0, "policy"] == "agent"
-    pd.testing.assert_frame_equal(live.drop(columns="policy"), saved.drop(columns="policy"))
+    assert live.loc[0, "method"] == "DQN" and saved.loc[0, "method"] == "agent"
+    pd.testing.assert_frame_equal(live.drop(columns="method"), saved.drop(columns="method"))
 
 
 def test_a_bad_policy_name_lists_the_valid_ones_before_sumo_starts(monkeypatch):
@@ -101,9 +106,9 @@ def test_a_bad_policy_name_lists_the_valid_ones_before_sumo_starts(monkeypatch):
 # ----------------------------------------------------------------------------- Table I
 def fake_results():
     rows = []
-    for policy, wait, through in (("max-pressure", [4.0, 6.0], [650, 670]), ("dqn", [9.0, 11.0], [660, 700])):
+    for method, wait, through in (("max-pressure", [4.0, 6.0], [650, 670]), ("dqn", [9.0, 11.0], [660, 700])):
         for seed, (w, t) in enumerate(zip(wait, through)):
-            rows.append({"policy": policy, "seed": seed, "waiting_time_s": w, "queue_length": w / 2,
+            rows.append({"method": method, "eval_seed": seed, "waiting_time_s": w, "queue_length": w / 2,
                          "throughput": t, "travel_time_s": 40.0 + seed, "co2_g": 1000.0 * t})
     return pd.DataFrame(rows)
 
@@ -120,7 +125,7 @@ def test_summary_table_has_the_papers_layout_and_bolds_the_best():
 
 
 def test_summary_stats_and_markdown():
-    stats = summary_stats({"A": fake_results().query("policy == 'dqn'")})
+    stats = summary_stats({"A": fake_results().query("method == 'dqn'")})
     assert stats.loc["A", ("throughput", "mean")] == 680 and stats.loc["A", ("episodes", "")] == 2
     markdown = markdown_table(summary_table(fake_results())).splitlines()
     assert markdown[0] == "| Method | Waiting (s) | Queue | Throughput | Travel (s) | CO2 (g) |"
@@ -140,7 +145,7 @@ def test_paper_tables_are_reproduced_in_the_same_layout():
 # ----------------------------------------------------------------------------- plots
 def fake_curves():
     t = np.arange(1, 11)
-    frames = [pd.DataFrame({"policy": p, "seed": s, "time_s": t, "throughput": (k + 1) * t + s,
+    frames = [pd.DataFrame({"method": p, "eval_seed": s, "time_s": t, "throughput": (k + 1) * t + s,
                             "queue_length": t % 3, "waiting_time_s": t / 2, "travel_time_s": 30.0 + s,
                             "co2_g": 10.0 * t})
               for k, p in enumerate(["max-pressure", "lqf"]) for s in (0, 1)]

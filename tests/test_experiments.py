@@ -17,8 +17,8 @@ from tsc_kit.experiments import (
     grid_methods,
     grid_tasks,
     reproduce,
-    seed_table,
 )
+from tsc_kit.tables import seed_table
 
 SHIPPED = Path(__file__).resolve().parent.parent / "results" / "paper"
 
@@ -34,6 +34,7 @@ def smoke(tmp_path_factory):
     return out, tables
 
 
+@pytest.mark.slow
 def test_smoke_grid_on_dask_writes_every_output(smoke):
     out, tables = smoke
     preset = PRESETS["smoke"]
@@ -65,6 +66,7 @@ def test_smoke_grid_on_dask_writes_every_output(smoke):
     assert series["time_s"].max() == preset.episode_s and (series["time_s"] % 10 == 0).all()
 
 
+@pytest.mark.slow
 def test_local_processes_give_exactly_the_dask_rows(smoke, tmp_path):
     out, _ = smoke
     methods = ["dqn-momentum", "max-pressure"]

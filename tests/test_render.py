@@ -105,6 +105,8 @@ def test_animation_needs_frames():
 def test_recorder_rejects_fractional_periods():
     with pytest.raises(ValueError, match="whole seconds"):
         render.FrameRecorder(every_s=0.5)
+    with pytest.raises(ValueError, match="whole seconds"):
+        render.record_episode(short_env(), lambda s: 0, every_s=None)
 
 
 # ----------------------------------------------------------------------------- with SUMO
@@ -148,13 +150,6 @@ def test_record_episode_with_a_model_and_a_step_budget():
     env = short_env()
     frames = render.record_episode(env, Model(), seed=1, steps=3)
     assert frames[-1].time_s == 15 and env.actions == [1, 1, 1]
-    env.close()
-
-
-def test_record_episode_without_frames_just_runs():
-    env = short_env()
-    assert render.record_episode(env, lambda s: 1 - s.green, every_s=None) == []
-    assert len(env.snapshots) == 13 and env.metrics()["phase_switches"] == 6
     env.close()
 
 

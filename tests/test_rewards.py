@@ -68,6 +68,23 @@ def test_custom_and_weighted_rewards():
     assert mixed(s, s) == pytest.approx(1.0 - 0.5 + 0.0)
 
 
+def test_a_one_argument_reward_with_defaults_gets_now_only():
+    """Bug: ``def r(now, scale=2.0)`` was called as r(now, before) and crashed (scale = a Snapshot)."""
+    s = state([2.0, 0.0], [1500, 1500], [0.0, 6.0])
+
+    def scaled_queue(now, scale=2.0):
+        return -scale * now.halting
+
+    def penalised(now, before, c=5.0):
+        return c * float(now.green != before.green)
+
+    assert get_reward(scaled_queue)(s, s) == -2.0
+    assert get_reward(lambda now, *, scale=3.0: -scale * now.halting)(s, s) == -3.0
+    assert get_reward(penalised)(s, s) == 0.0  # two required arguments: (now, before)
+    assert get_reward(lambda *snapshots: len(snapshots))(s, s) == 2
+    assert combine(queue=1.0)(s, s) == -1.0
+
+
 def test_with_masses_rescores_a_recorded_state():
     s = empty_snapshot(speed=np.array([10.0, 10.0]), mass=np.array([1500.0, 8000.0]),
                        waiting=np.zeros(2), veh_lane=np.array([0, 1]), veh_type=("car", "truck"))

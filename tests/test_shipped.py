@@ -7,8 +7,9 @@ import pytest
 
 import tsc_kit
 from tsc_kit import shipped
-from tsc_kit.evaluate import _format
-from tsc_kit.experiments import CSV_COLUMNS, seed_table
+from tsc_kit.experiments import CSV_COLUMNS
+from tsc_kit.paths import PACKAGE
+from tsc_kit.tables import format_stats, seed_stats, seed_table
 
 
 @pytest.fixture()
@@ -34,8 +35,8 @@ def fake(tmp_path):
 def test_default_is_the_repository_folder_not_the_working_directory(monkeypatch, tmp_path):
     monkeypatch.delenv(shipped.ENV_VAR, raising=False)
     monkeypatch.chdir(tmp_path)
-    assert shipped.results_dir(check=False) == (shipped.REPOSITORY / "results" / "paper").resolve()
-    assert (shipped.REPOSITORY / "tsc_kit" / "shipped.py").is_file()
+    assert shipped.results_dir(check=False) == (PACKAGE.parent / "results" / "paper").resolve()
+    assert (PACKAGE.parent / "tsc_kit" / "shipped.py").is_file()
 
 
 def test_environment_variable_and_argument_override(monkeypatch, fake, tmp_path):
@@ -54,8 +55,8 @@ def test_loaders(fake):
     with pytest.raises(FileNotFoundError, match="did not run 'heterogeneous'"):
         shipped.load_rows("heterogeneous", fake)
     curves = shipped.load_curves("heterogeneous", fake)
-    assert len(curves) == 1 and {"policy", "seed"} <= set(curves.columns)
-    assert set(shipped.load_series("homogeneous", fake).columns) >= {"policy", "seed", "time_s"}
+    assert len(curves) == 1 and {"method", "eval_seed"} <= set(curves.columns)
+    assert set(shipped.load_series("homogeneous", fake).columns) >= {"method", "eval_seed", "time_s"}
     assert shipped.checkpoint("homogeneous", "queue", 0, fake).name == "dqn-queue_seed0.zip"
     with pytest.raises(FileNotFoundError, match="did not train dqn-queue with seed 1"):
         shipped.checkpoint("homogeneous", "queue", 1, fake)
@@ -63,7 +64,7 @@ def test_loaders(fake):
 
 def test_seed_stats_is_the_seed_table_unformatted(fake):
     rows = shipped.load_rows("homogeneous", fake)
-    stats = shipped.seed_stats(rows)
+    stats = seed_stats(rows)
     assert stats.loc["DQN-Queue", ("queue_length", "mean")] == 4.0  # seeds' means 2 and 6
     assert stats.loc["Longest Queue", ("queue_length", "mean")] == 15.0
-    pd.testing.assert_frame_equal(_format(stats), seed_table(rows))
+    pd.testing.assert_frame_equal(format_stats(stats), seed_table(rows))

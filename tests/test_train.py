@@ -57,8 +57,8 @@ def test_learning_curve_checkpoints_and_the_saved_model(tmp_path):
                  save_path=tmp_path / "final.zip")
     curve = model.learning_curve
     assert curve["timesteps"].unique().tolist() == [0, 100, 200, 250]  # start, every eval_freq, end
-    assert curve.groupby("timesteps")["seed"].apply(list).tolist() == [list(seeds)] * 4
-    assert {"policy", "traffic", "train_seed", *METRICS} <= set(curve.columns)
+    assert curve.groupby("timesteps")["eval_seed"].apply(list).tolist() == [list(seeds)] * 4
+    assert list(curve.columns) == ["method", "traffic", "train_seed", "timesteps", "eval_seed", *METRICS]
     assert sorted(p.name for p in (tmp_path / "ck").iterdir()) == [
         f"dqn-momentum_seed0_{n}_steps.zip" for n in (0, 100, 200, 250)]
     # the last point of the curve is the saved model, evaluated again from its file
@@ -81,7 +81,9 @@ def test_training_uses_one_torch_thread_and_restores_the_setting():
 
 
 def test_training_can_go_on_after_train_dqn_evaluated_in_this_process():
+    """The one use of SB3's private state (model._last_obs): fails loudly if SB3 changes it."""
     model = tiny(0, steps=40, eval_freq=20, eval_seeds=tsc_kit.EVAL_SEEDS[:1])
+    assert hasattr(model, "_last_obs") and model._last_obs is None, "stable-baselines3 renamed _last_obs"
     model.learn(40, reset_num_timesteps=False)  # the evaluation replaced the simulation: no error
     assert model.num_timesteps == 80
 
@@ -104,3 +106,13 @@ def test_plot_learning_curves_draws_one_line_per_policy():
     assert len(fig.axes) == 2 and len(fig.axes[0].lines) == 1
     with pytest.raises(ValueError, match="unknown metrics"):
         tsc_kit.plot_learning_curves(curve, metrics=["speed"])
+
+
+def test_forgetting_the_last_observation_names_what_changed():
+    from tsc_kit.train import forget_last_observation
+
+    class NotStableBaselines:
+        pass
+
+    with pytest.raises(RuntimeError, match="_last_obs"):
+        forget_last_observation(NotStableBaselines())

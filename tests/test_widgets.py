@@ -2,13 +2,11 @@
 
 import ipywidgets
 import matplotlib
-import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
 import tsc_kit
-from tsc_kit import render, widgets
-from tsc_kit.state import empty_snapshot
+from tsc_kit import rewards, widgets
 
 matplotlib.use("Agg")
 
@@ -19,74 +17,16 @@ def rollouts():
     env = tsc_kit.make_env(seed=5, traffic="heterogeneous", episode_s=200)
     recorded = {}
     for name, policy in {"flicker": lambda s: 1 - s.green, "hold": lambda s: s.green}.items():
-        render.record_episode(env, policy, every_s=None)
+        tsc_kit.run_episode(env, policy)
         recorded[name] = env.snapshots
     env.close()
     return recorded
 
 
-# ----------------------------------------------------------------------------- scoring
-def test_score_reproduces_the_env_rewards():
-    for reward in ("momentum", "diff-waiting"):
-        env = tsc_kit.make_env(seed=2, traffic="heterogeneous", reward=reward, episode_s=100)
-        render.record_episode(env, lambda s: int(s.time_s // 15) % 2, every_s=None)
-        assert widgets.score(env.snapshots, reward) == pytest.approx(env.rewards, abs=1e-12)
-        assert widgets.score(env.snapshots, env.reward_fn) == pytest.approx(env.rewards, abs=1e-12)
-        env.close()
-
-
-def test_masses_rescale_the_momentum(rollouts):
-    snapshots = rollouts["flicker"]
-    momentum = widgets.score(snapshots, "momentum")
-    masses = widgets.masses_of(rollouts)
-    assert masses == {"car": 1500, "truck": 8000, "bus": 12000, "motorcycle": 200}
-    as_cars = widgets.score(snapshots, "momentum", {t: 1500.0 for t in masses})
-    assert as_cars == pytest.approx(widgets.score(snapshots, "speed"))
-    doubled = widgets.score(snapshots, "momentum", {t: 2 * m for t, m in masses.items()})
-    assert doubled == pytest.approx(2 * momentum)
-    assert widgets.score(snapshots, "queue", {"truck": 1e5}) == pytest.approx(widgets.score(snapshots, "queue"))
-
-
-def test_diff_waiting_telescopes(rollouts):
-    s = rollouts["hold"]
-    assert widgets.score(s, "diff-waiting").sum() == pytest.approx(s[0].total_waiting - s[-1].total_waiting)
-
-
-def test_score_of_a_hand_made_rollout():
-    before = empty_snapshot(veh_lane=np.array([0, 1]), speed=np.array([0.0, 10.0]), mass=np.array([1500.0, 3000.0]),
-                            waiting=np.array([4.0, 0.0]), veh_type=("car", "truck"))
-    now = empty_snapshot(veh_lane=np.array([0]), speed=np.array([2.0]), mass=np.array([1500.0]),
-                         waiting=np.array([1.0]), veh_type=("car",))
-    assert list(widgets.score([before, now], "momentum")) == [2.0]
-    assert list(widgets.score([before, now], "diff-waiting")) == [3.0]
-    assert list(widgets.score([before], "momentum")) == []
-
-
-def test_score_table(rollouts):
-    table = widgets.score_table(rollouts)
-    assert list(table.index) == ["flicker", "hold"] and list(table.columns) == list(tsc_kit.REWARDS)
-    assert table.loc["hold", "queue"] == pytest.approx(widgets.score(rollouts["hold"], "queue").mean())
-    small = widgets.score_table(rollouts, ["momentum"], masses={"truck": 1500})
-    assert list(small.columns) == ["momentum"]
-
-
-def test_combined_scores(rollouts):
-    plain = widgets.combined_scores(rollouts, {"momentum": 1.0}, normalise=False)
-    assert plain["hold"] == pytest.approx(widgets.score(rollouts["hold"], "momentum"))
-    mixed = widgets.combined_scores(rollouts, {"momentum": 1.0, "queue": 0.5, "waiting": 0.0}, normalise=False)
-    expected = widgets.score(rollouts["flicker"], "momentum") + 0.5 * widgets.score(rollouts["flicker"], "queue")
-    assert mixed["flicker"] == pytest.approx(expected)
-    scaled = widgets.combined_scores(rollouts, {"waiting": 1.0}, normalise=True)
-    pooled = np.concatenate(list(scaled.values()))
-    assert pooled.std() == pytest.approx(1.0)
-    nothing = widgets.combined_scores(rollouts, {"momentum": 0.0})
-    assert all(len(v) == len(rollouts[k]) - 1 and not v.any() for k, v in nothing.items())
-
-
 def test_reward_figure_names_the_preferred_rollout(rollouts):
     fig = widgets.reward_figure(rollouts, {"momentum": 1.0, "queue": 0.0})
     assert isinstance(fig, Figure) and len(fig.axes) == 2
-    means = {k: v.mean() for k, v in widgets.combined_scores(rollouts, {"momentum": 1.0}).items()}
+    means = {k: v.mean() for k, v in rewards.combined_scores(rollouts, {"momentum": 1.0}).items()}
     assert fig.get_suptitle() == f"reward = 1·momentum: prefers {max(means, key=means.get)!r}"
 
 
@@ -153,42 +93,10 @@ def test_phase_stepper_buttons():
     env.close()
 
 
-# ----------------------------------------------------------------------------- vehicle masses (notebook 04)
-def test_class_contributions_add_up_to_the_momentum(rollouts):
-    snapshots = rollouts["hold"]
-    parts = widgets.class_contributions(snapshots)
-    assert set(parts.index) == {"car", "truck", "bus", "motorcycle"}
-    assert parts.sum() == pytest.approx(widgets.score(snapshots, "momentum").mean())
-    as_cars = widgets.class_contributions(snapshots, {t: 1500.0 for t in parts.index})
-    assert as_cars.sum() == pytest.approx(widgets.score(snapshots, "speed").mean())
-    heavier = widgets.class_contributions(snapshots, {"bus": 24000.0})
-    assert heavier["bus"] == pytest.approx(2 * parts["bus"]) and heavier["car"] == pytest.approx(parts["car"])
-    fixed = widgets.class_contributions(snapshots, types=["bus", "bicycle"])
-    assert list(fixed.index) == ["bus", "bicycle"] and fixed["bicycle"] == 0
-
-
-def test_class_contributions_of_a_hand_made_step():
-    before = empty_snapshot()
-    now = empty_snapshot(veh_lane=np.array([0, 1]), speed=np.array([2.0, 4.0]), mass=np.array([1500.0, 12000.0]),
-                         waiting=np.zeros(2), veh_type=("car", "bus"))
-    parts = widgets.class_contributions([before, now, before])  # the last step has no vehicle: 0
-    assert parts.to_dict() == pytest.approx({"car": 0.5 * 2.0 / 2, "bus": 0.5 * 8 * 4.0 / 2})
-
-
-def test_class_shares(rollouts):
-    shares = widgets.class_shares(rollouts, co2_share={"car": 3, "truck": 1, "bus": 1, "motorcycle": 0})
-    assert list(shares.columns) == ["vehicles", "momentum", "speed", "CO2"]
-    assert shares.sum().to_numpy() == pytest.approx(np.ones(4))
-    assert shares.loc["car", "CO2"] == pytest.approx(0.6)
-    heavy = shares.loc[["truck", "bus"]].sum()
-    assert heavy["momentum"] > heavy["vehicles"] and shares.loc["motorcycle", "momentum"] < 0.05
-    assert "CO2" not in widgets.class_shares(rollouts).columns
-
-
 def test_mass_figure_names_the_preferred_rollout(rollouts):
     fig = widgets.mass_figure(rollouts, {"truck": 20000.0})
     assert isinstance(fig, Figure) and len(fig.axes) == 2
-    means = {k: widgets.score(s, "momentum", {"truck": 20000.0}).mean() for k, s in rollouts.items()}
+    means = {k: rewards.score(s, "momentum", {"truck": 20000.0}).mean() for k, s in rollouts.items()}
     assert fig.get_suptitle().endswith(f"the momentum prefers {max(means, key=means.get)!r}")
     assert "truck 20,000" in fig.get_suptitle()
     bars = fig.axes[0].patches
@@ -209,3 +117,4 @@ def test_mass_explorer_rescores_on_every_change(rollouts, monkeypatch):
     assert masses["bus"] == 24000 and masses["car"] == 1500 and co2 == {"car": 1.0}
     reset.click()
     assert calls[-1][1]["bus"] == 12000
+

@@ -145,8 +145,9 @@ class FrameRecorder(StepHook):
     """
 
     def __init__(self, every_s: int = 1, tl_id: str | None = None):
-        if int(every_s) != every_s or every_s < 1:
-            raise ValueError(f"every_s={every_s!r}: record every 1, 2, 3... whole seconds.")
+        if not isinstance(every_s, (int, float)) or int(every_s) != every_s or every_s < 1:
+            raise ValueError(f"every_s={every_s!r}: record every 1, 2, 3... whole seconds "
+                             "(to run an episode without frames, use tsc_kit.run_episode).")
         self.every_s, self.tl_id = int(every_s), tl_id
         self.frames: list[Frame] = []
 

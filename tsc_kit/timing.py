@@ -47,6 +47,9 @@ class Timing:
         if self.min_green_s > self.max_green_s:
             raise ValueError(f"min_green_s={self.min_green_s} is above max_green_s={self.max_green_s}; "
                              "lower the minimum or raise the maximum.")
+        if self.yellow_s == self.delta_t and self.min_green_s == 0:
+            raise ValueError(f"yellow_s={self.yellow_s} fills the whole step, so min_green_s=0 would let a green "
+                             "end before it is ever shown; set min_green_s >= 1 or a shorter yellow.")
         if self.episode_s % self.delta_t:
             raise ValueError(f"episode_s={self.episode_s} is not a multiple of delta_t={self.delta_t}.")
 
