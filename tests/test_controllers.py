@@ -14,7 +14,6 @@ from tsc_kit.controllers import (
     best_phase,
     make_controller,
     mean_pcu,
-    snapshot_controller,
     webster_plan,
 )
 from tsc_kit.scenario import MIXES, Intersection, Movement
@@ -154,14 +153,3 @@ def test_make_controller_by_name_and_unknown_names_list_the_valid_ones():
     assert make_controller("max-pressure", queue="vehicles").queue == "vehicles"
     with pytest.raises(ValueError, match="actuated.*fixed-time.*lqf.*max-pressure"):
         make_controller("max_pressure")
-
-
-def test_snapshot_controller_wraps_a_function_of_the_snapshot():
-    def north_south_when_busy(s):
-        return 0 if s.lane_halting[:2].sum() > 2 else 1
-
-    c = snapshot_controller(north_south_when_busy)
-    assert c.name == "north_south_when_busy"
-    assert c(snapshot(halting=[3])) == 0 and c(snapshot(halting=[1])) == 1
-    with pytest.raises(TypeError):
-        snapshot_controller(3)

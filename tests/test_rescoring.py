@@ -8,18 +8,6 @@ from tsc_kit import rewards
 from tsc_kit.state import empty_snapshot
 
 
-@pytest.fixture(scope="module")
-def rollouts():
-    """Two short heterogeneous rollouts on the same demand, recorded once for the module."""
-    env = tsc_kit.make_env(seed=5, traffic="heterogeneous", episode_s=200)
-    recorded = {}
-    for name, policy in {"flicker": lambda s: 1 - s.green, "hold": lambda s: s.green}.items():
-        tsc_kit.run_episode(env, policy)
-        recorded[name] = env.snapshots
-    env.close()
-    return recorded
-
-
 def test_score_reproduces_the_env_rewards():
     for reward in ("momentum", "diff-waiting"):
         env = tsc_kit.make_env(seed=2, traffic="heterogeneous", reward=reward, episode_s=100)

@@ -11,18 +11,6 @@ from tsc_kit import rewards, widgets
 matplotlib.use("Agg")
 
 
-@pytest.fixture(scope="module")
-def rollouts():
-    """Two short heterogeneous rollouts on the same demand, recorded once for the module."""
-    env = tsc_kit.make_env(seed=5, traffic="heterogeneous", episode_s=200)
-    recorded = {}
-    for name, policy in {"flicker": lambda s: 1 - s.green, "hold": lambda s: s.green}.items():
-        tsc_kit.run_episode(env, policy)
-        recorded[name] = env.snapshots
-    env.close()
-    return recorded
-
-
 def test_reward_figure_names_the_preferred_rollout(rollouts):
     fig = widgets.reward_figure(rollouts, {"momentum": 1.0, "queue": 0.0})
     assert isinstance(fig, Figure) and len(fig.axes) == 2

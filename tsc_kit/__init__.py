@@ -5,7 +5,7 @@
 
 import gymnasium as gym
 
-from .controllers import CONTROLLERS, Controller, make_controller, snapshot_controller
+from .controllers import CONTROLLERS, Controller, make_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
 from .episode import as_policy, run_episode
 from .evaluate import evaluate
@@ -22,8 +22,7 @@ from .train import TABLE_I, plot_learning_curves, train_dqn
 
 __all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "Snapshot", "Timing",
            "TrafficSignalEnv", "combine", "make_env", "observe", "score", "score_table"]
-__all__ += ["CONTROLLERS", "Controller", "as_policy", "evaluate", "make_controller", "run_episode",
-            "snapshot_controller"]
+__all__ += ["CONTROLLERS", "Controller", "as_policy", "evaluate", "make_controller", "run_episode"]
 __all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_series", "seed_table",
             "summary_stats", "summary_table"]
 __all__ += ["PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_dqn"]

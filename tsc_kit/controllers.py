@@ -20,12 +20,12 @@ current green is among the best phases it stays (a switch costs a yellow); other
 with the lowest index wins.
 
 Make one by name with :func:`make_controller` (``"max-pressure"``, ``"lqf"``, ``"fixed-time"``,
-``"actuated"``), or turn your own function of a Snapshot into one with :func:`snapshot_controller`.
+``"actuated"``). Your own function of a Snapshot needs no wrapping: every runner takes it as it is
+(:func:`tsc_kit.run_episode`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -279,27 +279,6 @@ class Actuated(Controller):
 
     def act(self, snapshot: Snapshot) -> int:
         return snapshot.green
-
-
-class _FromSnapshot(Controller):
-    def __init__(self, fn: Callable[[Snapshot], int], name: str):
-        self.fn, self.name = fn, name
-
-    def act(self, snapshot: Snapshot) -> int:
-        return int(self.fn(snapshot))
-
-    def __repr__(self) -> str:
-        return f"snapshot_controller({self.name})"
-
-
-def snapshot_controller(fn: Callable[[Snapshot], int], name: str | None = None) -> Controller:
-    """Your own function ``fn(snapshot) -> green phase`` as a controller.
-
-    (A plain function given to :func:`tsc_kit.evaluate` receives the observation vector instead.)
-    """
-    if not callable(fn):
-        raise TypeError(f"snapshot_controller needs a function of a Snapshot, got {type(fn).__name__}.")
-    return _FromSnapshot(fn, name or getattr(fn, "__name__", "custom"))
 
 
 CONTROLLERS: dict[str, type[Controller]] = {

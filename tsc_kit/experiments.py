@@ -257,11 +257,6 @@ def _ordered(df: pd.DataFrame, traffic: str, keys: Iterable[str]) -> pd.DataFram
     return df.sort_values(["_order", *keys], kind="stable").drop(columns="_order").reset_index(drop=True)
 
 
-def episode_table(rows: pd.DataFrame) -> pd.DataFrame:
-    """Tables I/II's layout, mean +- std over every evaluation episode (all training seeds pooled)."""
-    return summary_table(rows)
-
-
 def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float = float("nan"),
                   where: str = "") -> dict[str, pd.DataFrame]:
     """Write the CSVs, tables, figures and logs of finished tasks into `out`."""
@@ -296,7 +291,7 @@ def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float 
                   "(controllers, which are not trained: over the evaluation episodes). Best per column "
                   "in bold.", "", markdown_table(seed_table(rows)), "",
                   "The same, mean ± std over all evaluation episodes pooled:", "",
-                  markdown_table(episode_table(rows)), "",
+                  markdown_table(summary_table(rows)), "",
                   f"The paper's Table {number}:", "", markdown_table(paper_table(traffic)), ""]
 
         series = _ordered(pd.concat([r["series"] for r in mine], ignore_index=True), traffic,

@@ -21,7 +21,6 @@ import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -467,9 +466,3 @@ def plot_signal_timeline(signals: Sequence[str], intersection: Intersection | No
     if len(runs):
         ax.set_xlim(runs.start_s.iloc[0], runs.end_s.iloc[-1])
     return ax.figure
-
-
-def save(fig: Figure, path: str | Path, dpi: int = 100) -> Path:
-    """Save a figure made by this module (they are not pyplot figures) to `path`."""
-    fig.savefig(path, dpi=dpi)
-    return Path(path)
