@@ -1,0 +1,88 @@
+"""The shipped reproduction (results/paper, or $TSC_KIT_RESULTS) is what the kit makes again, exactly.
+
+Regression checks that used to sit in lessons 03-05: the shipped checkpoints re-evaluate to the
+shipped CSVs row for row, their CO2 per vehicle class adds up to the shipped ``co2_g``, and the
+shipped ``tables.md`` is the tables made from the CSVs. Seeds, preset and files come from
+``run.json`` through :mod:`tsc_kit.shipped`.
+"""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import tsc_kit
+from tsc_kit import emissions, shipped
+from tsc_kit.experiments import TRAFFICS, grid_methods
+from tsc_kit.tables import markdown_table, paper_table, seed_table, summary_table
+
+METRICS = list(tsc_kit.METRICS)
+KEY = ["method", "train_seed", "eval_seed"]
+
+
+@pytest.fixture(scope="module")
+def run():
+    return shipped.run_info()
+
+
+@pytest.fixture(scope="module")
+def episode(run):
+    return {"episode_s": run["preset"]["episode_s"]}
+
+
+def shipped_rows(traffic, method, train_seed, eval_seeds):
+    """The shipped rows of one method (and training seed), one per evaluation seed, in seed order."""
+    rows = shipped.load_rows(traffic)
+    trained = rows["train_seed"].isna() if train_seed is None else rows["train_seed"] == train_seed
+    mine = rows[(rows["method"] == method) & trained & rows["eval_seed"].isin(eval_seeds)]
+    mine = mine.sort_values("eval_seed").reset_index(drop=True)
+    assert list(mine["eval_seed"]) == sorted(eval_seeds), f"the shipped {traffic}.csv lacks episodes of {method}"
+    return mine
+
+
+def test_a_shipped_checkpoint_re_evaluates_to_its_shipped_rows(run, episode):
+    """Lesson 03, section 3: evaluation is deterministic and the checkpoint is the model evaluated."""
+    seeds, train_seed = run["eval_seeds"], run["preset"]["train_seeds"][0]
+    path = shipped.checkpoint("homogeneous", "momentum", train_seed)
+    again = tsc_kit.evaluate(path, "homogeneous", seeds=seeds, name="dqn-momentum", **episode)
+    committed = shipped_rows("homogeneous", "dqn-momentum", train_seed, seeds)
+    assert list(again["eval_seed"]) == list(committed["eval_seed"])
+    pd.testing.assert_frame_equal(again[METRICS], committed[METRICS], check_dtype=False, check_exact=True)
+
+
+@pytest.mark.parametrize("traffic", TRAFFICS)
+def test_every_method_of_the_grid_re_evaluates_to_the_shipped_csv(run, episode, traffic):
+    """Lesson 03, section 4, on the whole grid: every DQN run (every reward and training seed) and
+    every controller gives the shipped CSV's row of the first evaluation seed, exactly."""
+    seeds = run["eval_seeds"][:1]
+    train_seeds = run["preset"]["train_seeds"]
+    runs = [(m, s) for m in grid_methods(traffic) for s in (train_seeds if m.startswith("dqn-") else [None])]
+    assert any(s is not None for _, s in runs) and ("max-pressure", None) in runs
+    mine, theirs = [], []
+    for method, train_seed in runs:
+        policy = method if train_seed is None else shipped.checkpoint(traffic, method.removeprefix("dqn-"), train_seed)
+        mine.append(tsc_kit.evaluate(policy, traffic, seeds=seeds, name=method, **episode)
+                    .assign(train_seed=train_seed))
+        theirs.append(shipped_rows(traffic, method, train_seed, seeds))
+    mine = pd.concat(mine, ignore_index=True).astype({"train_seed": "Int64"}).set_index(KEY)[METRICS]
+    theirs = pd.concat(theirs, ignore_index=True).set_index(KEY)[METRICS]
+    assert len(mine) == len(runs) * len(seeds)
+    pd.testing.assert_frame_equal(mine, theirs, check_dtype=False, check_exact=True)
+
+
+def test_the_co2_per_vehicle_class_adds_up_to_the_shipped_co2(run, episode):
+    """Lesson 04, section 4: the per-vehicle recorder sees the episode the shipped CSV holds."""
+    seed, train_seed = run["eval_seeds"][0], run["preset"]["train_seeds"][0]
+    committed = shipped_rows("heterogeneous", "dqn-momentum", train_seed, [seed]).iloc[0]
+    path = shipped.checkpoint("heterogeneous", "momentum", train_seed)
+    metrics, vehicles = emissions.record_vehicles(path, "heterogeneous", seed, **episode)
+    assert all(metrics[m] == committed[m] for m in METRICS), {m: (metrics[m], committed[m]) for m in METRICS}
+    assert np.isclose(vehicles["co2_g"].sum(), committed["co2_g"], rtol=1e-9, atol=0)
+
+
+@pytest.mark.parametrize("traffic", TRAFFICS)
+def test_the_shipped_tables_are_made_from_the_shipped_csvs(traffic):
+    """Lesson 05, section 2: tables.md holds the tables made from the CSVs, and the paper's beside them."""
+    written = (shipped.results_dir() / "tables.md").read_text()
+    rows = shipped.load_rows(traffic)
+    for table in (seed_table(rows), summary_table(rows), paper_table(traffic)):
+        assert markdown_table(table) in written, f"{traffic}: tables.md differs from\n{markdown_table(table)}"
