@@ -30,7 +30,7 @@ def test_reward_explorer_rescores_on_every_change(rollouts, monkeypatch):
     assert len(mass_sliders) == 4
     sliders[3].value = 0.5  # queue
     next(s for s in mass_sliders if s.description == "mass truck (kg)").value = 20000
-    (rollouts_arg, weights, masses, normalise, _), _ = calls[-1]
+    (rollouts_arg, weights, masses, normalise), _ = calls[-1]
     assert weights["queue"] == 0.5 and weights["momentum"] == 1.0 and masses["truck"] == 20000 and normalise
 
 

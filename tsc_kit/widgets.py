@@ -125,17 +125,17 @@ def phase_stepper(env, *, radius_m: float = 100.0):
 # ----------------------------------------------------------------------------- notebook 02
 def reward_figure(rollouts: Rollouts, weights: Mapping[str, float],
                   masses: Mapping[str, float] | None = None, normalise: bool = True,
-                  delta_t: float = 5.0, smooth: int = 6) -> Figure:
+                  smooth: int = 6) -> Figure:
     """The rollouts re-scored by a weighted reward: the reward over time (left, a rolling mean of
     `smooth` steps) and its mean per step (right, the preferred rollout marked) (notebook 02)."""
     scores = combined_scores(rollouts, weights, masses, normalise)
     fig = Figure(figsize=(11, 3.8), layout="constrained")
     left, right = fig.subplots(1, 2, width_ratios=(2, 1))
     for name, values in scores.items():
-        t = delta_t * np.arange(1, len(values) + 1)
+        t = [s.time_s for s in rollouts[name][1:]]  # step k ends at snapshot k + 1
         left.plot(t, pd.Series(values).rolling(smooth, min_periods=1).mean(), label=name, lw=1.2)
     left.set_xlabel("time (s)")
-    left.set_ylabel("reward per step" + (" (normalised)" if normalise else ""))
+    left.set_ylabel(f"reward per step, rolling mean of {smooth}" + (" (normalised)" if normalise else ""))
     left.legend(fontsize=8, ncol=2)
     means = pd.Series({k: v.mean() for k, v in scores.items()})
     best = means.idxmax()
@@ -149,7 +149,7 @@ def reward_figure(rollouts: Rollouts, weights: Mapping[str, float],
 
 
 def reward_explorer(rollouts: Rollouts, weights: Mapping[str, float] | None = None,
-                    normalise: bool = True, delta_t: float = 5.0):
+                    normalise: bool = True):
     """Sliders for the weight of every reward term and the mass of every vehicle type; the
     recorded rollouts are re-scored at every change (notebook 02). The figure is
     :func:`reward_figure`."""
@@ -171,7 +171,7 @@ def reward_explorer(rollouts: Rollouts, weights: Mapping[str, float] | None = No
         with out:
             clear_output(wait=True)
             display(reward_figure(rollouts, {n: s.value for n, s in weight_sliders.items()},
-                                  {t: s.value for t, s in mass_sliders.items()}, scale.value, delta_t))
+                                  {t: s.value for t, s in mass_sliders.items()}, scale.value))
 
     for control in [*weight_sliders.values(), *mass_sliders.values(), scale]:
         control.observe(update, "value")
