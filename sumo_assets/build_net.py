@@ -1,6 +1,7 @@
-"""Rebuild intersection.net.xml from the plain XML sources in src/:  python sumo_assets/build_net.py"""
+"""Rebuild the shipped nets from their plain XML sources (src/ folders):  python sumo_assets/build_net.py"""
 
-from tsc_kit.scenario import build_net
+from tsc_kit.scenario import NETS, build_net
 
 if __name__ == "__main__":
-    print(f"wrote {build_net()}")
+    for name in NETS:
+        print(f"wrote {build_net(name)}")

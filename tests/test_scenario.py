@@ -13,9 +13,11 @@ def without_header(text: str) -> str:
     return re.sub(r"<!--.*?-->", "", text, count=1, flags=re.S)
 
 
-def test_committed_net_matches_its_sources(tmp_path):
-    rebuilt = scenario.build_net(tmp_path / "rebuilt.net.xml").read_text()
-    assert without_header(rebuilt) == without_header(scenario.NET_FILE.read_text())
+@pytest.mark.parametrize("name", list(scenario.NETS))
+def test_committed_nets_match_their_sources(name, tmp_path):
+    rebuilt = scenario.build_net(name, tmp_path / "rebuilt.net.xml").read_text()
+    committed = scenario.NETS[name] / f"{name}.net.xml"
+    assert without_header(rebuilt) == without_header(committed.read_text())
 
 
 def test_intersection_is_four_arms_two_phases():

@@ -184,26 +184,33 @@ def mean_pcu(mix: dict) -> float:
 
 def webster_plan(intersection: Intersection, demand_ranges: dict = DEMAND_RANGES, pcu: float = 1.0,
                  yellow_s: int = 2, delta_t: int = 5, min_green_s: int = 5, max_green_s: int = 50,
-                 saturation_flow: float = SATURATION_FLOW, startup_lost_s: float = STARTUP_LOST_S
-                 ) -> WebsterPlan:
-    """Webster's plan for the mean demand: every route at the middle of its range in `demand_ranges`.
+                 saturation_flow: float = SATURATION_FLOW, startup_lost_s: float = STARTUP_LOST_S,
+                 rates: dict[tuple[str, str], float] | None = None) -> WebsterPlan:
+    """Webster's plan over all green phases for the mean demand: every route at the middle of its
+    range in `demand_ranges`, or the `rates` (veh/h per (incoming edge, outgoing edge)) of a route file.
 
-    Assumptions, written down: the vehicles of an approach spread evenly over its lanes; a phase's
-    critical flow ratio is that of its busiest approach; the saturation flow is `saturation_flow`
-    PCU per hour of green per lane (the permissive left turns' loss to oncoming traffic is
-    ignored); each phase loses its yellow and `startup_lost_s`. `pcu` converts vehicles to
-    passenger-car units (see :func:`mean_pcu`).
+    Assumptions, written down: a route's vehicles spread evenly over the lanes that lead to its exit;
+    a phase's critical flow ratio is that of its busiest lane (the flow of the movements it lets go
+    there); the saturation flow is `saturation_flow` PCU per hour of green per lane (the permissive
+    left turns' loss to oncoming traffic is ignored); each phase loses its yellow and
+    `startup_lost_s`. `pcu` converts vehicles to passenger-car units (see :func:`mean_pcu`).
     """
     x = intersection
-    flow = {}  # PCU per hour arriving on each incoming edge
-    for a, _, d in x.routes:
-        low, high = demand_ranges[d]
-        flow[a] = flow.get(a, 0.0) + pcu * (low + high) / 2.0
-    lanes = {a: sum(1 for lane in x.in_lanes if lane.rsplit("_", 1)[0] == a) for a in flow}
+    edge = lambda lane: lane.rsplit("_", 1)[0]
+    if rates is None:
+        rates = {(a, b): (demand_ranges[d][0] + demand_ranges[d][1]) / 2.0 for a, b, d in x.routes}
+    share = {}  # (incoming lane, exit edge) -> PCU per hour
+    for (a, b), rate in rates.items():
+        lanes = {m.in_lane for m in x.movements
+                 if edge(x.in_lanes[m.in_lane]) == a and edge(x.out_lanes[m.out_lane]) == b}
+        for lane in lanes:
+            share[(lane, b)] = pcu * rate / len(lanes)
     ratios = []
     for g in range(len(x.greens)):
-        edges = {x.in_lanes[m.in_lane].rsplit("_", 1)[0] for m in x.served(g)}
-        ratios.append(max(flow.get(a, 0.0) / (lanes.get(a, 1) * saturation_flow) for a in edges))
+        lane_flow = {}
+        for lane, b in {(m.in_lane, edge(x.out_lanes[m.out_lane])) for m in x.served(g)}:
+            lane_flow[lane] = lane_flow.get(lane, 0.0) + share.get((lane, b), 0.0)
+        ratios.append(max(lane_flow.values(), default=0.0) / saturation_flow)
     Y = sum(ratios)
     if Y >= 1.0:
         raise ValueError(f"the demand needs Y = {Y:.2f} >= 1 of the saturation flow: no fixed plan can "
@@ -242,8 +249,14 @@ class FixedTime(Controller):
                 raise ValueError(f"slots_s has {len(self.slots_s)} durations but the signal has "
                                  f"{len(env.intersection.greens)} green phases.")
             return
+        rates = None
+        if env.route_files:  # a user's demand: the rates of its route files during the episode
+            from .routes import read_streams, stream_rates
+
+            pairs = {(a, b) for a, b, _ in env.intersection.routes}
+            rates = stream_rates(read_streams(env.route_files), pairs, env.begin_s, env.episode_s)
         self.plan = webster_plan(env.intersection, env.demand_ranges, mean_pcu(env.mix), env.yellow_s,
-                                 env.delta_t, env.min_green_s, env.max_green_s)
+                                 env.delta_t, env.min_green_s, env.max_green_s, rates=rates)
 
     def slots(self) -> tuple[int, ...]:
         """The seconds of each phase in the cycle (Webster's for the kit's defaults before reset)."""
@@ -260,13 +273,33 @@ class FixedTime(Controller):
         return int(np.searchsorted(ends, t, side="right"))
 
 
-class Actuated(Controller):
-    """SUMO's own gap-based actuated program (``sumo_assets/actuated.add.xml``).
+def actuated_program(intersection: Intersection, timing) -> str:
+    """SUMO's gap-based actuated logic on the greens of any one-signal net, as an additional file.
 
-    Each green lasts 5-50 s and is extended while detectors on the incoming lanes keep seeing
-    vehicles less than 3 s apart; the yellow is 2 s. SUMO drives the signal (the environment is
-    made with ``tls_program="actuated"`` and ignores actions), so ``act`` only echoes the green.
-    Queues and ties: SUMO's detectors decide, not the snapshot.
+    Every green in turn lasts ``min_green_s``-``max_green_s`` and is extended while the detectors
+    SUMO places on the incoming lanes see vehicles less than 3 s apart; between two greens the
+    program's own yellow (or the derived one) for ``yellow_s``.
+    """
+    x, n = intersection, len(intersection.greens)
+    phases = []
+    for g, state in enumerate(x.greens):
+        phases.append(f'        <phase duration="30" minDur="{timing.min_green_s}" maxDur="{timing.max_green_s}" '
+                      f'state="{state}"/>')
+        if timing.yellow_s:
+            phases.append(f'        <phase duration="{timing.yellow_s}" state="{x.yellow(g, (g + 1) % n)}"/>')
+    return "\n".join([
+        "<additional>", f'    <tlLogic id="{x.tl_id}" type="actuated" programID="actuated" offset="0">',
+        '        <param key="max-gap" value="3.0"/>', '        <param key="detector-gap" value="2.0"/>',
+        '        <param key="passing-time" value="2.0"/>', *phases, "    </tlLogic>", "</additional>", ""])
+
+
+class Actuated(Controller):
+    """SUMO's own gap-based actuated program (:func:`actuated_program`), on any one-signal net.
+
+    Each green lasts 5-50 s (the env's minimum and maximum green) and is extended while detectors
+    on the incoming lanes keep seeing vehicles less than 3 s apart; the yellow is the env's. SUMO
+    drives the signal (the environment is made with ``tls_program="actuated"`` and ignores
+    actions), so ``act`` only echoes the green. Queues and ties: SUMO's detectors decide.
     """
 
     name = "actuated"

@@ -16,24 +16,19 @@ from __future__ import annotations
 import shutil
 import tempfile
 import weakref
-from collections.abc import Callable
+import zlib
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
 
 from . import sumo
+from .controllers import actuated_program
 from .metrics import EpisodeRecorder
 from .rewards import get_reward
-from .scenario import (
-    ACTUATED_FILE,
-    DEMAND_RANGES,
-    NET_FILE,
-    Intersection,
-    check_route_file,
-    resolve_mix,
-    write_demand,
-)
+from .routes import check_route_files, read_sumocfg
+from .scenario import CAR_SPACE_M, DEMAND_RANGES, HALTING_SPEED, NET_FILE, Intersection, resolve_mix, write_demand
 from .state import Snapshot, observe
 from .timing import SignalClock, Timing
 
@@ -53,31 +48,52 @@ class TrafficSignalEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, reward: str | Callable = "momentum", traffic: str | dict = "homogeneous",
+    def __init__(self, reward: str | Callable = "momentum", traffic: str | dict | None = None,
                  seed: int | None = None, net_file: str | Path | None = None,
-                 route_file: str | Path | None = None, delta_t: int = 5, yellow_s: int = 2,
-                 min_green_s: int = 5, max_green_s: int = 50, episode_s: int = 1000,
-                 demand_ranges: dict | None = None, tls_program: str | None = None,
-                 sumo_args: tuple[str, ...] = ()):
+                 route_file: str | Path | Sequence[str | Path] | None = None, sumocfg: str | Path | None = None,
+                 begin_s: float | None = None, delta_t: int = 5, yellow_s: int = 2, min_green_s: int = 5,
+                 max_green_s: int = 50, episode_s: int = 1000, demand_ranges: dict | None = None,
+                 tls_program: str | None = None, penetration_rate: float = 1.0,
+                 sensing_range_m: float | None = None, sumo_args: tuple[str, ...] = ()):
         self.timing = Timing(delta_t, yellow_s, min_green_s, max_green_s, episode_s)
         self.reward_name = reward if isinstance(reward, str) else getattr(reward, "__name__", "custom")
         self.reward_fn = get_reward(reward)
-        self.mix = resolve_mix(traffic)
-        self.traffic = traffic if isinstance(traffic, str) else "custom"
-        self.intersection = Intersection.from_net(net_file or NET_FILE)
-        self.route_file = Path(route_file) if route_file is not None else None
-        if self.route_file is not None:
-            check_route_file(self.route_file, self.intersection)
+        config = read_sumocfg(sumocfg) if sumocfg is not None else {}
+        self.intersection = Intersection.from_net(net_file or config.get("net_file") or NET_FILE)
+        if route_file is not None:
+            route_files = [route_file] if isinstance(route_file, (str, Path)) else list(route_file)
+        else:
+            route_files = config.get("route_files", [])
+        self.route_files = tuple(Path(f) for f in route_files)
+        self.additional_files = tuple(config.get("additional_files", ()))
+        self.begin_s = float(config.get("begin_s", 0.0) if begin_s is None else begin_s)
+        if not (self.begin_s >= 0 and self.begin_s.is_integer()):
+            raise ValueError(f"begin_s={begin_s!r}: the episode starts at a whole second >= 0 of simulation time.")
+        if self.route_files and traffic is not None:
+            raise ValueError("traffic= sets the mix of the kit's own generated demand; a route file brings its own "
+                             "vehicles and types. Leave traffic out, or change the vTypes in the route file.")
+        self.mix = resolve_mix(traffic or "homogeneous")
+        self.traffic = "route file" if self.route_files else traffic if isinstance(traffic, str) else \
+            "homogeneous" if traffic is None else "custom"
+        if self.route_files:
+            edges = _net_edges(self.intersection.net_file)
+            check_route_files(self.route_files, edges, self.begin_s, self.timing.episode_s)
         self.demand_ranges = dict(demand_ranges or DEMAND_RANGES)
         missing = {m.direction.lower() for m in self.intersection.movements} - set(self.demand_ranges) - {"t"}
-        if missing and self.route_file is None:
+        if missing and not self.route_files:
             raise ValueError(f"demand_ranges lacks the directions {sorted(missing)}.")
-        if tls_program not in (None, "actuated"):
-            raise ValueError(f"tls_program={tls_program!r}: use None (the agent controls the signal) "
-                             "or 'actuated' (SUMO's own actuated program; actions are ignored).")
-        if tls_program and self.intersection.net_file.resolve() != NET_FILE.resolve():
-            raise ValueError("tls_program='actuated' is defined for the kit's own intersection only.")
+        if tls_program not in (None, "actuated", "static"):
+            raise ValueError(f"tls_program={tls_program!r}: use None (the agent controls the signal), 'actuated' "
+                             "(SUMO's gap-based actuated logic on the net's greens) or 'static' (the net's own "
+                             "fixed program); with either of the last two, actions are ignored.")
         self.tls_program = tls_program
+        if not 0.0 <= penetration_rate <= 1.0:
+            raise ValueError(f"penetration_rate={penetration_rate!r}: the share of vehicles that report to the "
+                             "signal is between 0 and 1 (default 1: every vehicle).")
+        if sensing_range_m is not None and not sensing_range_m > 0:
+            raise ValueError(f"sensing_range_m={sensing_range_m!r}: give the detectors' reach from the stop line "
+                             "in metres (> 0), or None for the whole lane.")
+        self.penetration_rate, self.sensing_range_m = float(penetration_rate), sensing_range_m
         self.sumo_args = tuple(sumo_args)
         self._first_seed = seed
 
@@ -86,7 +102,7 @@ class TrafficSignalEnv(gym.Env):
         self.observation_space = gym.spaces.Box(0.0, 1.0, (n_green + 1 + 2 * n_lanes,), np.float32)
         self._workdir = Path(tempfile.mkdtemp(prefix="tsc_kit_"))
         weakref.finalize(self, shutil.rmtree, self._workdir, True)  # removed with the env
-        self.clock = SignalClock(self.intersection.greens, self.timing)
+        self.clock = SignalClock(self.intersection.greens, self.timing, self.intersection.yellows)
         self._running = False
         self.episode_seed: int | None = None
         self.recorder: EpisodeRecorder | None = None
@@ -105,17 +121,22 @@ class TrafficSignalEnv(gym.Env):
             seed, self._first_seed = self._first_seed, None
         super().reset(seed=seed)
         self.episode_seed = int(seed) if seed is not None else int(self.np_random.integers(TRAIN_SEEDS_BELOW))
-        route_file = self.route_file
-        if route_file is None:
-            self._workdir.mkdir(exist_ok=True)  # again, after a close()
-            route_file = self._workdir / "demand.rou.xml"
-            write_demand(route_file, self.episode_seed, self.intersection, self.mix, self.episode_s,
-                         self.demand_ranges)
-        sumo.start(["-n", str(self.intersection.net_file), "-r", str(route_file),
-                    "--seed", str(self.episode_seed % 2**31), "--step-length", "1",
+        self._workdir.mkdir(exist_ok=True)  # again, after a close()
+        route_files = list(self.route_files)
+        if not route_files:
+            route_files = [self._workdir / "demand.rou.xml"]
+            write_demand(route_files[0], self.episode_seed, self.intersection, self.mix, self.episode_s,
+                         self.demand_ranges, self.begin_s)
+        additional = list(self.additional_files)
+        if self.tls_program == "actuated":
+            additional.append(self._workdir / "actuated.add.xml")
+            additional[-1].write_text(actuated_program(self.intersection, self.timing))
+        sumo.start(["-n", str(self.intersection.net_file), "-r", ",".join(map(str, route_files)),
+                    *(["--additional-files", ",".join(map(str, additional))] if additional else []),
+                    "--begin", f"{self.begin_s:g}", "--seed", str(self.episode_seed % 2**31), "--step-length", "1",
                     "--waiting-time-memory", str(self.episode_s + 1), "--time-to-teleport", "-1",
                     "--no-step-log", "--no-warnings", "--duration-log.disable",
-                    "--xml-validation", "never", *self._program_args(), *self.sumo_args], owner=self)
+                    "--xml-validation", "never", *self.sumo_args], owner=self)
         self._step = sumo.libsumo().simulationStep  # (it also runs the StepHooks' listeners)
         self._raw = sumo.fast()
         self._edges = list(self._raw.edge_getIDList())  # internal edges included
@@ -124,10 +145,12 @@ class TrafficSignalEnv(gym.Env):
         self.clock.reset()
         self._shown = None  # the state last sent to SUMO
         if self.tls_program:
-            self._raw.trafficlight_setProgram(self.intersection.tl_id, self.tls_program)
+            program = self.intersection.program_id if self.tls_program == "static" else "actuated"
+            self._raw.trafficlight_setProgram(self.intersection.tl_id, program)
         else:
             self._show(self.clock.state)
-        self._time = 0
+        self._equipped: dict[str, bool] = {}
+        self._time = int(self.begin_s)
         self._running = True
         self.snapshots = [self._snapshot()]
         self.actions: list[int] = []
@@ -149,8 +172,8 @@ class TrafficSignalEnv(gym.Env):
         self.snapshots.append(now)
         self.actions.append(action)
         self.rewards.append(reward)
-        truncated = self._time >= self.episode_s
-        info = {"time_s": float(self._time), "green": now.green, "refused": refused}
+        truncated = now.time_s >= self.episode_s
+        info = {"time_s": now.time_s, "green": now.green, "refused": refused}
         if truncated:
             self.recorder.backlog = len(self._raw.simulation_getPendingVehicles())
             info.update(self.recorder.metrics())
@@ -182,9 +205,6 @@ class TrafficSignalEnv(gym.Env):
             self._raw.trafficlight_setRedYellowGreenState(self.intersection.tl_id, state)
             self._shown = state
 
-    def _program_args(self) -> list[str]:
-        return ["--additional-files", str(ACTUATED_FILE)] if self.tls_program else []
-
     def _second(self) -> None:
         """One simulation second: the signal clock, SUMO's step, and the metrics' record."""
         raw = self._raw
@@ -202,7 +222,7 @@ class TrafficSignalEnv(gym.Env):
         arrived = raw.simulation_getArrivedIDList()
         travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
         self.recorder.second(
-            self._time,
+            self._time - self.begin_s,
             sum(map(raw.lane_getLastStepHaltingNumber, self.intersection.in_lanes)),
             sum(map(raw.edge_getLastStepHaltingNumber, self._edges)),
             sum(map(raw.edge_getCO2Emission, self._edges)),
@@ -215,26 +235,60 @@ class TrafficSignalEnv(gym.Env):
         raw, x = self._raw, self.intersection
         ids, lanes = [], []
         for k, lane in enumerate(x.in_lanes):
-            on_lane = raw.lane_getLastStepVehicleIDs(lane)
+            on_lane = self._seen(raw.lane_getLastStepVehicleIDs(lane), lane, from_end=True)
             ids.extend(on_lane)
             lanes.extend([k] * len(on_lane))
+        if self._full_sensing:
+            out_vehicles = np.array([raw.lane_getLastStepVehicleNumber(o) for o in x.out_lanes])
+            out_halting = np.array([raw.lane_getLastStepHaltingNumber(o) for o in x.out_lanes])
+        else:
+            out = [self._seen(raw.lane_getLastStepVehicleIDs(o), o, from_end=False) for o in x.out_lanes]
+            out_vehicles = np.array([len(v) for v in out])
+            out_halting = np.array([sum(raw.vehicle_getSpeed(i) < HALTING_SPEED for i in v) for v in out])
         return Snapshot(
-            time_s=float(self._time),
+            time_s=float(self._time - self.begin_s),
             green=self.clock.next_green,
             n_green=len(x.greens),
             green_time_s=float(self.clock.green_time_s),
             min_green_ok=self.clock.min_green_ok,
-            lane_capacity=x.in_capacity,
-            out_vehicles=np.array([raw.lane_getLastStepVehicleNumber(o) for o in x.out_lanes]),
-            out_halting=np.array([raw.lane_getLastStepHaltingNumber(o) for o in x.out_lanes]),
+            lane_capacity=self._capacity(x.in_capacity),
+            out_vehicles=out_vehicles,
+            out_halting=out_halting,
             veh_lane=np.array(lanes, dtype=int),
             speed=np.array([raw.vehicle_getSpeed(i) for i in ids], dtype=float),
             mass=np.array([raw.vehicle_getMass(i) for i in ids], dtype=float),
             waiting=np.array([raw.vehicle_getAccumulatedWaitingTime(i) for i in ids], dtype=float),
             veh_type=tuple(raw.vehicle_getTypeID(i) for i in ids),
             veh_id=tuple(ids),
-            out_capacity=x.out_capacity,
+            out_capacity=self._capacity(x.out_capacity),
         )
+
+    # ------------------------------------------------------------------ what the signal can sense
+    @property
+    def _full_sensing(self) -> bool:
+        return self.penetration_rate >= 1.0 and self.sensing_range_m is None
+
+    def _capacity(self, capacity: np.ndarray) -> np.ndarray:
+        """Vehicles that fit on the stretch of each lane the detectors cover."""
+        if self.sensing_range_m is None:
+            return capacity
+        return np.minimum(capacity, max(self.sensing_range_m / CAR_SPACE_M, 1.0))
+
+    def _seen(self, ids, lane: str, from_end: bool) -> list[str]:
+        """The vehicles of `ids` on `lane` that the signal sees: equipped ones (a seeded share of
+        ``penetration_rate``) within ``sensing_range_m`` of the stop line (the lane's start for exits)."""
+        if self._full_sensing:
+            return list(ids)
+        raw, reach = self._raw, self.sensing_range_m
+        length = raw.lane_getLength(lane) if from_end else 0.0
+        seen = []
+        for vid in ids:
+            if vid not in self._equipped:  # the same vehicles for the same seed, whatever the policy
+                draw = zlib.crc32(f"{self.episode_seed}:{vid}".encode()) / 2**32
+                self._equipped[vid] = draw < self.penetration_rate
+            if self._equipped[vid] and (reach is None or abs(length - raw.vehicle_getLanePosition(vid)) <= reach):
+                seen.append(vid)
+        return seen
 
     def _check_running(self) -> None:
         if not self._running:
@@ -247,7 +301,13 @@ class TrafficSignalEnv(gym.Env):
                 "the newer one, or call reset() on this one to start it again.")
 
 
-def make_env(reward: str | Callable = "momentum", traffic: str | dict = "homogeneous",
+def _net_edges(net_file: Path) -> set[str]:
+    import sumolib
+
+    return {e.getID() for e in sumolib.net.readNet(str(net_file)).getEdges()}
+
+
+def make_env(reward: str | Callable = "momentum", traffic: str | dict | None = None,
              seed: int | None = None, **options) -> TrafficSignalEnv:
     """The kit's environment; see :class:`TrafficSignalEnv` for the keywords. Notebook 01."""
     return TrafficSignalEnv(reward=reward, traffic=traffic, seed=seed, **options)

@@ -158,7 +158,7 @@ def run_episode(env, policy, *, seed: int | None = None, steps: int | None = Non
 
 
 @contextlib.contextmanager
-def policy_env(policy: Policy, traffic="homogeneous", seed: int | None = None, **env_options):
+def policy_env(policy: Policy, traffic=None, seed: int | None = None, **env_options):
     """A fresh environment for `policy` (with the keywords it needs), closed afterwards."""
     env = make_env(reward="queue", traffic=traffic, seed=seed, **{**env_options, **policy.env_options})
     try:

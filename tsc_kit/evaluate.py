@@ -37,7 +37,7 @@ def _run_chunk(policy: Policy, seeds, traffic, series, env_options):
     return done
 
 
-def evaluate(policy, traffic: str | dict = "homogeneous", seeds: Sequence[int] | None = None,
+def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | None = None,
              jobs: int = 1, *, series: bool = False, name: str | None = None, **env_options):
     """Evaluate `policy` on one episode per seed; a DataFrame with one row per episode.
 
@@ -61,8 +61,9 @@ def evaluate(policy, traffic: str | dict = "homogeneous", seeds: Sequence[int] |
     jobs = (os.cpu_count() or 1) if jobs == -1 else int(jobs)
     if jobs < 1:
         raise ValueError(f"jobs={jobs}: use a positive number of processes (or -1 for every core).")
-    traffic_name = traffic if isinstance(traffic, str) else "custom"
-    make_env(traffic=traffic, **{**env_options, **pol.env_options}).close()  # bad options fail here
+    probe = make_env(traffic=traffic, **{**env_options, **pol.env_options})  # bad options fail here
+    traffic_name = probe.traffic
+    probe.close()
 
     jobs = min(jobs, len(seeds))
     if jobs == 1:

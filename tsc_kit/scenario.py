@@ -13,7 +13,7 @@ from __future__ import annotations
 import functools
 import subprocess
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -23,13 +23,12 @@ from .timing import yellow_between
 
 NET_FILE = ASSETS / "intersection.net.xml"
 VTYPES_FILE = ASSETS / "vtypes.xml"
-ACTUATED_FILE = ASSETS / "actuated.add.xml"  # SUMO's actuated program for the same two phases
-NET_SOURCES = {  # netconvert option -> plain XML source, all in sumo_assets/src
-    "--node-files": "intersection.nod.xml",
-    "--edge-files": "intersection.edg.xml",
-    "--connection-files": "intersection.con.xml",
-    "--tllogic-files": "intersection.tll.xml",
+PROTECTED_LEFT = ASSETS / "protected_left"  # a second junction: four greens, a 7:00 morning peak
+NETS = {  # the shipped nets, each built by netconvert from plain XML sources <folder>/src/<name>.*.xml
+    "intersection": ASSETS,
+    "protected_left": PROTECTED_LEFT,
 }
+NET_SOURCES = {"--node-files": "nod", "--edge-files": "edg", "--connection-files": "con", "--tllogic-files": "tll"}
 
 CAR_SPACE_M = 7.5  # a passenger car's length (5 m) plus its minimum gap (2.5 m)
 HALTING_SPEED = 0.1  # m/s; below it a vehicle counts as halting (SUMO's threshold)
@@ -75,10 +74,13 @@ class Intersection:
     movements: tuple[Movement, ...]
     greens: tuple[str, ...]  # signal state of each green phase; the action picks one
     routes: tuple[tuple[str, str, str], ...]  # (from edge, to edge, direction) for the demand
+    yellows: dict = field(default_factory=dict)  # (green, next green) -> the program's own yellow state
+    program_id: str = "0"  # the net's own (static) program
 
     def yellow(self, green: int, target: int) -> str:
-        """Yellow state between two greens: links that lose their green show yellow."""
-        return yellow_between(self.greens[green], self.greens[target])
+        """Yellow state between two greens: the program's own where it has one, else the links that
+        lose their green show yellow."""
+        return self.yellows.get((green, target)) or yellow_between(self.greens[green], self.greens[target])
 
     def served(self, green: int) -> list[Movement]:
         """Movements that have green (G or g) in a green phase."""
@@ -116,28 +118,46 @@ class Intersection:
             Movement(in_lanes.index(a.getID()), out_lanes.index(b.getID()), k, directions.get(k, "s"))
             for a, b, k in links
         )
-        programs = list(tls.getPrograms().values())
-        greens = () if not programs else tuple(dict.fromkeys(
-            p.state for p in programs[0].getPhases() if "y" not in p.state and any(s in "Gg" for s in p.state)
-        ))
+        programs = tls.getPrograms()
+        program_id = next(iter(programs), "0")
+        phases = [p.state for p in programs[program_id].getPhases()] if programs else []
+        is_green = lambda state: "y" not in state and any(s in "Gg" for s in state)
+        greens = tuple(dict.fromkeys(p for p in phases if is_green(p)))
         if len(greens) < 2:
-            raise ValueError(f"traffic light {tls.getID()} in {path} needs at least two green phases.")
+            raise ValueError(f"traffic light {tls.getID()} in {path} has {len(greens)} green phase(s); the "
+                             "agent chooses between greens, so the program needs at least two.")
+        yellows = {}  # the first yellow after each green, before the next green of the program
+        for k, state in enumerate(phases):
+            if is_green(state):
+                after = phases[k + 1:] + phases[:k + 1]
+                nxt = next(j for j, p in enumerate(after) if is_green(p))
+                yellow = next((p for p in after[:nxt] if "y" in p), None)
+                if yellow and after[nxt] != state:
+                    yellows[(greens.index(state), greens.index(after[nxt]))] = yellow
         routes = tuple(dict.fromkeys(
             (a.getEdge().getID(), b.getEdge().getID(), m.direction.lower())
             for (a, b, _), m in zip(links, movements) if m.direction != "t"
         ))
         capacity = lambda lanes: np.array([max(lane_length[x] / CAR_SPACE_M, 1.0) for x in lanes])
         return cls(path, tls.getID(), in_lanes, out_lanes, capacity(in_lanes), capacity(out_lanes),
-                   movements, greens, routes)
+                   movements, greens, routes, yellows, program_id)
+
+    @property
+    def in_edges(self) -> tuple[str, ...]:
+        return tuple(dict.fromkeys(lane.rsplit("_", 1)[0] for lane in self.in_lanes))
 
 
-def build_net(out_file: str | Path = NET_FILE) -> Path:
-    """Rebuild the intersection's .net.xml from the plain XML sources with netconvert."""
+def build_net(name: str = "intersection", out_file: str | Path | None = None) -> Path:
+    """Rebuild a shipped net (:data:`NETS`) from its plain XML sources with netconvert."""
     from .sumo import binary
 
+    folder = NETS[name]
+    out_file = Path(out_file) if out_file is not None else folder / f"{name}.net.xml"
     args = [str(binary("netconvert"))]
-    for option, name in NET_SOURCES.items():
-        args += [option, str(ASSETS / "src" / name)]
+    for option, kind in NET_SOURCES.items():
+        source = folder / "src" / f"{name}.{kind}.xml"
+        if source.is_file():
+            args += [option, str(source)]
     args += ["--output-file", str(out_file), "--no-warnings", "--xml-validation", "never"]
     subprocess.run(args, check=True, capture_output=True, text=True)
     return Path(out_file)
@@ -185,8 +205,9 @@ def draw_rates(seed: int, intersection: Intersection, ranges: dict = DEMAND_RANG
 
 
 def write_demand(path: str | Path, seed: int, intersection: Intersection, mix: dict,
-                 duration_s: int, ranges: dict = DEMAND_RANGES) -> int:
-    """Write the route file of episode `seed`: Poisson departures for every route. Returns the count."""
+                 duration_s: int, ranges: dict = DEMAND_RANGES, begin_s: float = 0.0) -> int:
+    """Write the route file of episode `seed`: Poisson departures for every route during
+    [begin_s, begin_s + duration_s). Returns the count."""
     rates = draw_rates(seed, intersection, ranges)
     rng = np.random.default_rng([seed, 1])
     names, shares = list(mix), np.array([share for share, _ in mix.values()])
@@ -206,30 +227,8 @@ def write_demand(path: str | Path, seed: int, intersection: Intersection, mix: d
     for a, b in rates:
         lines.append(f'    <route id="{a}.{b}" edges="{a} {b}"/>')
     for k, ((t, a, b), ty) in enumerate(zip(departures, types)):
-        lines.append(f'    <vehicle id="{k}" type="{names[ty]}" route="{a}.{b}" depart="{t:.1f}" '
+        lines.append(f'    <vehicle id="{k}" type="{names[ty]}" route="{a}.{b}" depart="{t + begin_s:.1f}" '
                      'departLane="best" departSpeed="max"/>')
     lines.append("</routes>")
     Path(path).write_text("\n".join(lines) + "\n")
     return len(departures)
-
-
-def check_route_file(path: str | Path, intersection: Intersection) -> None:
-    """Raise a clear error if a user's route file is missing, malformed or uses unknown edges."""
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"route file {path} does not exist; pass the path of a .rou.xml.")
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as error:
-        raise ValueError(f"route file {path} is not valid XML: {error}") from None
-    if root.tag != "routes":
-        raise ValueError(f"route file {path} has root <{root.tag}>; a SUMO route file has <routes>.")
-    import sumolib
-
-    edges = {e.getID() for e in sumolib.net.readNet(str(intersection.net_file)).getEdges()}
-    for element in root.iter():
-        used = (element.get("edges") or "").split() + [element.get(k) for k in ("from", "to") if element.get(k)]
-        unknown = [e for e in used if e not in edges]
-        if unknown:
-            raise ValueError(f"route file {path} uses edges {unknown} that {intersection.net_file.name} lacks.")
-

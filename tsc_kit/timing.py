@@ -5,7 +5,8 @@
   asked for before the green has run ``min_green_s`` is refused; no green lasts more than
   ``max_green_s`` (the signal then moves on to the next green by itself); an episode is
   ``episode_s``.
-* :class:`SignalClock` applies them to one signal with any number of green phases: ``request(g)``
+* :class:`SignalClock` applies them to one signal with any number of green phases (and the
+  program's own yellow states, where it has them): ``request(g)``
   at each decision, then ``second()`` once per simulated second returns the state to show. A
   simulation with several signals has one clock per signal. ``follow(state)`` instead tracks a
   signal that SUMO's own program drives (greens, yellows and switches, for the metrics).
@@ -13,7 +14,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
 
 
@@ -62,10 +63,12 @@ class Timing:
 class SignalClock:
     """One signal's greens and yellows, second by second, under a :class:`Timing`."""
 
-    def __init__(self, greens: Sequence[str], timing: Timing = Timing()):
+    def __init__(self, greens: Sequence[str], timing: Timing = Timing(),
+                 yellows: Mapping[tuple[int, int], str] | None = None):
         if len(greens) < 2:
             raise ValueError(f"a signal needs at least two green phases, got {len(greens)}.")
         self.greens, self.timing = tuple(greens), timing
+        self.yellows = dict(yellows or {})  # (green, next green) -> the program's own yellow, where it has one
         self.reset()
 
     def reset(self, green: int = 0) -> None:
@@ -95,7 +98,8 @@ class SignalClock:
     def state(self) -> str:
         """The signal state shown now: a green, or the yellow that ends it."""
         if self.yellow_left:
-            return yellow_between(self.greens[self.green], self.greens[self.target])
+            own = self.yellows.get((self.green, self.target))
+            return own or yellow_between(self.greens[self.green], self.greens[self.target])
         return self.greens[self.green]
 
     # ------------------------------------------------------------------ the rules

@@ -132,7 +132,7 @@ def forget_last_observation(model) -> None:
     model._last_obs = None
 
 
-def train_dqn(reward: str | Callable = "momentum", traffic: str | dict = "homogeneous", seed: int = 0,
+def train_dqn(reward: str | Callable = "momentum", traffic: str | dict | None = None, seed: int = 0,
               total_timesteps: int = 100_000, *, eval_freq: int = EVAL_FREQ,
               eval_seeds: Sequence[int] = CURVE_SEEDS, checkpoint_dir: str | Path | None = None,
               save_path: str | Path | None = None, progress_bar: bool = True,
