@@ -246,14 +246,17 @@ def _intersection(net_file: str) -> Intersection:
 
 
 def phase_names(intersection: Intersection | None = None) -> list[str]:
-    """A readable name for every green phase, from the approaches it serves: ["N-S", "E-W"]."""
+    """A readable name for every green phase, from the approaches it serves: ["N-S", "E-W"], and
+    "N-S left" for a phase of protected left turns only."""
     x = intersection or _intersection(str(NET_FILE))
     geometry = _geometry(str(x.net_file))
     approach_of = {lane: label for label, _, lanes in geometry.approaches for lane in lanes}
     names = []
     for g in range(len(x.greens)):
-        served = {approach_of[x.in_lanes[m.in_lane]] for m in x.served(g) if x.greens[g][m.link] == "G"}
-        names.append("-".join(c for c in "NSEW" if c in served) or f"phase {g}")
+        protected = [m for m in x.served(g) if x.greens[g][m.link] == "G"]
+        served = {approach_of[x.in_lanes[m.in_lane]] for m in protected}
+        left = " left" if protected and all(m.direction.lower() == "l" for m in protected) else ""
+        names.append("-".join(c for c in "NSEW" if c in served) + left or f"phase {g}")
     return names
 
 
