@@ -2,7 +2,8 @@
 
     python benchmarks/bench_env.py [--repeats 7]
 
-Prints the median wall time of a 1000 s episode, SUMO's start included, (a) stepped by plain libsumo
+For the kit's two-green intersection and the four-green protected-left junction (its 7:00 peak from
+its .sumocfg), prints the median wall time of a 1000 s episode, SUMO's start included, (a) stepped by plain libsumo
 with SUMO's static signal program and nothing read, (a') stepped by plain libsumo replaying the signal
 states the env showed (the same traffic, so the same work inside SUMO), and (b) run by the kit's env
 (reset: demand file and SUMO start, then 200 random actions) with every metric on. Target: (b) within
@@ -21,19 +22,19 @@ import numpy as np
 
 import tsc_kit
 from tsc_kit import sumo
-from tsc_kit.scenario import NET_FILE
+from tsc_kit.scenario import PROTECTED_LEFT
 
 
-def plain_episode(route_file: str, seconds: int, signals: list[str] | None = None, seed: int = 0) -> float:
-    """Plain libsumo stepping; with `signals`, the same signal states are replayed second by second."""
+def plain_episode(env, route_file: str, signals: list[str] | None = None, seed: int = 0) -> float:
+    """Plain libsumo stepping of env's files; with `signals`, the same signal states replayed second by second."""
     import libsumo
 
     start = time.perf_counter()
-    sumo.start(["-n", str(NET_FILE), "-r", route_file, "--seed", str(seed), "--no-step-log", "--no-warnings",
-                "--time-to-teleport", "-1"], owner="benchmark")
-    for k in range(seconds):
+    sumo.start(["-n", str(env.intersection.net_file), "-r", route_file, "--begin", f"{env.begin_s:g}",
+                "--seed", str(seed), "--no-step-log", "--no-warnings", "--time-to-teleport", "-1"], owner="benchmark")
+    for k in range(env.episode_s):
         if signals is not None:
-            libsumo.trafficlight.setRedYellowGreenState("C", signals[k])
+            libsumo.trafficlight.setRedYellowGreenState(env.intersection.tl_id, signals[k])
         libsumo.simulationStep()
     elapsed = time.perf_counter() - start
     sumo.close()
@@ -46,31 +47,38 @@ def env_episode(env, seed: int) -> float:
     env.reset(seed=seed)
     truncated = False
     while not truncated:
-        _, _, _, truncated, _ = env.step(int(rng.integers(2)))
+        _, _, _, truncated, _ = env.step(int(rng.integers(env.action_space.n)))
     return time.perf_counter() - start
+
+
+def compare(name: str, env, repeats: int) -> None:
+    seed = tsc_kit.EVAL_SEEDS[0]
+    env_times, plain_times, replay_times = [], [], []
+    for _ in range(repeats):  # interleaved, so all three see the same machine load
+        env_times.append(env_episode(env, seed))
+        route_file = ",".join(map(str, env.route_files)) or str(env._workdir / "demand.rou.xml")  # that episode's
+        signals = list(env.series()["signal"])  # what the signal showed, second by second
+        plain_times.append(plain_episode(env, route_file, seed=seed))
+        replay_times.append(plain_episode(env, route_file, signals, seed=seed))
+    env.close()
+    env_s, plain_s = statistics.median(env_times), statistics.median(plain_times)
+    replay_s = statistics.median(replay_times)
+    print(f"{name}")
+    print(f"  plain libsumo stepping, static program : {plain_s:.3f} s (median of {repeats})")
+    print(f"  plain libsumo, the env's signal replayed: {replay_s:.3f} s (same traffic as the env)")
+    print(f"  tsc_kit env, random actions, metrics on: {env_s:.3f} s")
+    print(f"  ratio env / plain static program       : {env_s / plain_s:.2f}x (target <= 1.3x)")
+    print(f"  ratio env / plain with the same signal : {env_s / replay_s:.2f}x (the kit's own overhead)")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=7, help="episodes per variant (median reported)")
     args = parser.parse_args()
-    env = tsc_kit.make_env(reward="momentum", traffic="homogeneous")
-    seed = tsc_kit.EVAL_SEEDS[0]
-    env_times, plain_times, replay_times = [], [], []
-    for _ in range(args.repeats):  # interleaved, so all three see the same machine load
-        env_times.append(env_episode(env, seed))
-        route_file = str(env._workdir / "demand.rou.xml")  # the demand that episode used
-        signals = list(env.series()["signal"])  # what the signal showed, second by second
-        plain_times.append(plain_episode(route_file, env.episode_s, seed=seed))
-        replay_times.append(plain_episode(route_file, env.episode_s, signals, seed=seed))
-    env.close()
-    env_s, plain_s = statistics.median(env_times), statistics.median(plain_times)
-    replay_s = statistics.median(replay_times)
-    print(f"plain libsumo stepping, static program : {plain_s:.3f} s (median of {args.repeats})")
-    print(f"plain libsumo, the env's signal replayed: {replay_s:.3f} s (same traffic as the env)")
-    print(f"tsc_kit env, random actions, metrics on: {env_s:.3f} s")
-    print(f"ratio env / plain static program       : {env_s / plain_s:.2f}x (target <= 1.3x)")
-    print(f"ratio env / plain with the same signal : {env_s / replay_s:.2f}x (the kit's own overhead)")
+    compare("the kit's intersection (2 greens, 8 incoming lanes)", tsc_kit.make_env(traffic="homogeneous"),
+            args.repeats)
+    compare("protected_left (4 greens, 12 incoming lanes, 7:00 peak)",
+            tsc_kit.make_env(sumocfg=PROTECTED_LEFT / "protected_left.sumocfg"), args.repeats)
 
 
 if __name__ == "__main__":

@@ -161,13 +161,32 @@ def test_a_second_env_takes_over_and_the_first_says_why():
     first.step(0)
     second = tsc_kit.make_env(episode_s=50)
     second.reset(seed=2)
-    with pytest.raises(sumo.SimulationTakenOver, match="one simulation per process"):
+    with pytest.raises(sumo.SimulationTakenOver, match="libsumo runs one per process.*env.resume"):
         first.step(0)
     second.step(0)  # the newer one works
     first.reset(seed=1)  # and the older one can start again
     first.step(0)
     first.close()
     second.close()
+
+
+def test_resume_replays_the_episode_to_where_it_was():
+    env = tsc_kit.make_env(traffic="heterogeneous", episode_s=100)
+    env.reset(seed=8)
+    for a in [0, 1, 1, 0, 1]:
+        env.step(a)
+    before = (list(env.rewards), env.snapshots[-1], env.metrics(), env.series())
+    assert env.resume() is False  # it still owns the simulation
+    other = tsc_kit.make_env(episode_s=50)
+    other.reset(seed=1)
+    assert env.resume() is True
+    assert env.rewards == before[0] and env.metrics() == before[2] and env.series().equals(before[3])
+    assert np.array_equal(env.snapshots[-1].speed, before[1].speed) and env.snapshots[-1].time_s == 25
+    env.step(0)  # and it goes on
+    with pytest.raises(sumo.SimulationTakenOver):
+        other.step(0)
+    env.close()
+    other.close()
 
 
 def test_bring_your_own_intersection(tmp_path):

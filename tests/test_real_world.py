@@ -7,7 +7,7 @@ import pytest
 import tsc_kit
 from tsc_kit import sumo
 from tsc_kit.routes import Stream, read_streams, stream_rates
-from tsc_kit.scenario import NET_FILE, PROTECTED_LEFT, Intersection
+from tsc_kit.scenario import NET_FILE, PROTECTED_LEFT
 
 CFG = PROTECTED_LEFT / "protected_left.sumocfg"
 ROUTES = PROTECTED_LEFT / "protected_left.rou.xml"

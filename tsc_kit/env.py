@@ -180,6 +180,18 @@ class TrafficSignalEnv(gym.Env):
             self._running = False
         return observe(now), reward, False, truncated, info
 
+    def resume(self) -> bool:
+        """Take the simulation back after another one replaced it: this episode again (same seed),
+        its actions replayed to where it was, so snapshots, rewards and metrics are exactly as before
+        (the kit's episodes are deterministic). True if it had to replay, False if nothing was lost."""
+        if sumo.owns(self) or not self.snapshots:
+            return False
+        actions, seed = list(self.actions), self.episode_seed
+        self.reset(seed=seed)
+        for action in actions:
+            self.step(action)
+        return True
+
     def close(self):
         sumo.close(owner=self)
         self._running = False
@@ -296,9 +308,9 @@ class TrafficSignalEnv(gym.Env):
         if not sumo.owns(self):
             self._running = False
             raise sumo.SimulationTakenOver(
-                "this environment's SUMO simulation was replaced: another environment was created "
-                "and reset in this process (libsumo runs one simulation per process). Keep using "
-                "the newer one, or call reset() on this one to start it again.")
+                "this environment's SUMO simulation was replaced: another environment (or this one's "
+                "evaluation or training) started a simulation in this process, and libsumo runs one per "
+                "process. Call env.resume() to replay this episode to where it was, or env.reset().")
 
 
 def _net_edges(net_file: Path) -> set[str]:
