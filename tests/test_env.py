@@ -296,3 +296,25 @@ def test_import_has_no_side_effects_and_needs_no_sumo_home():
     env = {k: v for k, v in os.environ.items() if k != "SUMO_HOME"}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
     assert out.stdout.strip() == "ok", out.stderr
+
+
+def test_demand_scale_multiplies_every_rate_and_is_checked():
+    counts = {}
+    for scale in (1.0, 1.6):
+        env = tsc_kit.make_env(episode_s=1000, demand_scale=scale)
+        info = tsc_kit.run_episode(env, "max-pressure", seed=1_000_002)
+        counts[scale] = info["throughput"] + info["backlog"] + len(__import__("libsumo").vehicle.getIDList())
+        env.close()
+    assert 1.45 < counts[1.6] / counts[1.0] < 1.75
+    for bad in (0, -1, "2", True):
+        with pytest.raises(ValueError, match="demand_scale"):
+            tsc_kit.make_env(demand_scale=bad)
+
+
+def test_the_co2_reward_sees_the_incoming_lanes_share_of_the_network_co2():
+    env = tsc_kit.make_env(reward="co2", traffic="heterogeneous", episode_s=300)
+    info = tsc_kit.run_episode(env, "fixed-time", seed=4)
+    on_approaches = -sum(env.rewards)
+    assert env.rewards == [-s.co2_g for s in env.snapshots[1:]]
+    assert 0.3 * info["co2_g"] < on_approaches < info["co2_g"]  # the exits and the junction emit the rest
+    env.close()

@@ -71,3 +71,20 @@ def test_backlog_counts_vehicles_that_could_not_enter():
     env.close()
     assert starved["backlog"] > 20 and fair["backlog"] == 0
     assert starved["throughput"] < fair["throughput"]
+
+
+def test_delay_counts_every_vehicle_due_and_matches_tripinfo(tmp_path):
+    """delay_s = time loss + insertion delay over every vehicle due, the backlog included."""
+    trips_file = tmp_path / "trips.xml"
+    env = tsc_kit.make_env(traffic="heterogeneous", episode_s=400, demand_scale=2.0, sumo_args=(
+        "--tripinfo-output", str(trips_file), "--tripinfo-output.write-unfinished"))
+    info = tsc_kit.run_episode(env, lambda s: 0, seed=1_000_001)  # East-West starves: a backlog builds up
+    pending = libsumo.simulation.getPendingVehicles()
+    pending_delay = sum(libsumo.vehicle.getDepartDelay(v) for v in pending)
+    env.close()  # SUMO writes the trips, the unfinished ones included
+    trips = ET.parse(trips_file).getroot().findall("tripinfo")
+    on_road = [t for t in trips if t.get("vaporized") or float(t.get("arrival")) < 0]
+    assert info["backlog"] == len(pending) > 20 and len(on_road) > 0
+    lost = sum(float(t.get("timeLoss")) + float(t.get("departDelay")) for t in trips) + pending_delay
+    assert info["delay_s"] == pytest.approx(lost / (len(trips) + len(pending)), rel=1e-3)
+    assert info["delay_s"] > info["waiting_time_s"]  # waiting time leaves the backlog out

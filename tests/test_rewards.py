@@ -103,3 +103,9 @@ def test_observation_layout_and_bounds():
     assert obs[3] == 1.0 and obs[6] == 0.5  # density: 2/2 on lane 0, 1/2 on lane 3
     assert obs[11] == 1.0 and obs[14] == 0.0  # queue: 2 halting on lane 0, lane 3 moving
     assert obs.min() >= 0.0 and obs.max() <= 1.0
+
+
+def test_the_co2_reward_is_minus_the_grams_on_the_incoming_lanes():
+    s = empty_snapshot(lane_co2_g=np.array([1.5, 0.0, 2.0, 0, 0, 0, 0, 0.5]))
+    assert s.co2_g == 4.0 and tsc_kit.REWARDS["co2"](s, s) == -4.0
+    assert tsc_kit.REWARDS["co2"](empty_snapshot(), s) == 0.0

@@ -15,7 +15,8 @@ from tsc_kit import emissions, shipped
 from tsc_kit.experiments import TRAFFICS, grid_methods
 from tsc_kit.tables import markdown_table, paper_table, seed_table, summary_table
 
-METRICS = list(tsc_kit.METRICS)
+SHIPPED_COLUMNS = pd.read_csv(shipped.results_dir() / "homogeneous.csv", nrows=0).columns
+METRICS = [m for m in tsc_kit.METRICS if m in SHIPPED_COLUMNS]  # the metrics the shipped run recorded
 KEY = ["method", "train_seed", "eval_seed"]
 
 

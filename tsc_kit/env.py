@@ -54,7 +54,7 @@ class TrafficSignalEnv(gym.Env):
                  begin_s: float | None = None, delta_t: int = 5, yellow_s: int = 2, min_green_s: int = 5,
                  max_green_s: int = 50, episode_s: int = 1000, demand_ranges: dict | None = None,
                  tls_program: str | None = None, penetration_rate: float = 1.0,
-                 sensing_range_m: float | None = None, sumo_args: tuple[str, ...] = ()):
+                 sensing_range_m: float | None = None, demand_scale: float = 1.0, sumo_args: tuple[str, ...] = ()):
         self.timing = Timing(delta_t, yellow_s, min_green_s, max_green_s, episode_s)
         self.reward_name = reward if isinstance(reward, str) else getattr(reward, "__name__", "custom")
         self.reward_fn = get_reward(reward)
@@ -94,6 +94,10 @@ class TrafficSignalEnv(gym.Env):
             raise ValueError(f"sensing_range_m={sensing_range_m!r}: give the detectors' reach from the stop line "
                              "in metres (> 0), or None for the whole lane.")
         self.penetration_rate, self.sensing_range_m = float(penetration_rate), sensing_range_m
+        if isinstance(demand_scale, bool) or not isinstance(demand_scale, (int, float)) or not demand_scale > 0:
+            raise ValueError(f"demand_scale={demand_scale!r}: every movement's rate is multiplied by it; give a "
+                             "number > 0 (1: the kit's demand, 1.6: 60 % more).")
+        self.demand_scale = float(demand_scale)
         self.sumo_args = tuple(sumo_args)
         self._first_seed = seed
 
@@ -125,8 +129,10 @@ class TrafficSignalEnv(gym.Env):
         route_files = list(self.route_files)
         if not route_files:
             route_files = [self._workdir / "demand.rou.xml"]
+            ranges = {d: (low * self.demand_scale, high * self.demand_scale) for d, (low, high)
+                      in self.demand_ranges.items()}
             write_demand(route_files[0], self.episode_seed, self.intersection, self.mix, self.episode_s,
-                         self.demand_ranges, self.begin_s)
+                         ranges, self.begin_s)
         additional = list(self.additional_files)
         if self.tls_program == "actuated":
             additional.append(self._workdir / "actuated.add.xml")
@@ -135,6 +141,8 @@ class TrafficSignalEnv(gym.Env):
                     *(["--additional-files", ",".join(map(str, additional))] if additional else []),
                     "--begin", f"{self.begin_s:g}", "--seed", str(self.episode_seed % 2**31), "--step-length", "1",
                     "--waiting-time-memory", str(self.episode_s + 1), "--time-to-teleport", "-1",
+                    "--device.tripinfo.probability", "1",  # SUMO's trip statistics, for delay_s
+                    *(["--scale", f"{self.demand_scale:g}"] if self.route_files and self.demand_scale != 1 else []),
                     "--no-step-log", "--no-warnings", "--duration-log.disable",
                     "--xml-validation", "never", *self.sumo_args], owner=self)
         self._step = sumo.libsumo().simulationStep  # (it also runs the StepHooks' listeners)
@@ -150,6 +158,7 @@ class TrafficSignalEnv(gym.Env):
         else:
             self._show(self.clock.state)
         self._equipped: dict[str, bool] = {}
+        self._lane_co2_mg = [0.0] * len(self.intersection.in_lanes)  # during the current step
         self._time = int(self.begin_s)
         self._running = True
         self.snapshots = [self._snapshot()]
@@ -176,6 +185,7 @@ class TrafficSignalEnv(gym.Env):
         info = {"time_s": now.time_s, "green": now.green, "refused": refused}
         if truncated:
             self.recorder.backlog = len(self._raw.simulation_getPendingVehicles())
+            self.recorder.delay_s = self._delay_s()
             info.update(self.recorder.metrics())
             self._running = False
         return observe(now), reward, False, truncated, info
@@ -200,7 +210,10 @@ class TrafficSignalEnv(gym.Env):
     # ------------------------------------------------------------------ results
     def metrics(self) -> dict[str, float]:
         """The metrics of the episode so far (final once the episode is truncated)."""
-        return self._recorded().metrics()
+        recorder = self._recorded()
+        if self._running and sumo.owns(self):
+            recorder.delay_s = self._delay_s()  # so far: over the vehicles due until now
+        return recorder.metrics()
 
     def series(self):
         """Per-second curves of the episode so far, a pandas DataFrame (see tsc_kit.metrics)."""
@@ -210,6 +223,18 @@ class TrafficSignalEnv(gym.Env):
         if self.recorder is None:
             raise RuntimeError("no episode has run yet, so there are no metrics: call env.reset() first.")
         return self.recorder
+
+    def _delay_s(self) -> float:
+        """The delay_s metric (tsc_kit.metrics): time loss + insertion delay of every vehicle due."""
+        raw = self._raw
+        stat = lambda key: float(raw.simulation_getParameter("", f"device.tripinfo.{key}"))
+        completed = int(stat("count"))
+        lost = completed * (stat("timeLoss") + stat("departDelay"))
+        running, pending = raw.vehicle_getIDList(), raw.simulation_getPendingVehicles()
+        lost += sum(raw.vehicle_getTimeLoss(v) + raw.vehicle_getDepartDelay(v) for v in running)
+        lost += sum(raw.vehicle_getDepartDelay(v) for v in pending)
+        due = completed + len(running) + len(pending)
+        return lost / due if due else 0.0
 
     # ------------------------------------------------------------------ one second
     def _show(self, state: str) -> None:
@@ -233,6 +258,8 @@ class TrafficSignalEnv(gym.Env):
             self._depart[vid] = raw.vehicle_getDeparture(vid)
         arrived = raw.simulation_getArrivedIDList()
         travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
+        for k, lane in enumerate(self.intersection.in_lanes):
+            self._lane_co2_mg[k] += raw.lane_getCO2Emission(lane)  # mg/s over this second
         self.recorder.second(
             self._time - self.begin_s,
             sum(map(raw.lane_getLastStepHaltingNumber, self.intersection.in_lanes)),
@@ -273,7 +300,13 @@ class TrafficSignalEnv(gym.Env):
             veh_type=tuple(raw.vehicle_getTypeID(i) for i in ids),
             veh_id=tuple(ids),
             out_capacity=self._capacity(x.out_capacity),
+            lane_co2_g=self._step_co2_g(),
         )
+
+    def _step_co2_g(self) -> np.ndarray:
+        co2 = np.array(self._lane_co2_mg) / 1000.0
+        self._lane_co2_mg = [0.0] * len(co2)
+        return co2
 
     # ------------------------------------------------------------------ what the signal can sense
     @property

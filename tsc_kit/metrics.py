@@ -20,6 +20,12 @@ the per-second curves behind the paper's Figs. 3-7. Introduced in notebook 02.
 | phase_switches   | (flicker)        | changes of green phase                                            |
 | backlog          | -                | vehicles whose departure time has come but that are still waiting |
 |                  |                  | to enter (a controller that starves an approach must not look good)|
+| delay_s          | -                | mean, over every vehicle due to depart in the episode (the backlog |
+|                  |                  | included), of its time loss plus its insertion delay (SUMO's       |
+|                  |                  | timeLoss + departDelay; so far, for vehicles still on the road or  |
+|                  |                  | still waiting to enter). Unlike waiting_time_s it cannot hide a    |
+|                  |                  | backlog. Completed trips come from SUMO's tripinfo statistics,     |
+|                  |                  | which it reports to 0.01 s.                                        |
 """
 
 from __future__ import annotations
@@ -28,7 +34,7 @@ import numpy as np
 import pandas as pd
 
 METRICS = ("waiting_time_s", "queue_length", "throughput", "travel_time_s", "co2_g",
-           "phase_switches", "backlog")
+           "phase_switches", "backlog", "delay_s")
 
 
 class EpisodeRecorder:
@@ -45,6 +51,7 @@ class EpisodeRecorder:
         self.signal: list[str] = []  # the signal state SUMO shows in this second
         self.phase_switches = 0
         self.backlog = 0
+        self.delay_s = 0.0  # set by the env, which asks SUMO (see the table above)
 
     def second(self, time_s, queue, halting, co2_mg, departed, arrived, travel_s, signal) -> None:
         self.time_s.append(time_s)
@@ -68,6 +75,7 @@ class EpisodeRecorder:
             "co2_g": sum(self.co2_mg) / 1000.0,
             "phase_switches": self.phase_switches,
             "backlog": self.backlog,
+            "delay_s": self.delay_s,
         }
 
     def series(self) -> pd.DataFrame:

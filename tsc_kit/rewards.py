@@ -57,6 +57,15 @@ def diff_waiting(now: Snapshot, before: Snapshot) -> float:
     return before.total_waiting - now.total_waiting
 
 
+def co2(now: Snapshot, before: Snapshot | None = None) -> float:
+    """r_t = -(grams of CO2 emitted on the incoming lanes during the step): CO2 itself as the signal.
+
+    Not in the paper: the direct target the momentum reward stands in for. Per 5 s step with the
+    kit's defaults; a car accelerating away emits a few grams in that time.
+    """
+    return -now.co2_g
+
+
 def pressure(now: Snapshot, before: Snapshot | None = None) -> float:
     """PressLight: r_t = -|vehicles on incoming lanes - vehicles on outgoing lanes|."""
     return -abs(float(len(now.speed)) - float(now.out_vehicles.sum()))
@@ -69,6 +78,7 @@ REWARDS: dict[str, Reward] = {
     "queue": queue,
     "diff-waiting": diff_waiting,
     "pressure": pressure,
+    "co2": co2,
 }
 
 

@@ -35,6 +35,13 @@ class Snapshot:
     veh_type: tuple[str, ...] = ()
     veh_id: tuple[str, ...] = ()
     out_capacity: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    lane_co2_g: np.ndarray = field(default_factory=lambda: np.zeros(0))  # CO2 emitted on each incoming lane
+    # during the step that ended here, in grams (SUMO's per-lane emission sums, second by second)
+
+    @property
+    def co2_g(self) -> float:
+        """CO2 emitted on the incoming lanes during the step, in grams."""
+        return float(self.lane_co2_g.sum())
 
     @property
     def n_lanes(self) -> int:
@@ -84,6 +91,7 @@ def empty_snapshot(n_lanes: int = 8, n_out: int = 8, n_green: int = 2, **fields)
     base = dict(time_s=0.0, green=0, n_green=n_green, green_time_s=0.0, min_green_ok=False,
                 lane_capacity=np.full(n_lanes, 25.0), out_vehicles=np.zeros(n_out, int),
                 out_halting=np.zeros(n_out, int), veh_lane=np.zeros(0, int), speed=np.zeros(0),
-                mass=np.zeros(0), waiting=np.zeros(0), out_capacity=np.full(n_out, 25.0))
+                mass=np.zeros(0), waiting=np.zeros(0), out_capacity=np.full(n_out, 25.0),
+                lane_co2_g=np.zeros(n_lanes))
     base.update(fields)
     return Snapshot(**base)

@@ -27,6 +27,7 @@ TABLE_COLUMNS = (
     ("throughput", "Throughput", 0, True),
     ("travel_time_s", "Travel (s)", 1, False),
     ("co2_g", "CO2 (g)", 1, False),
+    ("delay_s", "Delay (s)", 1, False),  # not in the paper; shown when the rows have it
 )
 LABELS = {  # method -> row name in the tables (the paper's, where the paper has the method)
     "dqn-waiting": "DQN-Wait",
@@ -66,7 +67,7 @@ def summary_stats(results, labels: Mapping[str, str] | None = None) -> pd.DataFr
     """
     df = _as_rows(results)
     order = list(dict.fromkeys(df["method"]))
-    metrics = [c for c, *_ in TABLE_COLUMNS]
+    metrics = [c for c, *_ in TABLE_COLUMNS if c in df]
     grouped = df.groupby("method", sort=False)[metrics]
     stats = pd.concat({"mean": grouped.mean(), "std": grouped.std(ddof=1)}, axis=1)
     stats = stats.swaplevel(axis=1)[[(m, s) for m in metrics for s in ("mean", "std")]]
@@ -80,6 +81,8 @@ def format_stats(stats: pd.DataFrame) -> pd.DataFrame:
     """Stats as the paper prints them: "mean ± std" cells, the best of each column in ``**`` bold."""
     table = pd.DataFrame(index=stats.index)
     for column, header, decimals, larger_better in TABLE_COLUMNS:
+        if (column, "mean") not in stats:
+            continue
         mean, std = stats[(column, "mean")], stats[(column, "std")]
         shown = mean.round(decimals)
         best = shown.max() if larger_better else shown.min()
@@ -108,7 +111,8 @@ def seed_means(rows: pd.DataFrame) -> pd.DataFrame:
     what Tables I/II average over.
     """
     trained = rows["train_seed"].notna()
-    per_seed = rows[trained].groupby(["method", "train_seed"], sort=False)[list(METRICS)].mean().reset_index()
+    metrics = [m for m in METRICS if m in rows]
+    per_seed = rows[trained].groupby(["method", "train_seed"], sort=False)[metrics].mean().reset_index()
     return pd.concat([per_seed, rows[~trained]], ignore_index=True)
 
 

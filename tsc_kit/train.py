@@ -218,7 +218,7 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
     from .tables import TABLE_COLUMNS, label
 
     headers = {column: header for column, header, *_ in TABLE_COLUMNS}
-    metrics = list(headers) if metrics is None else list(metrics)
+    metrics = [m for m in headers if m in curves] if metrics is None else list(metrics)
     unknown = [m for m in metrics if m not in METRICS]
     if unknown:
         raise ValueError(f"unknown metrics {unknown}; choose from {list(METRICS)}.")
