@@ -116,3 +116,23 @@ def test_forgetting_the_last_observation_names_what_changed():
 
     with pytest.raises(RuntimeError, match="_last_obs"):
         forget_last_observation(NotStableBaselines())
+
+
+@pytest.mark.parametrize("algo", ["ppo", "a2c"])
+def test_ppo_and_a2c_train_and_their_saved_files_evaluate(algo, tmp_path):
+    import stable_baselines3
+
+    model = tsc_kit.train_agent(algo, "co2", "heterogeneous", seed=0, total_timesteps=60, eval_freq=30,
+                                eval_seeds=tsc_kit.EVAL_SEEDS[:1], save_path=tmp_path / "agent.zip",
+                                progress_bar=False, env_options=SHORT)
+    assert isinstance(model, getattr(stable_baselines3, algo.upper()))
+    assert set(model.learning_curve["method"]) == {f"{algo}-co2"}
+    assert sorted(model.learning_curve["timesteps"].unique())[-1] >= 60
+    again = tsc_kit.evaluate(tmp_path / "agent.zip", "heterogeneous", seeds=tsc_kit.EVAL_SEEDS[:1], **SHORT)
+    live = tsc_kit.evaluate(model, "heterogeneous", seeds=tsc_kit.EVAL_SEEDS[:1], **SHORT)
+    pd.testing.assert_frame_equal(again.drop(columns="method"), live.drop(columns="method"))
+
+
+def test_an_unknown_algorithm_lists_the_known_ones():
+    with pytest.raises(ValueError, match="unknown algo 'sac'.*dqn.*ppo.*a2c"):
+        tsc_kit.train_agent("sac", total_timesteps=10)

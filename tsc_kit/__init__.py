@@ -18,14 +18,14 @@ from .scenario import MIXES, Intersection
 from .state import Snapshot, observe
 from .tables import LABELS, markdown_table, paper_table, seed_table, summary_stats, summary_table
 from .timing import SignalClock, Timing
-from .train import TABLE_I, plot_learning_curves, train_dqn
+from .train import ALGO_DEFAULTS, TABLE_I, plot_learning_curves, train_agent, train_dqn
 
 __all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "Snapshot", "Timing",
            "TrafficSignalEnv", "combine", "make_env", "observe", "score", "score_table"]
 __all__ += ["CONTROLLERS", "Controller", "as_policy", "evaluate", "make_controller", "run_episode"]
 __all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_series", "seed_table",
             "summary_stats", "summary_table"]
-__all__ += ["PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_dqn"]
+__all__ += ["ALGO_DEFAULTS", "PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_agent", "train_dqn"]
 __all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "record_episode"]
 
 ENV_ID = "tsc_kit/Intersection-v0"

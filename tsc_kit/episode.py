@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import contextlib
 import itertools
+import json
 import zipfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -79,11 +80,17 @@ class Policy:
 
 
 def load_model(path: str | Path, model_class=None):
-    """A saved stable-baselines3 model (DQN unless `model_class` says otherwise), on the CPU."""
-    if model_class is None:
-        from stable_baselines3 import DQN
+    """A saved stable-baselines3 model, on the CPU; its algorithm (DQN, PPO, A2C...) is read from the file."""
+    import stable_baselines3
 
-        model_class = DQN
+    if model_class is None:  # the algorithm's own settings in the file's "data" tell which one it is
+        try:
+            with zipfile.ZipFile(path) as archive:
+                data = json.loads(archive.read("data"))
+        except (KeyError, ValueError, zipfile.BadZipFile, OSError):
+            data = {}
+        name = "DQN" if "target_update_interval" in data or not data else "PPO" if "n_epochs" in data else "A2C"
+        model_class = getattr(stable_baselines3, name)
     try:
         return model_class.load(str(path), device="cpu")
     except (OSError, ValueError, KeyError, RuntimeError, zipfile.BadZipFile) as error:

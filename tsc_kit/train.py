@@ -1,6 +1,7 @@
-"""DQN training with the paper's Table I hyperparameters, learning curves and checkpoints.
+"""Training: DQN with the paper's Table I hyperparameters (and PPO, A2C), learning curves, checkpoints.
 
-:func:`train_dqn` returns a stable-baselines3 ``DQN``. Its defaults are Table I of the paper as the
+:func:`train_dqn` returns a stable-baselines3 ``DQN``; :func:`train_agent` trains ``"dqn"``,
+``"ppo"`` or ``"a2c"`` the same way (defaults in :data:`ALGO_DEFAULTS`). Its defaults are Table I of the paper as the
 public reference configuration it follows (sumo-rl's ``experiments/dqn_2way-single-intersection.py``)
 spells it in stable-baselines3's names; everything the paper and the reference leave out is
 stable-baselines3's default, written down in :data:`TABLE_I`:
@@ -55,7 +56,25 @@ TABLE_I = {
     "buffer_size": 1_000_000,  # stable-baselines3's default: every step of a 100,000-step run fits
     "batch_size": 32,  # stable-baselines3's default
 }
-NET_ARCH = (64, 64)
+PPO_DEFAULTS = {  # not in the paper: stable-baselines3's PPO defaults, with a rollout of one 1000 s episode
+    "learning_rate": 3e-4,
+    "n_steps": 200,  # one episode of 200 decisions per update
+    "batch_size": 50,
+    "n_epochs": 10,
+    "gamma": 0.99,
+    "gae_lambda": 0.95,
+    "clip_range": 0.2,
+    "ent_coef": 0.0,
+}
+A2C_DEFAULTS = {  # not in the paper: stable-baselines3's A2C defaults (RMSprop, 5-step rollouts)
+    "learning_rate": 7e-4,
+    "n_steps": 5,
+    "gamma": 0.99,
+    "gae_lambda": 1.0,
+    "ent_coef": 0.0,
+}
+ALGO_DEFAULTS = {"dqn": TABLE_I, "ppo": PPO_DEFAULTS, "a2c": A2C_DEFAULTS}
+NET_ARCH = (64, 64)  # every algorithm: two hidden layers of 64, ReLU (PPO and A2C: for the policy and the value)
 EVAL_FREQ = 10_000  # Table I: evaluation every 10,000 steps
 CURVE_SEEDS = EVAL_SEEDS[:3]  # held-out demand seeds of the learning curve
 _NOT_SAVED = ["learning_curve", "training_episodes", "train_seconds"]  # kept out of the .zip files
@@ -133,47 +152,61 @@ def forget_last_observation(model) -> None:
 
 
 def train_dqn(reward: str | Callable = "momentum", traffic: str | dict | None = None, seed: int = 0,
-              total_timesteps: int = 100_000, *, eval_freq: int = EVAL_FREQ,
-              eval_seeds: Sequence[int] = CURVE_SEEDS, checkpoint_dir: str | Path | None = None,
-              save_path: str | Path | None = None, progress_bar: bool = True,
-              torch_threads: int | None = 1, verbose: int = 0, env_options: dict | None = None,
-              **dqn_options):
+              total_timesteps: int = 100_000, **options):
     """Train a DQN agent with the paper's Table I settings; returns the stable-baselines3 ``DQN``.
 
+    The paper's entry point: ``train_agent("dqn", ...)``, whose keywords it takes. Notebook 03.
+    """
+    return train_agent("dqn", reward, traffic, seed, total_timesteps, **options)
+
+
+def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic: str | dict | None = None,
+                seed: int = 0, total_timesteps: int = 100_000, *, eval_freq: int = EVAL_FREQ,
+                eval_seeds: Sequence[int] = CURVE_SEEDS, checkpoint_dir: str | Path | None = None,
+                save_path: str | Path | None = None, progress_bar: bool = True,
+                torch_threads: int | None = 1, verbose: int = 0, env_options: dict | None = None,
+                **algo_options):
+    """Train a stable-baselines3 agent (``"dqn"``, ``"ppo"`` or ``"a2c"``) on the kit's env; the model.
+
+    Defaults: :data:`ALGO_DEFAULTS` (DQN: the paper's Table I; PPO and A2C: written down there).
     `reward` is a name of :data:`tsc_kit.REWARDS` or your own ``f(now, before)``; `traffic` a mix
     name or a mix. Every training episode draws a new demand seed (below 1,000,000; the first one
     is `seed`). Every `eval_freq` steps the weights are kept and, after training, evaluated
     greedily on `eval_seeds` (held out, >= 1,000,000): ``model.learning_curve`` holds one row per
-    (timesteps, seed) with the metric columns, ``model.training_episodes`` one row per training
+    (timesteps, eval_seed) with the metric columns, ``model.training_episodes`` one row per training
     episode (its demand seed, return and metrics). ``eval_seeds=()`` skips the evaluation.
 
     `checkpoint_dir` keeps a ``.zip`` of the model at every evaluation point, `save_path` the
-    final model (load either with ``DQN.load`` or pass it to :func:`tsc_kit.evaluate`).
+    final model (pass either to :func:`tsc_kit.evaluate`, which finds the algorithm in the file).
     `env_options` go to :func:`tsc_kit.make_env` for training and evaluation alike (e.g.
-    ``{"episode_s": 200}``); other keywords override :data:`TABLE_I` or go to ``DQN`` itself.
-    Training starts SUMO in this process, replacing any simulation open here. Notebook 03.
+    ``{"episode_s": 200}``); other keywords override the defaults or go to the algorithm itself.
+    Training starts SUMO in this process, replacing any simulation open here.
     """
+    import stable_baselines3
     import torch
-    from stable_baselines3 import DQN
 
     from .evaluate import evaluate
 
+    algo = str(algo).lower()
+    if algo not in ALGO_DEFAULTS:
+        raise ValueError(f"unknown algo {algo!r}; choose one of {list(ALGO_DEFAULTS)}.")
     if int(total_timesteps) < 1 or int(eval_freq) < 1:
         raise ValueError(f"total_timesteps={total_timesteps} and eval_freq={eval_freq} must be positive.")
     env_options = dict(env_options or {})
     env = make_env(reward, traffic, **env_options)  # unknown reward / traffic names fail here
-    name = f"dqn-{env.reward_name}_seed{seed}"
-    options = {**TABLE_I, **dqn_options}
+    method = f"{algo}-{env.reward_name}"
+    options = {**ALGO_DEFAULTS[algo], **algo_options}
+    optimizer = {"fused": True} if algo != "a2c" else {}  # Adam's fused kernel; A2C runs RMSprop
     policy_kwargs = {"net_arch": list(NET_ARCH), "activation_fn": torch.nn.ReLU,
-                     "optimizer_kwargs": {"fused": True}, **options.pop("policy_kwargs", {})}
+                     "optimizer_kwargs": optimizer, **options.pop("policy_kwargs", {})}
     if checkpoint_dir is not None:
         checkpoint_dir = Path(checkpoint_dir)
         checkpoint_dir.mkdir(parents=True, exist_ok=True)
 
     with _torch_threads(torch_threads):
-        model = DQN("MlpPolicy", env, seed=seed, device="cpu", verbose=verbose,
-                    policy_kwargs=policy_kwargs, **options)
-        recorder = _recorder(int(eval_freq), checkpoint_dir, name)
+        model = getattr(stable_baselines3, algo.upper())("MlpPolicy", env, seed=seed, device="cpu",
+                                                         verbose=verbose, policy_kwargs=policy_kwargs, **options)
+        recorder = _recorder(int(eval_freq), checkpoint_dir, f"{method}_seed{seed}")
         start = time.perf_counter()
         model.learn(int(total_timesteps), callback=recorder, progress_bar=progress_bar)
         model.train_seconds = time.perf_counter() - start
@@ -185,8 +218,7 @@ def train_dqn(reward: str | Callable = "momentum", traffic: str | dict | None = 
             final = model.policy.state_dict()
             for steps, state in recorder.snapshots:
                 model.policy.load_state_dict(state)
-                rows = evaluate(model, traffic, seeds=eval_seeds, name=f"dqn-{env.reward_name}",
-                                **env_options)
+                rows = evaluate(model, traffic, seeds=eval_seeds, name=method, **env_options)
                 curves.append(rows.assign(timesteps=steps))
             model.policy.load_state_dict(final)
     model.learning_curve = _tidy(curves, seed)
