@@ -15,6 +15,7 @@ import sys
 from .controllers import CONTROLLERS
 from .env import EVAL_SEEDS
 from .experiments import add_reproduce
+from .regimes import add_sweep
 from .scenario import MIXES
 
 
@@ -74,6 +75,7 @@ def build_parser() -> argparse.ArgumentParser:
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     add_evaluate(subparsers)
     add_reproduce(subparsers)
+    add_sweep(subparsers)
     return parser
 
 

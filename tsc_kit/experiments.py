@@ -177,28 +177,28 @@ def run_task(task: Task, preset: str | Preset) -> dict:
     return out
 
 
-def _run_local(tasks: list[Task], preset: Preset, jobs: int) -> Iterator[dict]:
-    if jobs == 1:
+def run_tasks(fn, tasks: Sequence, preset, jobs: int = 1, scheduler=None) -> Iterator:
+    """``fn(task, preset)`` for every task: here (jobs=1), in `jobs` local processes (joblib) or on the
+    workers of a Dask cluster (`scheduler`); results come back as they finish."""
+    if scheduler is not None:
+        from dask.distributed import Client, as_completed
+
+        client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
+        try:
+            futures = [client.submit(fn, task, preset, pure=False) for task in tasks]
+            for future in as_completed(futures):
+                yield future.result()
+        finally:
+            if client is not scheduler:
+                client.close()
+    elif jobs == 1:
         for task in tasks:
-            yield run_task(task, preset)
-        return
-    from joblib import Parallel, delayed
+            yield fn(task, preset)
+    else:
+        from joblib import Parallel, delayed
 
-    yield from Parallel(n_jobs=jobs, backend="loky", return_as="generator_unordered")(
-        delayed(run_task)(task, preset) for task in tasks)
-
-
-def _run_dask(tasks: list[Task], preset: Preset, scheduler) -> Iterator[dict]:
-    from dask.distributed import Client, as_completed
-
-    client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
-    try:
-        futures = [client.submit(run_task, task, preset, pure=False) for task in tasks]
-        for future in as_completed(futures):
-            yield future.result()
-    finally:
-        if client is not scheduler:
-            client.close()
+        yield from Parallel(n_jobs=jobs, backend="loky", return_as="generator_unordered")(
+            delayed(fn)(task, preset) for task in tasks)
 
 
 # ----------------------------------------------------------------------------- the whole grid
@@ -225,7 +225,7 @@ def reproduce(preset: str | Preset = "smoke", out: str | Path | None = None, job
               flush=True)
     out.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    runs = _run_dask(tasks, preset, scheduler) if scheduler is not None else _run_local(tasks, preset, jobs)
+    runs = run_tasks(run_task, tasks, preset, jobs, scheduler)
     results = []
     for k, result in enumerate(runs, 1):
         task = result["task"]

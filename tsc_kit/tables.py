@@ -9,13 +9,17 @@ same columns: ``method`` (``"max-pressure"``, ``"dqn-momentum"``...), ``traffic`
 * :func:`seed_means`, :func:`seed_stats` / :func:`seed_table`: the paper's averaging, mean +- std
   over training seeds of each seed's mean over its evaluation episodes;
 * :func:`paper_stats` / :func:`paper_table`: the paper's Tables I and II, to compare;
+* :func:`interval` and :func:`paired_difference`: 95 % bootstrap confidence intervals (scipy) of a
+  method's mean and of the difference between two methods on the same evaluation demands;
+  :func:`interval_table` is Tables I/II with intervals;
 * :func:`markdown_table`: any of them as markdown. Introduced in notebook 03.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
+import numpy as np
 import pandas as pd
 
 from .metrics import METRICS
@@ -126,6 +130,55 @@ def seed_stats(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) -> p
 def seed_table(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
     """Tables I/II as the paper prints them: :func:`seed_stats`, formatted."""
     return format_stats(seed_stats(rows, labels))
+
+
+# ----------------------------------------------------------------------------- confidence intervals
+CONFIDENCE = 0.95
+RESAMPLES = 2000
+
+
+def interval(values: Sequence[float], seed: int = 0) -> tuple[float, float]:
+    """95 % bootstrap confidence interval (BCa, scipy) of the mean of `values`; (nan, nan) for fewer than 2."""
+    from scipy.stats import bootstrap
+
+    values = np.asarray(values, dtype=float)
+    if len(values) < 2 or np.all(values == values[0]):
+        return (float(values[0]), float(values[0])) if len(values) else (np.nan, np.nan)
+    result = bootstrap((values,), np.mean, confidence_level=CONFIDENCE, n_resamples=RESAMPLES,
+                       rng=np.random.default_rng(seed))
+    return float(result.confidence_interval.low), float(result.confidence_interval.high)
+
+
+def paired_difference(rows: pd.DataFrame, a: str, b: str, metric: str, seed: int = 0) -> dict:
+    """Mean of `a` minus mean of `b` on `metric`, paired on the evaluation demands, with its 95 % interval.
+
+    For every evaluation seed both methods are averaged over their training seeds, and the
+    difference is bootstrapped over the evaluation seeds they share (the paired unit: the same
+    demand for both). It shows whether a difference is there beyond the demand's own variation;
+    the spread over training seeds is in each method's own :func:`interval`.
+    """
+    per_demand = rows[rows["method"].isin([a, b])].groupby(["method", "eval_seed"])[metric].mean().unstack("method")
+    per_demand = per_demand.dropna()
+    if a not in per_demand or b not in per_demand or per_demand.empty:
+        raise ValueError(f"no evaluation demand has both {a!r} and {b!r}.")
+    low, high = interval((per_demand[a] - per_demand[b]).to_numpy(), seed)
+    return {"difference": float((per_demand[a] - per_demand[b]).mean()), "low": low, "high": high,
+            "demands": len(per_demand)}
+
+
+def interval_table(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
+    """Tables I/II with 95 % intervals: "mean [low, high]" of each seed's mean (DQN) or episode (controllers)."""
+    means = seed_means(rows)
+    table = pd.DataFrame(index=pd.Index([label(m, labels) for m in dict.fromkeys(means["method"])], name="Method"))
+    for column, header, decimals, _ in TABLE_COLUMNS:
+        if column not in means:
+            continue
+        cells = []
+        for _, group in means.groupby("method", sort=False):
+            low, high = interval(group[column].to_numpy())
+            cells.append(f"{group[column].mean():.{decimals}f} [{low:.{decimals}f}, {high:.{decimals}f}]")
+        table[header] = cells
+    return table
 
 
 def markdown_table(table: pd.DataFrame) -> str:
