@@ -28,7 +28,7 @@ import pandas as pd
 from .env import EVAL_SEEDS
 from .experiments import GRID_CONTROLLERS, TRAFFICS, run_tasks
 from .metrics import METRICS
-from .paths import PACKAGE
+from .paths import PACKAGE, SHIPPED_REGIMES
 from .tables import interval_table, label, markdown_table, paired_difference
 
 SWEEP_REWARDS = {  # DQN with each of them; "speed", the mass-blind momentum, only where masses differ
@@ -64,9 +64,9 @@ class SweepPreset:
 SWEEP_PRESETS = {
     "smoke": SweepPreset("smoke", (1.0, 1.6), 200, (0,), 2, 100,
                          "CI: every code path in about a minute; the numbers mean nothing"),
-    "class": SweepPreset("class", (1.0, 1.3, 1.6), 3_000, (0, 1, 2), 5,
+    "class": SweepPreset("class", (1.0, 1.3, 1.6), 3_000, (0, 1, 2), 5, 1000,
                          "a lecture: about 40 minutes on 2 cores"),
-    "full": SweepPreset("full", (1.0, 1.3, 1.6), 5_000, (0, 1, 2, 3, 4), 5,
+    "full": SweepPreset("full", (1.0, 1.3, 1.6), 5_000, (0, 1, 2, 3, 4), 5, 1000,
                         "the shipped results/regimes: 225 agents and 24 controller runs, sized for at most "
                         "90 minutes on 2 cores"),
 }
@@ -151,6 +151,19 @@ def sweep(preset: str | SweepPreset = "smoke", out: str | Path = "runs/regimes",
     rows = pd.concat([pd.read_csv(out / "cells" / f"{c.key}.csv") for c in cells], ignore_index=True)
     rows["train_seed"] = rows["train_seed"].astype("Int64")
     write_outputs(rows, preset, out, time.perf_counter() - start, log)
+    return rows
+
+
+def load_regimes(results: str | Path | None = None) -> pd.DataFrame:
+    """The rows of a sweep: `results`, else ``$TSC_KIT_REGIMES``, else the shipped ``results/regimes``."""
+    import os
+
+    folder = Path(results or os.environ.get("TSC_KIT_REGIMES") or SHIPPED_REGIMES)
+    if not (folder / "regimes.csv").is_file():
+        raise FileNotFoundError(f"{folder} holds no sweep (no regimes.csv). Make one with `python -m tsc_kit "
+                                f"sweep --preset smoke --out {folder}`, or set TSC_KIT_REGIMES to a sweep's folder.")
+    rows = pd.read_csv(folder / "regimes.csv")
+    rows["train_seed"] = rows["train_seed"].astype("Int64")
     return rows
 
 

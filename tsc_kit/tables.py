@@ -142,8 +142,10 @@ def interval(values: Sequence[float], seed: int = 0) -> tuple[float, float]:
     from scipy.stats import bootstrap
 
     values = np.asarray(values, dtype=float)
-    if len(values) < 2 or np.all(values == values[0]):
-        return (float(values[0]), float(values[0])) if len(values) else (np.nan, np.nan)
+    if len(values) == 0:
+        return np.nan, np.nan
+    if len(values) < 2 or np.ptp(values) <= 1e-9 * max(1.0, abs(values.mean())):  # nothing to resample
+        return float(values.mean()), float(values.mean())
     result = bootstrap((values,), np.mean, confidence_level=CONFIDENCE, n_resamples=RESAMPLES,
                        rng=np.random.default_rng(seed))
     return float(result.confidence_interval.low), float(result.confidence_interval.high)
