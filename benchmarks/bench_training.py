@@ -1,8 +1,10 @@
-"""DQN training speed and the wall time of each reproduction preset, on this machine.
+"""Training speed of DQN, PPO and A2C side by side, and the wall time of each reproduction preset.
 
-    python benchmarks/bench_training.py [--steps 4000] [--jobs 2] [--run class]
+    python benchmarks/bench_training.py [--steps 4000] [--jobs 2] [--run class] [--algos-only]
 
-Measures (1) Table I training steps per second on 1000 s episodes, one run alone and `--jobs` runs
+Measures (0) training steps per second of DQN (Table I), PPO and A2C (tsc_kit.ALGO_DEFAULTS) on the
+same 1000 s episodes, one after another in this process, (1) Table I training steps per second,
+one run alone and `--jobs` runs
 at once (one torch thread each, as the grid runs them), (2) the time of an evaluation episode,
 (3) the `smoke` preset end to end (measured). The `class` and `paper` presets are *estimated* from
 these measurements (each DQN task = its steps at the parallel speed + its evaluation episodes,
@@ -19,6 +21,7 @@ from dataclasses import replace
 
 from joblib import Parallel, delayed
 
+import tsc_kit
 from tsc_kit.experiments import PRESETS, Task, grid_tasks, reproduce, run_task
 
 
@@ -50,7 +53,17 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2, help="processes, as in reproduce --jobs")
     parser.add_argument("--run", nargs="*", default=[], choices=["class", "paper"],
                         help="presets to run for real instead of estimating them")
+    parser.add_argument("--algos-only", action="store_true", help="only the DQN / PPO / A2C comparison")
     args = parser.parse_args()
+
+    print(f"training steps/s, {args.steps:,} steps, momentum reward, homogeneous traffic, 1000 s episodes, "
+          "one torch thread:")
+    for algo in tsc_kit.ALGO_DEFAULTS:
+        model = tsc_kit.train_agent(algo, "momentum", "homogeneous", seed=0, total_timesteps=args.steps, eval_seeds=(),
+                                    progress_bar=False)
+        print(f"  {algo.upper():4s}: {args.steps / model.train_seconds:6.0f} steps/s")
+    if args.algos_only:
+        return
 
     bench = replace(PRESETS["paper"], name="bench", total_timesteps=args.steps, eval_freq=args.steps // 2,
                     n_eval_seeds=3, n_curve_seeds=2)

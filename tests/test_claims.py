@@ -74,7 +74,7 @@ def test_check_claims_counts_the_training_seeds_and_marks_what_was_not_run():
             claims.Claim("homogeneous", "MBRF beats DQN-Diff", "x", claims.beats("throughput", MBRF, "DQN-Diff")),
             claims.Claim("heterogeneous", "other traffic", "x", claims.best("throughput", MBRF))]
     table = check_claims({"homogeneous": rows}, mine)
-    assert list(table.columns) == ["traffic", "where", "claim", "paper", "here", "seeds", "evidence"]
+    assert list(table.columns) == ["traffic", "where", "claim", "paper", "here", "seeds", "evidence", "interval"]
     first, missing, other = table.to_dict("records")
     assert first["paper"] is True and first["here"] is True and first["seeds"] == "1/2"  # means 600 vs 600: a tie
     assert missing["here"] is None and missing["evidence"] == "not run: DQN-Diff"

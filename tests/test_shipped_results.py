@@ -87,3 +87,14 @@ def test_the_shipped_tables_are_made_from_the_shipped_csvs(traffic):
     rows = shipped.load_rows(traffic)
     for table in (seed_table(rows), summary_table(rows), paper_table(traffic)):
         assert markdown_table(table) in written, f"{traffic}: tables.md differs from\n{markdown_table(table)}"
+
+
+def test_the_shipped_intervals_are_made_from_the_shipped_csvs(tmp_path):
+    """results/paper/intervals.md: Tables I and II with 95 % intervals, regenerated from the CSVs."""
+    import shutil
+
+    from tsc_kit.experiments import write_intervals
+
+    for traffic in TRAFFICS:
+        shutil.copy(shipped.results_dir() / f"{traffic}.csv", tmp_path)
+    assert write_intervals(tmp_path).read_text() == (shipped.results_dir() / "intervals.md").read_text()

@@ -22,7 +22,21 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from .tables import DIFF, LQF, MBRF, MP, PAPER_METHODS, QUEUE, SPEED, TABLE_COLUMNS, WAIT, paper_stats, seed_stats
+from .tables import (
+    DIFF,
+    LQF,
+    MBRF,
+    MP,
+    PAPER_METHODS,
+    QUEUE,
+    SPEED,
+    TABLE_COLUMNS,
+    WAIT,
+    label,
+    paired_difference,
+    paper_stats,
+    seed_stats,
+)
 
 _LARGER_BETTER = {column: larger for column, _, _, larger in TABLE_COLUMNS}
 _DECIMALS = {column: decimals for column, _, decimals, _ in TABLE_COLUMNS}
@@ -213,6 +227,22 @@ def _verdict(test, stats: pd.DataFrame) -> tuple[bool | None, str]:
         return None, f"not run: {missing.args[0]}"
 
 
+def _intervals(test, rows: pd.DataFrame, labels: dict | None) -> str:
+    """Paired 95 % intervals of winner - loser for a `beats` test; empty for other tests."""
+    if getattr(test, "kind", None) != "beats":
+        return ""
+    method_of = {label(m, labels): m for m in dict.fromkeys(rows["method"])}
+    parts = []
+    for metric in test.metrics:
+        for a in test.methods:
+            for b in test.others:
+                gap = paired_difference(rows, method_of[a], method_of[b], metric)
+                shown = f"{a} - {b} {_HEADERS.get(metric, metric)}: {_fmt(metric, gap['difference'])} " \
+                        f"[{_fmt(metric, gap['low'])}, {_fmt(metric, gap['high'])}]"
+                parts.append(shown + (" separated" if gap["low"] > 0 or gap["high"] < 0 else ""))
+    return "; ".join(parts)
+
+
 def check_claims(rows: Mapping[str, pd.DataFrame], claims: Sequence[Claim] = CLAIMS,
                  labels: dict | None = None) -> pd.DataFrame:
     """Every claim on the paper's numbers and on a reproduction's rows; one row per claim.
@@ -221,13 +251,15 @@ def check_claims(rows: Mapping[str, pd.DataFrame], claims: Sequence[Claim] = CLA
     ``traffic``, ``where`` (section of the paper), ``claim``, ``paper`` (True if it holds on the
     paper's own table; None for a hypothesis the paper's tables cannot test), ``here`` (True / False
     on the reproduction's table; None if a method it needs was not run), ``seeds`` (for how many
-    training seeds it holds, e.g. "2/3"; empty for claims about the spread over seeds) and
-    ``evidence`` (the reproduction's numbers behind the verdict).
+    training seeds it holds, e.g. "2/3"; empty for claims about the spread over seeds),
+    ``evidence`` (the reproduction's numbers behind the verdict) and ``interval`` (for a claim that
+    one method beats another: the paired 95 % interval of their difference on the same evaluation
+    demands, :func:`tsc_kit.tables.paired_difference`; "separated" when it excludes 0).
     """
     out = []
     for claim in claims:
         row = {"traffic": claim.traffic, "where": claim.where, "claim": claim.text,
-               "paper": None, "here": None, "seeds": "", "evidence": "not run"}
+               "paper": None, "here": None, "seeds": "", "evidence": "not run", "interval": ""}
         if claim.in_paper:
             row["paper"] = _verdict(claim.test, paper_stats(claim.traffic))[0]
         if claim.traffic in rows:
@@ -238,6 +270,9 @@ def check_claims(rows: Mapping[str, pd.DataFrame], claims: Sequence[Claim] = CLA
                 held = [_verdict(claim.test, seed_stats(mine[~trained | (mine["train_seed"] == s)], labels))[0]
                         for s in seeds]
                 row["seeds"] = f"{sum(bool(h) for h in held)}/{len(seeds)}"
+            if row["here"] is not None:
+                row["interval"] = _intervals(claim.test, mine, labels)
         out.append(row)
-    table = pd.DataFrame(out, columns=["traffic", "where", "claim", "paper", "here", "seeds", "evidence"])
+    table = pd.DataFrame(out, columns=["traffic", "where", "claim", "paper", "here", "seeds", "evidence",
+                                       "interval"])
     return table.astype({"paper": object, "here": object})

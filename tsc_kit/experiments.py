@@ -333,8 +333,28 @@ def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float 
     tasks["train_seed"] = tasks["train_seed"].astype("Int64")
     tasks.to_csv(out / "tasks.csv", index=False)
     (out / "tables.md").write_text("\n".join(notes))
+    write_intervals(out)
     (out / "run.json").write_text(json.dumps(_run_info(preset, wall_s, where), indent=2) + "\n")
     return by_traffic
+
+
+def write_intervals(out: str | Path) -> Path:
+    """``intervals.md``: Tables I and II with 95 % bootstrap intervals, from the CSVs in `out`."""
+    from .tables import interval_table
+
+    out = Path(out)
+    notes = ["# 95 % bootstrap intervals of Tables I and II", "",
+             "Mean [95 % interval] over the training seeds' means (controllers, which are not trained: over "
+             "the evaluation episodes), BCa bootstrap with 2000 resamples (`tsc_kit.tables.interval_table`). "
+             "With three training seeds an interval is rough; paired differences between two methods, on the "
+             "same evaluation demands, are in the claims (`tsc_kit.claims.check_claims`, column `interval`).", ""]
+    for traffic in TRAFFICS:
+        if (out / f"{traffic}.csv").is_file():
+            rows = pd.read_csv(out / f"{traffic}.csv").astype({"train_seed": "Int64"})
+            number = "I" if traffic == "homogeneous" else "II"
+            notes += [f"## Table {number}: {traffic} traffic", "", markdown_table(interval_table(rows)), ""]
+    (out / "intervals.md").write_text("\n".join(notes))
+    return out / "intervals.md"
 
 
 def _run_info(preset: Preset, wall_s: float, where: str) -> dict:

@@ -64,9 +64,9 @@ class SweepPreset:
 SWEEP_PRESETS = {
     "smoke": SweepPreset("smoke", (1.0, 1.6), 200, (0,), 2, 100,
                          "CI: every code path in about a minute; the numbers mean nothing"),
-    "class": SweepPreset("class", (1.0, 1.3, 1.6), 3_000, (0, 1, 2), 5, 1000,
-                         "a lecture: about 40 minutes on 2 cores"),
-    "full": SweepPreset("full", (1.0, 1.3, 1.6), 5_000, (0, 1, 2, 3, 4), 5, 1000,
+    "class": SweepPreset("class", (1.0, 1.3, 1.6), 1_000, (0, 1, 2), 3, 1000,
+                         "a lecture: about 20 minutes on 2 cores"),
+    "full": SweepPreset("full", (1.0, 1.3, 1.6), 3_000, (0, 1, 2, 3, 4), 5, 1000,
                         "the shipped results/regimes: 225 agents and 24 controller runs, sized for at most "
                         "90 minutes on 2 cores"),
 }
