@@ -11,7 +11,8 @@ or on a Dask cluster like the reproduction grid (:func:`tsc_kit.experiments.run_
 ``cells/`` as soon as it finishes: a rerun after a crash runs only what is missing. The outputs:
 ``regimes.csv`` (one row per evaluation episode: ``demand_scale``, ``traffic``, ``method``,
 ``train_seed``, ``eval_seed`` and the metrics), ``tables.md`` (per level and mix, mean [95 %
-interval]), ``figures/regime_map.png`` and ``run.json``.
+interval]), ``claims.md`` (the paper's claims at each level; momentum against the co2 reward; DQN
+against PPO, with paired intervals), ``regime_map.csv``, ``figures/regime_map.png`` and ``run.json``.
 """
 
 from __future__ import annotations
@@ -201,6 +202,38 @@ def regime_map(rows: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
+def claims_by_level(rows: pd.DataFrame) -> pd.DataFrame:
+    """The paper's claims (:data:`tsc_kit.claims.CLAIMS`) checked at every demand level, with the paired
+    95 % intervals of the claims that one method beats another; one row per (level, claim)."""
+    from .claims import check_claims
+
+    parts = []
+    for level, group in rows.groupby("demand_scale", sort=True):
+        by_traffic = {t: g.drop(columns="demand_scale") for t, g in group.groupby("traffic")}
+        parts.append(check_claims(by_traffic).assign(demand_scale=level))
+    table = pd.concat(parts, ignore_index=True)
+    return table[["demand_scale", "traffic", "where", "claim", "paper", "here", "seeds", "evidence", "interval"]]
+
+
+def reward_pairs(rows: pd.DataFrame, pairs: Sequence[tuple[str, str]],
+                 metrics: Sequence[str] = ("co2_per_trip_g", "delay_s", "throughput")) -> pd.DataFrame:
+    """Paired differences a - b with 95 % intervals, per demand level and mix, for each (a, b) in `pairs`."""
+    out = []
+    for (traffic, level), group in rows.groupby(["traffic", "demand_scale"], sort=True):
+        group = with_per_trip(group)
+        for a, b in pairs:
+            for metric in metrics:
+                gap = paired_difference(group, a, b, metric)
+                out.append({"traffic": traffic, "demand_scale": level, "a": a, "b": b, "metric": metric,
+                            "difference": gap["difference"], "low": gap["low"], "high": gap["high"],
+                            "separated": bool(gap["low"] > 0 or gap["high"] < 0)})
+    return pd.DataFrame(out)
+
+
+REWARD_PAIRS = (("dqn-momentum", "dqn-co2"), ("ppo-momentum", "ppo-co2"),  # momentum or CO2 as the signal
+                ("dqn-momentum", "ppo-momentum"), ("dqn-co2", "ppo-co2"))  # DQN or PPO
+
+
 METHOD_COLOURS = {"dqn-momentum": "#c44e52", "dqn-speed": "#dd8452", "dqn-queue": "#55a868",
                   "dqn-diff-waiting": "#8172b3", "dqn-waiting": "#937860", "dqn-co2": "#da8bc3",
                   "ppo-momentum": "#8c0a19", "ppo-co2": "#9c4a8a", "max-pressure": "#4c72b0", "lqf": "#64b5cd",
@@ -258,6 +291,21 @@ def write_outputs(rows: pd.DataFrame, preset: SweepPreset, out: Path, wall_s: fl
         shown["Backlog"] = [f"{v:.1f}" for v in per_trip["backlog"].mean()]
         notes += [f"## demand x{level:g}, {traffic} traffic", "", markdown_table(shown), ""]
     (out / "tables.md").write_text("\n".join(notes))
+    verdicts = claims_by_level(rows)
+    verdicts.to_csv(out / "claims.csv", index=False)
+    pairs = reward_pairs(rows, REWARD_PAIRS)
+    pairs.to_csv(out / "pairs.csv", index=False)
+    mark = {True: "holds", False: "does not hold", None: "-"}
+    lines = ["# The paper's claims at each demand level; momentum against CO2; DQN against PPO", "",
+             "| demand | traffic | claim | paper | here | seeds | paired 95 % interval |",
+             "|---|---|---|---|---|---|---|"]
+    lines += [f"| x{r.demand_scale:g} | {r.traffic} | {r.claim} | {mark[r.paper]} | {mark[r.here]} | {r.seeds} | "
+              f"{r.interval} |" for r in verdicts.itertuples()]
+    lines += ["", "| demand | traffic | a - b | metric | difference [95 % interval] | separated |",
+              "|---|---|---|---|---|---|"]
+    lines += [f"| x{r.demand_scale:g} | {r.traffic} | {r.a} - {r.b} | {r.metric} | {r.difference:.2f} "
+              f"[{r.low:.2f}, {r.high:.2f}] | {'yes' if r.separated else 'no'} |" for r in pairs.itertuples()]
+    (out / "claims.md").write_text("\n".join(lines) + "\n")
     (out / "run.json").write_text(json.dumps({"preset": asdict(preset), "eval_seeds": list(preset.eval_seeds),
                                               "wall_s_this_run": round(wall_s, 1), "cells_run": list(log)},
                                              indent=1) + "\n")
