@@ -46,6 +46,12 @@ def test_a_tiny_sweep_writes_rows_tables_and_the_map(tiny):
     table = pd.read_csv(out / "regime_map.csv")
     assert len(table) == 2 * 2 * len(regimes.MAP_METRICS) and set(table["separated"]) <= {True, False}
     assert (out / "figures" / "regime_map.png").stat().st_size > 10_000
+    claims = pd.read_csv(out / "claims.csv")
+    assert sorted(claims["demand_scale"].unique()) == [1.0, 1.6] and "MBRF emits the least CO2" in set(claims["claim"])
+    pairs = pd.read_csv(out / "pairs.csv")
+    assert {("dqn-momentum", "dqn-co2"), ("dqn-co2", "ppo-co2")} <= set(zip(pairs["a"], pairs["b"]))
+    assert (pairs["low"] <= pairs["difference"]).all() and (pairs["difference"] <= pairs["high"]).all()
+    assert "| x1.6 | heterogeneous | dqn-momentum - dqn-co2 | co2_per_trip_g |" in (out / "claims.md").read_text()
 
 
 def test_a_rerun_runs_only_what_is_missing(tiny, capsys):
