@@ -149,9 +149,18 @@ def sweep(preset: str | SweepPreset = "smoke", out: str | Path = "runs/regimes",
         log.append({**asdict(cell), "wall_s": round(seconds, 1)})
         if progress:
             print(f"[{k}/{len(todo)}] {time.perf_counter() - start:7.1f} s  {cell.key}: {seconds:.1f} s", flush=True)
-    rows = pd.concat([pd.read_csv(out / "cells" / f"{c.key}.csv") for c in cells], ignore_index=True)
+    return summarize(preset, out, time.perf_counter() - start, log)
+
+
+def summarize(preset: SweepPreset, out: str | Path, wall_s: float = float("nan"), log: Sequence[dict] = ()):
+    """Write the outputs from the cells that `out` holds (``run.json`` lists any still missing); the rows."""
+    out = Path(out)
+    cells = sweep_cells(preset)
+    done = [c for c in cells if (out / "cells" / f"{c.key}.csv").is_file()]
+    rows = pd.concat([pd.read_csv(out / "cells" / f"{c.key}.csv") for c in done], ignore_index=True)
     rows["train_seed"] = rows["train_seed"].astype("Int64")
-    write_outputs(rows, preset, out, time.perf_counter() - start, log)
+    missing = [c.key for c in cells if c not in done]
+    write_outputs(rows, preset, out, wall_s, log, missing)
     return rows
 
 
@@ -272,7 +281,7 @@ def plot_regime_map(table: pd.DataFrame):
 
 
 def write_outputs(rows: pd.DataFrame, preset: SweepPreset, out: Path, wall_s: float = float("nan"),
-                  log: Sequence[dict] = ()) -> None:
+                  log: Sequence[dict] = (), missing: Sequence[str] = ()) -> None:
     """``regimes.csv``, ``tables.md``, ``regime_map.csv``, ``figures/regime_map.png``, ``run.json``."""
     rows.to_csv(out / "regimes.csv", index=False)
     table = regime_map(rows)
@@ -307,8 +316,8 @@ def write_outputs(rows: pd.DataFrame, preset: SweepPreset, out: Path, wall_s: fl
               f"[{r.low:.2f}, {r.high:.2f}] | {'yes' if r.separated else 'no'} |" for r in pairs.itertuples()]
     (out / "claims.md").write_text("\n".join(lines) + "\n")
     (out / "run.json").write_text(json.dumps({"preset": asdict(preset), "eval_seeds": list(preset.eval_seeds),
-                                              "wall_s_this_run": round(wall_s, 1), "cells_run": list(log)},
-                                             indent=1) + "\n")
+                                              "wall_s_this_run": round(wall_s, 1), "cells_run": list(log),
+                                              "cells_missing": list(missing)}, indent=1) + "\n")
 
 
 # ----------------------------------------------------------------------------- command line
