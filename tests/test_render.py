@@ -1,5 +1,7 @@
 """The drawing, the frame recorder, the animation and the signal timeline (tsc_kit.render)."""
 
+import re
+
 import matplotlib
 import numpy as np
 import pytest
@@ -165,6 +167,16 @@ def test_draw_live_simulation_and_animate():
     html = render.animate_episode(frames, every=10, max_frames=2)
     assert html.data.count("data:image/png;base64") == 2
     env.close()
+
+
+def test_the_animation_player_fetches_nothing():
+    """matplotlib's player asks a CDN for Font Awesome; the kit's uses plain symbols (lessons work offline)."""
+    html = render.animate_episode([render.empty_frame(t) for t in range(3)]).data
+    assert "http" not in html and "font-awesome" not in html and 'class="fa' not in html
+    assert not re.search(r'(src|href)="(?!data:)', html)  # nothing loaded but the frames themselves
+    for title in ("Play", "Pause", "First frame", "Next frame", "Increase speed"):
+        button = re.search(rf'<button title="{title}"[^>]*>\s*([^<]+?)\s*</button>', html)
+        assert button and button.group(1) != "\u2022", title  # every button has its own symbol
 
 
 def test_capture_needs_a_running_simulation():

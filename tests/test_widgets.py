@@ -6,7 +6,7 @@ import pytest
 from matplotlib.figure import Figure
 
 import tsc_kit
-from tsc_kit import rewards, widgets
+from tsc_kit import render, rewards, widgets
 
 matplotlib.use("Agg")
 
@@ -79,6 +79,89 @@ def test_phase_stepper_buttons():
     reset_button.click()
     assert env.snapshots[-1].time_s == 0
     env.close()
+
+
+# ----------------------------------------------------------------------------- after other cells ran
+def takeover(seed=9):
+    """What a later notebook cell does: another env starts (and steps) its own simulation."""
+    other = tsc_kit.make_env(seed=seed, episode_s=100)
+    other.reset()
+    other.step(1)
+    return other
+
+
+def test_manual_step_after_a_takeover_goes_on_with_its_own_episode():
+    env, alone = tsc_kit.make_env(seed=3, episode_s=100), tsc_kit.make_env(seed=3, episode_s=100)
+    for action in (0, 1, 1):
+        widgets.manual_step(alone, action)
+    expected = list(alone.rewards)
+    alone.close()
+    widgets.manual_step(env, 0)
+    widgets.manual_step(env, 1)
+    other = takeover()
+    last = widgets.manual_step(env, 1)  # no SimulationTakenOver: the episode is replayed, then stepped
+    assert last["time_s"] == 15 and env.actions == [0, 1, 1] and env.rewards == expected
+    with pytest.raises(tsc_kit.sumo.SimulationTakenOver):
+        other.step(0)  # now the other one was taken over (and may resume in turn)
+    env.close()
+
+
+def test_state_figure_draws_its_own_env_not_the_live_simulation():
+    env = tsc_kit.make_env(seed=3, traffic="heterogeneous", episode_s=100)
+    env.reset()
+    for _ in range(8):
+        env.step(0)
+    own = render.capture_frame()
+    other = takeover()
+    fig = widgets.state_figure(env)
+    drawing = fig.axes[0]
+    assert drawing.get_title().startswith("t = 40 s")  # the other simulation is at t = 5 s
+    vehicles = [c for c in drawing.collections if c.get_array() is not None][0]
+    assert len(vehicles.get_paths()) == own.n_vehicles > 0
+    env.close()
+    other.close()
+
+
+def test_phase_stepper_after_a_takeover(monkeypatch):
+    shown = []
+    real = widgets.state_figure
+    monkeypatch.setattr(widgets, "state_figure", lambda env, **k: shown.append(real(env, **k)) or shown[-1])
+    env = tsc_kit.make_env(seed=3, episode_s=100)
+    box = widgets.phase_stepper(env)
+    (_, _, step_button, reset_button), status = box.children[0].children, box.children[1]
+    step_button.click()
+    step_button.click()
+    widgets.manual_step(env, 0)  # a later cell steps the widget's env: t = 15 s
+    other = takeover()  # and a cell after it starts another simulation
+    step_button.click()  # on the first try: its own episode, from its own time
+    assert env.snapshots[-1].time_s == 20 and env.actions == [0, 0, 0, 0]
+    assert status.value.startswith("t = 20 s") and "Traceback" not in str(box.children[2].outputs)
+    assert shown[-1].axes[0].get_title().startswith("t = 20 s")
+    takeover()
+    reset_button.click()
+    assert env.snapshots[-1].time_s == 0 and status.value == "new episode: t = 0 s"
+    assert shown[-1].axes[0].get_title().startswith("t = 0 s")
+    env.close()
+    other.close()
+
+
+def test_every_label_fits(rollouts):
+    """Descriptions are readable in full: a label column of at least 0.6 em per character."""
+    boxes = [widgets.reward_explorer(rollouts), widgets.mass_explorer(rollouts)]
+    controls = [c for box in boxes for c in walk(box)]
+    sliders = [c for c in controls if isinstance(c, ipywidgets.FloatSlider)]
+    assert len(sliders) == len(tsc_kit.REWARDS) + 4 + 4
+    for s in sliders:
+        assert float(s.style.description_width.removesuffix("em")) >= 0.6 * len(s.description), s.description
+    for c in controls:
+        if isinstance(c, ipywidgets.Checkbox | ipywidgets.Button):
+            assert c.layout.width == "auto", c.description  # as wide as its text
+
+
+def walk(widget):
+    yield widget
+    for child in getattr(widget, "children", ()):
+        yield from walk(child)
 
 
 def test_mass_figure_names_the_preferred_rollout(rollouts):

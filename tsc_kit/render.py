@@ -18,6 +18,7 @@ Introduced in notebook 00 (drawing, animation) and notebook 01 (signal timeline,
 from __future__ import annotations
 
 import itertools
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -393,7 +394,8 @@ def animate_episode(frames: Sequence[Frame], *, intersection: Intersection | Non
 
     Uses every `every`-th frame, at most `max_frames` of them (the first ones), one per
     `interval_ms`. Returns an IPython HTML object with play/pause controls (matplotlib's
-    ``to_jshtml``), or the matplotlib FuncAnimation itself with ``html=False``.
+    ``to_jshtml``, made to work offline: :func:`offline_player`), or the matplotlib FuncAnimation
+    itself with ``html=False``.
     """
     from matplotlib.animation import FuncAnimation
 
@@ -414,7 +416,24 @@ def animate_episode(frames: Sequence[Frame], *, intersection: Intersection | Non
         return animation
     from IPython.display import HTML
 
-    return HTML(animation.to_jshtml(default_mode="once"))
+    return HTML(offline_player(animation.to_jshtml(default_mode="once")))
+
+
+# matplotlib's player buttons, as Font Awesome classes, and the plain symbols that replace them:
+# − ❚◀◀ ❚◀ ◀ ❚❚ ▶ ▶❚ ▶▶❚ + (in DejaVu Sans too); U+FE0E asks for a triangle's text form, not an emoji
+_PLAYER_ICONS = {"fa fa-minus": "\u2212", "fa fa-fast-backward": "\u275a\u25c0\ufe0e\u25c0\ufe0e",
+                 "fa fa-step-backward": "\u275a\u25c0\ufe0e", "fa fa-play fa-flip-horizontal": "\u25c0\ufe0e",
+                 "fa fa-pause": "\u275a\u275a", "fa fa-play": "\u25b6\ufe0e",
+                 "fa fa-step-forward": "\u25b6\ufe0e\u275a", "fa fa-fast-forward": "\u25b6\ufe0e\u25b6\ufe0e\u275a",
+                 "fa fa-plus": "+"}
+
+
+def offline_player(html: str) -> str:
+    """matplotlib's ``to_jshtml`` player without the one thing it fetches from the network: the Font
+    Awesome stylesheet from a CDN (an offline lab answers it with console errors and blank buttons).
+    Its icons become plain symbols; every button keeps its title ("Play", "Next frame"...)."""
+    html = re.sub(r'<link rel="stylesheet"\s+href="[^"]*font-awesome[^"]*">', "", html)
+    return re.sub(r'<i class="(fa [^"]*)"></i>', lambda m: _PLAYER_ICONS.get(m.group(1), "\u2022"), html)
 
 
 # ----------------------------------------------------------------------------- signal timeline

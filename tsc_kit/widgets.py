@@ -1,8 +1,12 @@
 """ipywidgets for the lessons and their figures: step the intersection by hand, re-score rollouts.
 
 The re-scoring itself lives beside the rewards (:mod:`tsc_kit.rewards`); this module holds only the
-widgets and the figures they show. An exception inside a widget callback does not fail a notebook
-run (ipywidgets swallows it into the widget state). So every widget here is a thin shell around
+widgets and the figures they show. A widget that drives a simulation owns its episode: libsumo runs
+one simulation per process, so when a later cell started another one, the widget takes its own
+back by itself (``env.resume()``: the same seed, its actions replayed) and goes on where it was.
+
+An exception inside a widget callback does not fail a notebook run (ipywidgets swallows it into
+the widget state). So every widget here is a thin shell around
 plain functions of its inputs that return a figure or values; the notebooks call those once in a
 plain cell and tests/ unit-tests them.
 
@@ -19,12 +23,13 @@ plain cell and tests/ unit-tests them.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from .render import draw_intersection, phase_names, plot_signal_timeline
+from .render import capture_frame, draw_intersection, phase_names, plot_signal_timeline
 from .rewards import REWARDS, Rollouts, class_contributions, class_shares, combined_scores, masses_of
 from .state import observe
 
@@ -35,27 +40,44 @@ def _needs_reset(env) -> bool:
     return not env.snapshots or env.snapshots[-1].time_s >= env.episode_s
 
 
+def own_episode(env) -> None:
+    """Make `env`'s episode the running simulation again: a new episode if it has none (or its last
+    one is over), else ``env.resume()``, which replays it to where it was if another simulation
+    took libsumo over meanwhile (and does nothing otherwise)."""
+    if _needs_reset(env):
+        env.reset()
+    else:
+        env.resume()
+
+
 def manual_step(env, action: int) -> dict:
-    """One ``env.step(action)``, starting a new episode first if none is running (notebook 01).
+    """One ``env.step(action)`` of `env`'s own episode (notebook 01): a new episode first if none is
+    running, the episode replayed first if another simulation took over (:func:`own_episode`).
 
     Returns what the lesson looks at: the action, the reward, whether the change was refused
     (minimum green), the phase shown after the step and the observation.
     """
-    if _needs_reset(env):
-        env.reset()
+    own_episode(env)
     obs, reward, terminated, truncated, info = env.step(int(action))
     return dict(time_s=info["time_s"], action=int(action), reward=reward, refused=info["refused"],
                 green=info["green"], done=terminated or truncated, obs=obs)
 
 
 def state_figure(env, *, history_s: int = 120, radius_m: float = 100.0) -> Figure:
-    """The live intersection, the observation per incoming lane and the signal of the last
-    `history_s` seconds, in one figure (notebook 01). Needs a running episode."""
+    """`env`'s intersection now, the observation per incoming lane and the signal of the last
+    `history_s` seconds, in one figure (notebook 01). Needs an episode (``env.reset()``); if another
+    simulation took libsumo over, the env's episode is replayed first (``env.resume()``), so the
+    drawing is always of this env's own vehicles."""
+    if not env.snapshots:
+        raise RuntimeError("this environment has no episode to show yet; call env.reset() first.")
+    env.resume()
     x = env.intersection
     snapshot = env.snapshots[-1]
+    frame = capture_frame(x.tl_id)
+    frame = replace(frame, time_s=frame.time_s - env.begin_s)  # the episode's own clock, as the snapshots
     fig = Figure(figsize=(12, 6.2), layout="constrained")
     grid = fig.add_gridspec(2, 2, width_ratios=(1.1, 1), height_ratios=(3, 1))
-    draw_intersection(intersection=x, ax=fig.add_subplot(grid[:, 0]), radius_m=radius_m)
+    draw_intersection(frame, intersection=x, ax=fig.add_subplot(grid[:, 0]), radius_m=radius_m)
 
     ax = fig.add_subplot(grid[0, 1])
     obs = observe(snapshot)
@@ -82,7 +104,8 @@ def state_figure(env, *, history_s: int = 120, radius_m: float = 100.0) -> Figur
 def phase_stepper(env, *, radius_m: float = 100.0):
     """Step the intersection by hand (notebook 01): pick a phase, press "step" (``delta_t`` s each).
 
-    The figure is :func:`state_figure`; the line above it comes from :func:`manual_step`.
+    The widget owns `env`'s episode: whatever other cells ran meanwhile, "step" goes on from where
+    this episode is (:func:`manual_step`) and the figure shows it (:func:`state_figure`).
     """
     import ipywidgets as w
     from IPython.display import clear_output, display
@@ -123,6 +146,16 @@ def phase_stepper(env, *, radius_m: float = 100.0):
 
 
 # ----------------------------------------------------------------------------- notebook 02
+def _fits(names, description: str) -> dict:
+    """Style and layout for sliders described by ``description.format(name)``, one per name, so that
+    the longest description is readable in full: a label column that wide (0.62 em per character,
+    DejaVu Sans, the widest of the usual fonts), then the slider and its readout (16 em)."""
+    import ipywidgets as w
+
+    width = 0.62 * max(len(description.format(n)) for n in names) + 1
+    return dict(style={"description_width": f"{width:.1f}em"}, layout=w.Layout(width=f"{width + 16:.1f}em"))
+
+
 def reward_figure(rollouts: Rollouts, weights: Mapping[str, float],
                   masses: Mapping[str, float] | None = None, normalise: bool = True,
                   smooth: int = 6) -> Figure:
@@ -157,14 +190,15 @@ def reward_explorer(rollouts: Rollouts, weights: Mapping[str, float] | None = No
     from IPython.display import clear_output, display
 
     weights = {name: 0.0 for name in REWARDS} | dict(weights or {"momentum": 1.0})
-    style, layout = {"description_width": "110px"}, w.Layout(width="340px")
     weight_sliders = {n: w.FloatSlider(v, min=0, max=2, step=0.05, description=f"w {n}",
-                                       continuous_update=False, style=style, layout=layout)
+                                       continuous_update=False, **_fits(weights, "w {}"))
                       for n, v in weights.items()}
+    masses = masses_of(rollouts)
     mass_sliders = {t: w.FloatSlider(m, min=100, max=30000, step=100, description=f"mass {t} (kg)",
-                                     continuous_update=False, style=style, layout=layout, readout_format=".0f")
-                    for t, m in masses_of(rollouts).items()}
-    scale = w.Checkbox(normalise, description="normalise each term by its spread")
+                                     continuous_update=False, readout_format=".0f", **_fits(masses, "mass {} (kg)"))
+                    for t, m in masses.items()}
+    scale = w.Checkbox(normalise, description="normalise each term by its spread", indent=False,
+                       layout=w.Layout(width="auto"))
     out = w.Output()
 
     def update(_=None):
@@ -228,11 +262,10 @@ def mass_explorer(rollouts: Rollouts, co2_share: Mapping[str, float] | None = No
     from IPython.display import clear_output, display
 
     recorded = masses_of(rollouts)
-    style, layout = {"description_width": "120px"}, w.Layout(width="380px")
     sliders = {t: w.FloatSlider(recorded[t], min=100, max=30000, step=100, description=f"mass {t} (kg)",
-                                continuous_update=False, style=style, layout=layout, readout_format=".0f")
+                                continuous_update=False, readout_format=".0f", **_fits(recorded, "mass {} (kg)"))
                for t in sorted(recorded, key=recorded.get, reverse=True)}
-    reset = w.Button(description="masses as recorded")
+    reset = w.Button(description="masses as recorded", layout=w.Layout(width="auto"))
     out = w.Output()
 
     def update(_=None):
