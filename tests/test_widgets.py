@@ -69,7 +69,7 @@ def test_state_figure():
 def test_phase_stepper_buttons():
     env = tsc_kit.make_env(seed=3, episode_s=100)
     box = widgets.phase_stepper(env)
-    phase, steps, step_button, reset_button = box.children[0].children
+    _, phase, steps, step_button, reset_button = box.children[0].children
     assert env.snapshots[-1].time_s == 0 and phase.options == (("N-S", 0), ("E-W", 1))
     steps.value = 3
     phase.value = 1
@@ -128,7 +128,7 @@ def test_phase_stepper_after_a_takeover(monkeypatch):
     monkeypatch.setattr(widgets, "state_figure", lambda env, **k: shown.append(real(env, **k)) or shown[-1])
     env = tsc_kit.make_env(seed=3, episode_s=100)
     box = widgets.phase_stepper(env)
-    (_, _, step_button, reset_button), status = box.children[0].children, box.children[1]
+    (*_, step_button, reset_button), status = box.children[0].children, box.children[1]
     step_button.click()
     step_button.click()
     widgets.manual_step(env, 0)  # a later cell steps the widget's env: t = 15 s

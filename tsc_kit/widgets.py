@@ -111,10 +111,14 @@ def phase_stepper(env, *, radius_m: float = 100.0):
     from IPython.display import clear_output, display
 
     names = phase_names(env.intersection)
-    phase = w.ToggleButtons(options=[(n, k) for k, n in enumerate(names)], description="green:")
+    phase = w.ToggleButtons(options=[(n, k) for k, n in enumerate(names)], style={"button_width": "auto"})
     steps = w.IntSlider(1, 1, 10, description="steps:")
-    step_button, reset_button = w.Button(description="step", icon="play"), w.Button(description="reset")
+    step_button = w.Button(icon="play", layout=w.Layout(width="auto"))
+    reset_button = w.Button(description="reset", layout=w.Layout(width="auto"))
     status, out = w.HTML(), w.Output()
+
+    def label(_=None):  # the button says what a press does
+        step_button.description = f"step: {names[phase.value]} green for {steps.value * env.delta_t} s"
 
     def show(line: str) -> None:
         with out:
@@ -137,12 +141,15 @@ def phase_stepper(env, *, radius_m: float = 100.0):
             env.reset()
             show("new episode: t = 0 s")
 
+    phase.observe(label, "value")
+    steps.observe(label, "value")
+    label()
     step_button.on_click(on_step)
     reset_button.on_click(on_reset)
     if _needs_reset(env):
         env.reset()
     show(f"t = {env.snapshots[-1].time_s:.0f} s")
-    return w.VBox([w.HBox([phase, steps, step_button, reset_button]), status, out])
+    return w.VBox([w.HBox([w.Label("green:"), phase, steps, step_button, reset_button]), status, out])
 
 
 # ----------------------------------------------------------------------------- notebook 02
