@@ -169,6 +169,22 @@ def test_draw_live_simulation_and_animate():
     env.close()
 
 
+def test_capture_an_envs_own_episode_after_another_took_over():
+    env = short_env(begin_s=30)
+    own = render.record_episode(env, lambda s: 0, steps=4)[-1]  # SUMO's clock: 30 + 20 s
+    other = short_env()
+    other.reset(seed=2)
+    frame = render.capture_frame(env=env)  # env's episode replayed, not the other one drawn
+    assert frame.time_s == 20 and own.time_s == 50 and frame.veh_id == own.veh_id and frame.n_vehicles > 0
+    assert np.allclose(frame.x, own.x) and frame.signal == own.signal
+    other.reset(seed=2)
+    assert render.draw_intersection(env=env).axes[0].get_title().startswith("t = 20 s")
+    with pytest.raises(RuntimeError, match="no episode"):
+        render.capture_frame(env=short_env())
+    env.close()
+    other.close()
+
+
 def test_the_animation_player_fetches_nothing():
     """matplotlib's player asks a CDN for Font Awesome; the kit's uses plain symbols (lessons work offline)."""
     html = render.animate_episode([render.empty_frame(t) for t in range(3)]).data

@@ -4,8 +4,8 @@ SUMO's GUI does not exist in a notebook or on a server, so the kit draws the int
 with matplotlib: lanes and junction from the net file (sumolib), one signal bar per link at the stop
 lines, vehicles shaped by type (car, truck, bus, motorcycle) and coloured by speed.
 
-* :func:`capture_frame` reads the live simulation into a :class:`Frame` (positions, types, speeds
-  and the signal state); :class:`FrameRecorder` captures one every simulation second while an
+* :func:`capture_frame` reads the live simulation (or an env's own episode) into a :class:`Frame`
+  (positions, types, speeds and the signal state); :class:`FrameRecorder` captures one every simulation second while an
   episode runs, and :func:`record_episode` runs a whole episode with a policy and returns its frames.
   Frames outlive the simulation, so an episode can be replayed after SUMO moved on.
 * :func:`draw_intersection` draws a frame (or the live simulation); :func:`animate_episode` turns
@@ -20,7 +20,7 @@ from __future__ import annotations
 import itertools
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
@@ -103,9 +103,19 @@ def sumo_running() -> bool:
         return False
 
 
-def capture_frame(tl_id: str | None = None) -> Frame:
+def capture_frame(tl_id: str | None = None, *, env=None) -> Frame:
     """The live simulation as a :class:`Frame`: every vehicle, and the signal of `tl_id`
-    (the first traffic light if None). Needs a running simulation (after ``env.reset()``)."""
+    (the first traffic light if None). Needs a running simulation (after ``env.reset()``).
+
+    With `env`, the frame of that env's own episode, whatever ran since: if another simulation took
+    libsumo over, the episode is replayed first (``env.resume()``); its time counts from the
+    episode's start, as the env's snapshots do."""
+    if env is not None:
+        if not env.snapshots:
+            raise RuntimeError("this environment has no episode to show yet; call env.reset() first.")
+        env.resume()
+        frame = capture_frame(env.intersection.tl_id)
+        return replace(frame, time_s=frame.time_s - env.begin_s)
     ls = libsumo()
     if not ls.simulation.isLoaded():
         raise RuntimeError("no SUMO simulation is running; call env.reset() first, or pass a Frame.")
@@ -365,19 +375,22 @@ class _Scene:
         self.title.set_text(title)
 
 
-def draw_intersection(frame: Frame | None = None, *, intersection: Intersection | None = None, ax=None,
-                      radius_m: float = 100.0, queues: bool = True, legend: bool = True,
+def draw_intersection(frame: Frame | None = None, *, env=None, intersection: Intersection | None = None,
+                      ax=None, radius_m: float = 100.0, queues: bool = True, legend: bool = True,
                       colorbar: bool = True, title: str | None = None, figsize=(6.4, 6.0)) -> Figure:
     """Draw the intersection top-down and return the matplotlib Figure (notebook 00).
 
-    `frame` is a recorded :class:`Frame`; None draws the live simulation if SUMO is running and the
-    empty roads otherwise. `radius_m` is how far from the centre the view reaches (arms are 200 m).
-    The signal bars at the stop lines show each link's state (green, dark green = green but yield,
-    yellow, red); vehicles are shaped by type and coloured by speed; the boxes count the halting
-    vehicles of each approach. Pass `ax` to draw into an existing axes.
+    `frame` is a recorded :class:`Frame`; None draws `env`'s episode now if an `env` is given
+    (:func:`capture_frame`), else the live simulation if SUMO is running, else the empty roads.
+    `radius_m` is how far from the centre the view reaches (arms are 200 m). The signal bars at the
+    stop lines show each link's state (green, dark green = green but yield, yellow, red); vehicles
+    are shaped by type and coloured by speed; the boxes count the halting vehicles of each
+    approach. Pass `ax` to draw into an existing axes.
     """
-    x = intersection or _intersection(str(NET_FILE))
-    if frame is None:
+    x = intersection or (env.intersection if env is not None else _intersection(str(NET_FILE)))
+    if frame is None and env is not None:
+        frame = capture_frame(env=env)
+    elif frame is None:
         frame = capture_frame(x.tl_id) if sumo_running() else empty_frame(signal=x.greens[0])
     if ax is None:
         fig = Figure(figsize=figsize, layout="constrained")

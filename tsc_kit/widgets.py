@@ -23,7 +23,6 @@ plain cell and tests/ unit-tests them.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import replace
 
 import numpy as np
 import pandas as pd
@@ -68,13 +67,8 @@ def state_figure(env, *, history_s: int = 120, radius_m: float = 100.0) -> Figur
     `history_s` seconds, in one figure (notebook 01). Needs an episode (``env.reset()``); if another
     simulation took libsumo over, the env's episode is replayed first (``env.resume()``), so the
     drawing is always of this env's own vehicles."""
-    if not env.snapshots:
-        raise RuntimeError("this environment has no episode to show yet; call env.reset() first.")
-    env.resume()
-    x = env.intersection
-    snapshot = env.snapshots[-1]
-    frame = capture_frame(x.tl_id)
-    frame = replace(frame, time_s=frame.time_s - env.begin_s)  # the episode's own clock, as the snapshots
+    frame = capture_frame(env=env)  # resumes the episode if needed, so first
+    x, snapshot = env.intersection, env.snapshots[-1]
     fig = Figure(figsize=(12, 6.2), layout="constrained")
     grid = fig.add_gridspec(2, 2, width_ratios=(1.1, 1), height_ratios=(3, 1))
     draw_intersection(frame, intersection=x, ax=fig.add_subplot(grid[:, 0]), radius_m=radius_m)
@@ -155,12 +149,12 @@ def phase_stepper(env, *, radius_m: float = 100.0):
 # ----------------------------------------------------------------------------- notebook 02
 def _fits(names, description: str) -> dict:
     """Style and layout for sliders described by ``description.format(name)``, one per name, so that
-    the longest description is readable in full: a label column that wide (0.62 em per character,
-    DejaVu Sans, the widest of the usual fonts), then the slider and its readout (16 em)."""
+    the longest description is readable in full: a label column that wide (0.6 em per character:
+    DejaVu Sans, the widest of the usual fonts, needs 0.56), then the slider and its readout (18 em)."""
     import ipywidgets as w
 
-    width = 0.62 * max(len(description.format(n)) for n in names) + 1
-    return dict(style={"description_width": f"{width:.1f}em"}, layout=w.Layout(width=f"{width + 16:.1f}em"))
+    width = 0.6 * max(len(description.format(n)) for n in names) + 0.5
+    return dict(style={"description_width": f"{width:.1f}em"}, layout=w.Layout(width=f"{width + 18:.1f}em"))
 
 
 def reward_figure(rollouts: Rollouts, weights: Mapping[str, float],
