@@ -125,7 +125,7 @@ class Lesson:
     def __init__(self, browser, url: str, token: str, path: Path):
         self.name, self.cells = path.stem, nbformat.read(path, as_version=4).cells
         self.problems: list[str] = []  # console errors, page errors, requests that left the machine
-        self.page = page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        self.page = page = browser.new_page(viewport={"width": 1280, "height": 900})  # a laptop's
         page.on("console", lambda m: m.type == "error" and self.problems.append(f"console error: {m.text}"))
         page.on("pageerror", lambda e: self.problems.append(f"page error: {e}"))
         local = (url, url.replace("http", "ws"), "data:", "blob:", "about:")

@@ -71,8 +71,10 @@ def test_phase_stepper_buttons():
     box = widgets.phase_stepper(env)
     _, phase, steps, step_button, reset_button = box.children[0].children
     assert env.snapshots[-1].time_s == 0 and phase.options == (("N-S", 0), ("E-W", 1))
+    assert step_button.description == "step: N-S green for 5 s"
     steps.value = 3
     phase.value = 1
+    assert step_button.description == "step: E-W green for 15 s"  # the button says what a press does
     step_button.click()
     assert env.snapshots[-1].time_s == 15 and env.actions == [1, 1, 1]
     assert "E-W" in box.children[1].value and "refused" in box.children[1].value
