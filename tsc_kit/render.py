@@ -5,11 +5,12 @@ with matplotlib: lanes and junction from the net file (sumolib), one signal bar 
 lines, vehicles shaped by type (car, truck, bus, motorcycle) and coloured by speed.
 
 * :func:`capture_frame` reads the live simulation (or an env's own episode) into a :class:`Frame`
-  (positions, types, speeds and the signal state); :class:`FrameRecorder` captures one every simulation second while an
-  episode runs, and :func:`record_episode` runs a whole episode with a policy and returns its frames.
-  Frames outlive the simulation, so an episode can be replayed after SUMO moved on.
-* :func:`draw_intersection` draws a frame (or the live simulation); :func:`animate_episode` turns
-  frames into an animation that plays inside the notebook.
+  (positions, types, speeds and the signal state); :class:`FrameRecorder` captures one every
+  simulation second while an episode runs, and :func:`record_episode` runs a whole episode with a
+  policy and returns its frames. Frames outlive the simulation, so an episode can be replayed
+  after SUMO moved on.
+* :func:`draw_intersection` draws a frame (or an env's episode, or the live simulation);
+  :func:`animate_episode` turns frames into an animation that plays inside the notebook, offline.
 * :func:`signal_runs` and :func:`plot_signal_timeline` show the greens and yellows second by second.
 
 Introduced in notebook 00 (drawing, animation) and notebook 01 (signal timeline, recording).

@@ -6,9 +6,9 @@ one simulation per process, so when a later cell started another one, the widget
 back by itself (``env.resume()``: the same seed, its actions replayed) and goes on where it was.
 
 An exception inside a widget callback does not fail a notebook run (ipywidgets swallows it into
-the widget state). So every widget here is a thin shell around
-plain functions of its inputs that return a figure or values; the notebooks call those once in a
-plain cell and tests/ unit-tests them.
+the widget state). So every widget here is a thin shell around plain functions of its inputs that
+return a figure or values; the notebooks call those once in a plain cell and tests/ unit-tests
+them (tests/test_browser.py also uses every control in a real browser).
 
 * :func:`phase_stepper` (notebook 01): choose the green phase, step ``delta_t`` seconds, watch the
   drawing, the queues and the signal timeline change. Plain functions: :func:`manual_step`,
@@ -31,6 +31,16 @@ from matplotlib.figure import Figure
 from .render import capture_frame, draw_intersection, phase_names, plot_signal_timeline
 from .rewards import REWARDS, Rollouts, class_contributions, class_shares, combined_scores, masses_of
 from .state import observe
+
+
+def _fits(names, description: str) -> dict:
+    """Style and layout for sliders described by ``description.format(name)``, one per name, so that
+    the longest description is readable in full: a label column that wide (0.6 em per character, a
+    little more than a wide font such as DejaVu Sans needs), then the slider and its readout (18 em)."""
+    import ipywidgets as w
+
+    width = 0.6 * max(len(description.format(n)) for n in names) + 0.5
+    return dict(style={"description_width": f"{width:.1f}em"}, layout=w.Layout(width=f"{width + 18:.1f}em"))
 
 
 # ----------------------------------------------------------------------------- notebook 01
@@ -147,16 +157,6 @@ def phase_stepper(env, *, radius_m: float = 100.0):
 
 
 # ----------------------------------------------------------------------------- notebook 02
-def _fits(names, description: str) -> dict:
-    """Style and layout for sliders described by ``description.format(name)``, one per name, so that
-    the longest description is readable in full: a label column that wide (0.6 em per character:
-    DejaVu Sans, the widest of the usual fonts, needs 0.56), then the slider and its readout (18 em)."""
-    import ipywidgets as w
-
-    width = 0.6 * max(len(description.format(n)) for n in names) + 0.5
-    return dict(style={"description_width": f"{width:.1f}em"}, layout=w.Layout(width=f"{width + 18:.1f}em"))
-
-
 def reward_figure(rollouts: Rollouts, weights: Mapping[str, float],
                   masses: Mapping[str, float] | None = None, normalise: bool = True,
                   smooth: int = 6) -> Figure:
