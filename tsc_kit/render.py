@@ -4,12 +4,13 @@ SUMO's GUI does not exist in a notebook or on a server, so the kit draws the int
 with matplotlib: lanes and junction from the net file (sumolib), one signal bar per link at the stop
 lines, vehicles shaped by type (car, truck, bus, motorcycle) and coloured by speed.
 
-* :func:`capture_frame` reads the live simulation into a :class:`Frame` (positions, types, speeds
-  and the signal state); :class:`FrameRecorder` captures one every simulation second while an
-  episode runs, and :func:`record_episode` runs a whole episode with a policy and returns its frames.
-  Frames outlive the simulation, so an episode can be replayed after SUMO moved on.
-* :func:`draw_intersection` draws a frame (or the live simulation); :func:`animate_episode` turns
-  frames into an animation that plays inside the notebook.
+* :func:`capture_frame` reads the live simulation (or an env's own episode) into a :class:`Frame`
+  (positions, types, speeds and the signal state); :class:`FrameRecorder` captures one every
+  simulation second while an episode runs, and :func:`record_episode` runs a whole episode with a
+  policy and returns its frames. Frames outlive the simulation, so an episode can be replayed
+  after SUMO moved on.
+* :func:`draw_intersection` draws a frame (or an env's episode, or the live simulation);
+  :func:`animate_episode` turns frames into an animation that plays inside the notebook, offline.
 * :func:`signal_runs` and :func:`plot_signal_timeline` show the greens and yellows second by second.
 
 Introduced in notebook 00 (drawing, animation) and notebook 01 (signal timeline, recording).
@@ -18,8 +19,9 @@ Introduced in notebook 00 (drawing, animation) and notebook 01 (signal timeline,
 from __future__ import annotations
 
 import itertools
+import re
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
@@ -102,9 +104,19 @@ def sumo_running() -> bool:
         return False
 
 
-def capture_frame(tl_id: str | None = None) -> Frame:
+def capture_frame(tl_id: str | None = None, *, env=None) -> Frame:
     """The live simulation as a :class:`Frame`: every vehicle, and the signal of `tl_id`
-    (the first traffic light if None). Needs a running simulation (after ``env.reset()``)."""
+    (the first traffic light if None). Needs a running simulation (after ``env.reset()``).
+
+    With `env`, the frame of that env's own episode, whatever ran since: if another simulation took
+    libsumo over, the episode is replayed first (``env.resume()``); its time counts from the
+    episode's start, as the env's snapshots do."""
+    if env is not None:
+        if not env.snapshots:
+            raise RuntimeError("this environment has no episode to show yet; call env.reset() first.")
+        env.resume()
+        frame = capture_frame(env.intersection.tl_id)
+        return replace(frame, time_s=frame.time_s - env.begin_s)
     ls = libsumo()
     if not ls.simulation.isLoaded():
         raise RuntimeError("no SUMO simulation is running; call env.reset() first, or pass a Frame.")
@@ -364,19 +376,22 @@ class _Scene:
         self.title.set_text(title)
 
 
-def draw_intersection(frame: Frame | None = None, *, intersection: Intersection | None = None, ax=None,
-                      radius_m: float = 100.0, queues: bool = True, legend: bool = True,
+def draw_intersection(frame: Frame | None = None, *, env=None, intersection: Intersection | None = None,
+                      ax=None, radius_m: float = 100.0, queues: bool = True, legend: bool = True,
                       colorbar: bool = True, title: str | None = None, figsize=(6.4, 6.0)) -> Figure:
     """Draw the intersection top-down and return the matplotlib Figure (notebook 00).
 
-    `frame` is a recorded :class:`Frame`; None draws the live simulation if SUMO is running and the
-    empty roads otherwise. `radius_m` is how far from the centre the view reaches (arms are 200 m).
-    The signal bars at the stop lines show each link's state (green, dark green = green but yield,
-    yellow, red); vehicles are shaped by type and coloured by speed; the boxes count the halting
-    vehicles of each approach. Pass `ax` to draw into an existing axes.
+    `frame` is a recorded :class:`Frame`; None draws `env`'s episode now if an `env` is given
+    (:func:`capture_frame`), else the live simulation if SUMO is running, else the empty roads.
+    `radius_m` is how far from the centre the view reaches (arms are 200 m). The signal bars at the
+    stop lines show each link's state (green, dark green = green but yield, yellow, red); vehicles
+    are shaped by type and coloured by speed; the boxes count the halting vehicles of each
+    approach. Pass `ax` to draw into an existing axes.
     """
-    x = intersection or _intersection(str(NET_FILE))
-    if frame is None:
+    x = intersection or (env.intersection if env is not None else _intersection(str(NET_FILE)))
+    if frame is None and env is not None:
+        frame = capture_frame(env=env)
+    elif frame is None:
         frame = capture_frame(x.tl_id) if sumo_running() else empty_frame(signal=x.greens[0])
     if ax is None:
         fig = Figure(figsize=figsize, layout="constrained")
@@ -393,7 +408,8 @@ def animate_episode(frames: Sequence[Frame], *, intersection: Intersection | Non
 
     Uses every `every`-th frame, at most `max_frames` of them (the first ones), one per
     `interval_ms`. Returns an IPython HTML object with play/pause controls (matplotlib's
-    ``to_jshtml``), or the matplotlib FuncAnimation itself with ``html=False``.
+    ``to_jshtml``, made to work offline: :func:`offline_player`), or the matplotlib FuncAnimation
+    itself with ``html=False``.
     """
     from matplotlib.animation import FuncAnimation
 
@@ -414,7 +430,24 @@ def animate_episode(frames: Sequence[Frame], *, intersection: Intersection | Non
         return animation
     from IPython.display import HTML
 
-    return HTML(animation.to_jshtml(default_mode="once"))
+    return HTML(offline_player(animation.to_jshtml(default_mode="once")))
+
+
+# matplotlib's player buttons, as Font Awesome classes, and the plain symbols that replace them:
+# − ❚◀◀ ❚◀ ◀ ❚❚ ▶ ▶❚ ▶▶❚ + (in DejaVu Sans too); U+FE0E asks for a triangle's text form, not an emoji
+_PLAYER_ICONS = {"fa fa-minus": "\u2212", "fa fa-fast-backward": "\u275a\u25c0\ufe0e\u25c0\ufe0e",
+                 "fa fa-step-backward": "\u275a\u25c0\ufe0e", "fa fa-play fa-flip-horizontal": "\u25c0\ufe0e",
+                 "fa fa-pause": "\u275a\u275a", "fa fa-play": "\u25b6\ufe0e",
+                 "fa fa-step-forward": "\u25b6\ufe0e\u275a", "fa fa-fast-forward": "\u25b6\ufe0e\u25b6\ufe0e\u275a",
+                 "fa fa-plus": "+"}
+
+
+def offline_player(html: str) -> str:
+    """matplotlib's ``to_jshtml`` player without the one thing it fetches from the network: the Font
+    Awesome stylesheet from a CDN (an offline lab answers it with console errors and blank buttons).
+    Its icons become plain symbols; every button keeps its title ("Play", "Next frame"...)."""
+    html = re.sub(r'<link rel="stylesheet"\s+href="[^"]*font-awesome[^"]*">', "", html)
+    return re.sub(r'<i class="(fa [^"]*)"></i>', lambda m: _PLAYER_ICONS.get(m.group(1), "\u2022"), html)
 
 
 # ----------------------------------------------------------------------------- signal timeline
