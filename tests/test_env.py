@@ -238,8 +238,23 @@ def test_bad_input_is_refused_before_sumo_starts(kwargs, message, tmp_path):
 def test_malformed_files_are_refused(tmp_path):
     bad = tmp_path / "bad.xml"
     bad.write_text("<net><edge id='x'")
-    with pytest.raises(ValueError, match="not a valid SUMO network"):
+    with pytest.raises(ValueError, match="not a SUMO network .* no version attribute"):
         tsc_kit.make_env(net_file=bad)
+    bad.write_text("<net version='1.20'><edge id='x'")
+    with pytest.raises(ValueError, match="not a SUMO network .* not well-formed XML"):
+        tsc_kit.make_env(net_file=bad)
+    routes_as_net = tmp_path / "r.net.xml"
+    routes_as_net.write_text("<routes/>")
+    with pytest.raises(ValueError, match="its root element is <routes>, not <net>"):
+        tsc_kit.make_env(net_file=routes_as_net)
+    no_version = tmp_path / "v.net.xml"
+    no_version.write_text("<net><location/></net>")
+    with pytest.raises(ValueError, match="no version attribute"):
+        tsc_kit.make_env(net_file=no_version)
+    no_speed = tmp_path / "s.net.xml"
+    no_speed.write_text('<net version="1.20"><edge id="a"><lane id="a_0"/></edge></net>')
+    with pytest.raises(ValueError, match="lacks the attribute 'speed'"):
+        tsc_kit.make_env(net_file=no_speed)
     with pytest.raises(ValueError, match="not valid XML"):
         tsc_kit.make_env(route_file=bad)
     wrong = tmp_path / "wrong.rou.xml"
@@ -248,6 +263,24 @@ def test_malformed_files_are_refused(tmp_path):
         tsc_kit.make_env(route_file=wrong)
     with pytest.raises(ValueError, match="root <net>"):
         tsc_kit.make_env(route_file=NET_FILE)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: tsc_kit.make_env(delta_time=5),
+    lambda: tsc_kit.evaluate("max-pressure", delta_time=5),
+    lambda: tsc_kit.train_dqn(delta_time=5),
+    lambda: tsc_kit.train_dqn(env_options={"delta_time": 5}),
+], ids=["make_env", "evaluate", "train_dqn", "train_dqn-env_options"])
+def test_an_unknown_keyword_names_the_closest_before_sumo_starts(call):
+    owner_before = sumo._owner
+    with pytest.raises(TypeError, match=r"'delta_time' \(did you mean 'delta_t'\?.*its keywords are "):
+        call()
+    assert sumo._owner is owner_before
+
+
+def test_evaluate_says_seeds_for_seed():
+    with pytest.raises(TypeError, match="seeds="):
+        tsc_kit.evaluate("max-pressure", seed=3)
 
 
 def test_metrics_before_the_first_reset_say_what_to_do():

@@ -176,6 +176,9 @@ def test_cli_evaluate_prints_the_table(capsys):
     out = capsys.readouterr().out
     assert "| Method | Waiting (s) |" in out and "| Max Pressure |" in out and "| Longest Queue |" in out
     assert "heterogeneous traffic, 2 seed(s)" in out
+    assert main(["evaluate", "max-pressure", "lqf", "--seeds", "0", "--episode-s", "100"]) == 0
+    plain = capsys.readouterr().out
+    assert "Max Pressure" in plain and "**" not in plain and "|" not in plain  # markdown only with --markdown
 
 
 def test_cli_help_explains_every_option(capsys):

@@ -106,6 +106,21 @@ def test_unknown_names_list_the_valid_ones(capsys):
     assert "unknown method" in capsys.readouterr().err
 
 
+def test_a_folder_with_a_reproduction_is_refused_unless_forced(tmp_path, capsys):
+    from tsc_kit.paths import SHIPPED_RESULTS
+
+    before = {p: p.stat().st_mtime for p in SHIPPED_RESULTS.iterdir()}
+    with pytest.raises(FileExistsError, match="the results the kit ships.*--force"):
+        reproduce("smoke", SHIPPED_RESULTS, progress=False)
+    with pytest.raises(SystemExit) as exit_:
+        main(["reproduce", "--preset", "paper", "--out", str(SHIPPED_RESULTS)])
+    assert exit_.value.code == 2 and "--force" in capsys.readouterr().err
+    assert {p: p.stat().st_mtime for p in SHIPPED_RESULTS.iterdir()} == before  # nothing written
+    (tmp_path / "run.json").write_text("{}")
+    with pytest.raises(FileExistsError, match="holds a reproduction"):
+        reproduce("smoke", tmp_path, progress=False)
+
+
 def test_grid_has_27_dqn_runs_and_8_controller_runs():
     tasks = grid_tasks("paper")
     assert sum(t.train_seed is not None for t in tasks) == (4 + 5) * 3

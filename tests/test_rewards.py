@@ -60,6 +60,14 @@ def test_unknown_reward_lists_the_valid_ones():
         get_reward(42)
 
 
+def test_reward_names_ignore_case_and_mbrf_is_the_momentum():
+    assert get_reward("MBRF") is get_reward("Momentum") is get_reward("mbrf") is tsc_kit.REWARDS["momentum"]
+    assert get_reward("Diff_Waiting") is tsc_kit.REWARDS["diff-waiting"]
+    assert tsc_kit.make_env(reward="MBRF").reward_name == "momentum"
+    with pytest.raises(ValueError, match="did you mean 'momentum'"):
+        get_reward("momentun")
+
+
 def test_custom_and_weighted_rewards():
     s = state([2.0, 0.0], [1500, 1500], [0.0, 6.0])
     one_arg = get_reward(lambda now: -now.halting)

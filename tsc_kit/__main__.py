@@ -23,8 +23,8 @@ def add_evaluate(subparsers) -> None:
     p = subparsers.add_parser(
         "evaluate", help="evaluate controllers or saved models over seeds and print the table",
         description="Run one episode per seed for each POLICY and print one row per episode, then "
-                    "the summary in the layout of the paper's Table I (mean ± std over seeds, best "
-                    "per metric in bold).")
+                    "the summary in the layout of the paper's Table I (mean ± std over seeds; with "
+                    "--markdown, the best per metric in bold).")
     p.add_argument("policies", nargs="+", metavar="POLICY",
                    help=f"a controller ({', '.join(CONTROLLERS)}) or the path of a saved "
                         "stable-baselines3 DQN model (.zip); several may be given")
@@ -38,7 +38,8 @@ def add_evaluate(subparsers) -> None:
                         "(default: %(default)s; -1: every core)")
     p.add_argument("--episode-s", type=int, default=1000,
                    help="simulated seconds per episode (default: %(default)s, as in the paper)")
-    p.add_argument("--markdown", action="store_true", help="print the summary as a markdown table")
+    p.add_argument("--markdown", action="store_true",
+                   help="print the summary as a markdown table, the best per metric in **bold**")
     p.add_argument("--csv", metavar="FILE", help="also write the per-episode rows to FILE (CSV)")
     p.set_defaults(func=run_evaluate)
 
@@ -58,7 +59,7 @@ def run_evaluate(args: argparse.Namespace) -> int:
     with pd.option_context("display.width", 200, "display.max_columns", 20):
         print(results.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
     print()
-    table = summary_table(results)
+    table = summary_table(results, bold=args.markdown)  # ** is markdown's bold: plain text without it
     print(f"{args.traffic} traffic, {len(args.seeds)} seed(s), {args.episode_s} s episodes")
     print(markdown_table(table) if args.markdown else table.to_string())
     if args.csv:
@@ -83,7 +84,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         return args.func(args)
-    except (ValueError, FileNotFoundError, TypeError) as error:
+    except (ValueError, FileNotFoundError, FileExistsError, TypeError) as error:
         parser.exit(2, f"{parser.prog} {args.command}: error: {error}\n")
 
 

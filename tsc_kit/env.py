@@ -13,11 +13,13 @@ and SUMO side by side, one second at a time, and the metrics see every second. A
 
 from __future__ import annotations
 
+import difflib
+import inspect
 import shutil
 import tempfile
 import weakref
 import zlib
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 
 import gymnasium as gym
@@ -26,7 +28,7 @@ import numpy as np
 from . import sumo
 from .controllers import actuated_program
 from .metrics import EpisodeRecorder
-from .rewards import get_reward
+from .rewards import get_reward, reward_key
 from .routes import check_route_files, read_sumocfg
 from .scenario import CAR_SPACE_M, DEMAND_RANGES, HALTING_SPEED, NET_FILE, Intersection, resolve_mix, write_demand
 from .state import Snapshot, observe
@@ -56,7 +58,7 @@ class TrafficSignalEnv(gym.Env):
                  tls_program: str | None = None, penetration_rate: float = 1.0,
                  sensing_range_m: float | None = None, sumo_args: tuple[str, ...] = ()):
         self.timing = Timing(delta_t, yellow_s, min_green_s, max_green_s, episode_s)
-        self.reward_name = reward if isinstance(reward, str) else getattr(reward, "__name__", "custom")
+        self.reward_name = reward_key(reward) if isinstance(reward, str) else getattr(reward, "__name__", "custom")
         self.reward_fn = get_reward(reward)
         config = read_sumocfg(sumocfg) if sumocfg is not None else {}
         self.intersection = Intersection.from_net(net_file or config.get("net_file") or NET_FILE)
@@ -319,7 +321,39 @@ def _net_edges(net_file: Path) -> set[str]:
     return {e.getID() for e in sumolib.net.readNet(str(net_file)).getEdges()}
 
 
+ENV_KEYWORDS = tuple(inspect.signature(TrafficSignalEnv.__init__).parameters)[1:]  # reward, traffic, seed, ...
+EPISODE_KEYWORDS = ENV_KEYWORDS[3:]  # what evaluate(), train_dqn(env_options=) and the runners pass on
+
+
+def check_keywords(where: str, given: Iterable[str], valid: Sequence[str],
+                   elsewhere: Mapping[str, str] | None = None) -> None:
+    """A TypeError for keywords of `given` not in `valid`: the closest valid one and the list of all.
+
+    `elsewhere` maps keywords that belong to another place to a hint where they go.
+    """
+    elsewhere = dict(elsewhere or {})
+    unknown = [k for k in given if k not in valid]
+    if not unknown:
+        return
+    notes = []
+    for k in unknown:
+        close = difflib.get_close_matches(k, [*valid, *elsewhere], n=1, cutoff=0.6)
+        if k in elsewhere:
+            notes.append(f"{k!r} ({elsewhere[k]})")
+        elif close:
+            where_it_goes = f" {elsewhere[close[0]]}" if close[0] in elsewhere else ""
+            notes.append(f"{k!r} (did you mean {close[0]!r}?{where_it_goes})")
+        else:
+            notes.append(repr(k))
+    raise TypeError(f"{where} got an unexpected keyword {', '.join(notes)}; "
+                    f"its keywords are {', '.join(valid)}.")
+
+
 def make_env(reward: str | Callable = "momentum", traffic: str | dict | None = None,
              seed: int | None = None, **options) -> TrafficSignalEnv:
-    """The kit's environment; see :class:`TrafficSignalEnv` for the keywords. Notebook 01."""
+    """The kit's environment; see :class:`TrafficSignalEnv` for the keywords. Notebook 01.
+
+    An unknown keyword (``delta_time=5``) is a TypeError that names the closest one (``delta_t``).
+    """
+    check_keywords("make_env()", options, ENV_KEYWORDS)
     return TrafficSignalEnv(reward=reward, traffic=traffic, seed=seed, **options)

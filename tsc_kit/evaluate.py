@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .env import EVAL_SEEDS, make_env
+from .env import EPISODE_KEYWORDS, EVAL_SEEDS, check_keywords, make_env
 from .episode import Policy, as_policy, policy_env, run_episode
 from .metrics import METRICS
 
@@ -52,6 +52,8 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
     mean ``waiting_time_s`` and ``travel_time_s``, cumulative ``throughput`` and ``co2_g``), for
     :func:`tsc_kit.plot_series`. A policy must not carry memory from one episode to the next.
     """
+    check_keywords("evaluate()", env_options, EPISODE_KEYWORDS,
+                   {"seed": "evaluate() takes seeds=[...], one episode each"})
     pol = as_policy(policy, name)
     seeds = [int(s) for s in (EVAL_SEEDS if seeds is None else seeds)]
     if not seeds:

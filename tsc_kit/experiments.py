@@ -11,7 +11,8 @@ workers need no shared disk; they need tsc_kit installed.
 
     python -m tsc_kit reproduce --preset class --out results/class --jobs 2
 
-writes into ``--out``: ``homogeneous.csv`` and ``heterogeneous.csv`` (one row per evaluation
+refuses a folder that already holds a reproduction (the shipped ``results/paper``) unless ``--force``,
+and writes into ``--out``: ``homogeneous.csv`` and ``heterogeneous.csv`` (one row per evaluation
 episode: ``method``, ``train_seed``, ``eval_seed`` and the metric columns of
 :func:`tsc_kit.evaluate`), ``tables.md`` (Tables I and II, with the paper's beside them),
 ``figures/`` (the paper's Figs. 3-7 and the learning curves), ``checkpoints/<traffic>/
@@ -36,6 +37,7 @@ import pandas as pd
 
 from .env import EVAL_SEEDS
 from .metrics import METRICS
+from .paths import SHIPPED_RESULTS
 from .tables import markdown_table, paper_table, seed_table, summary_table
 from .timing import Timing
 
@@ -204,8 +206,11 @@ def _run_dask(tasks: list[Task], preset: Preset, scheduler) -> Iterator[dict]:
 # ----------------------------------------------------------------------------- the whole grid
 def reproduce(preset: str | Preset = "smoke", out: str | Path | None = None, jobs: int = 1,
               scheduler=None, traffics: Sequence[str] | None = None, methods: Sequence[str] | None = None,
-              progress: bool = True) -> dict[str, pd.DataFrame]:
+              progress: bool = True, force: bool = False) -> dict[str, pd.DataFrame]:
     """Run the grid of `preset` and write its files into `out` (default ``results/<preset>``).
+
+    A folder that already holds a reproduction (its ``run.json``), such as the shipped
+    ``results/paper``, is refused before anything runs: ``force=True`` (``--force``) overwrites it.
 
     ``jobs=N`` runs N tasks at a time in worker processes on this machine (-1: one per core);
     `scheduler`, a Dask scheduler address or a ``dask.distributed.Client``, runs them on that
@@ -219,6 +224,10 @@ def reproduce(preset: str | Preset = "smoke", out: str | Path | None = None, job
     if jobs < 1:
         raise ValueError(f"jobs={jobs}: use a positive number of processes (or -1 for every core).")
     tasks = grid_tasks(preset, traffics, methods)
+    if (out / "run.json").is_file() and not force:
+        what = "the results the kit ships" if out.resolve() == SHIPPED_RESULTS.resolve() else "a reproduction"
+        raise FileExistsError(f"{out} already holds {what} (its run.json), which this run would overwrite. "
+                              "Choose another --out, or pass --force (force=True) to overwrite it.")
     where = f"the Dask cluster at {scheduler}" if scheduler is not None else f"{jobs} local process(es)"
     if progress:
         print(f"tsc_kit reproduce --preset {preset.name}: {len(tasks)} tasks on {where}, writing {out}",
@@ -366,12 +375,14 @@ def add_reproduce(subparsers) -> None:
     p.add_argument("--traffic", nargs="+", choices=TRAFFICS, help="only these traffic mixes")
     p.add_argument("--methods", nargs="+", metavar="METHOD",
                    help="only these methods, e.g. dqn-momentum max-pressure")
+    p.add_argument("--force", action="store_true",
+                   help="overwrite a folder that already holds a reproduction (such as the shipped results/paper)")
     p.set_defaults(func=_run_reproduce)
 
 
 def _run_reproduce(args) -> int:
     reproduce(args.preset, args.out, jobs=args.jobs, scheduler=args.scheduler, traffics=args.traffic,
-              methods=args.methods)
+              methods=args.methods, force=args.force)
     return 0
 
 

@@ -14,6 +14,7 @@ Introduced in notebook 02.
 
 from __future__ import annotations
 
+import difflib
 import inspect
 from collections.abc import Callable, Mapping, Sequence
 
@@ -72,13 +73,25 @@ REWARDS: dict[str, Reward] = {
 }
 
 
+ALIASES = {"mbrf": "momentum"}  # the paper's own name of the momentum reward
+
+
+def reward_key(name: str) -> str:
+    """The name of :data:`REWARDS` that `name` means: any case, ``_`` for ``-``, ``"MBRF"`` for the momentum."""
+    key = name.strip().lower().replace("_", "-")
+    key = ALIASES.get(key, key)
+    if key not in REWARDS:
+        close = difflib.get_close_matches(key, [*REWARDS, *ALIASES], n=1)
+        hint = f"did you mean {ALIASES.get(close[0], close[0])!r}? " if close else ""
+        raise ValueError(f"unknown reward {name!r}; {hint}choose one of {sorted(REWARDS)} (or 'MBRF', the "
+                         "paper's name of the momentum), or pass a function f(now, before) -> float.")
+    return key
+
+
 def get_reward(reward: str | Callable) -> Reward:
-    """A reward name or a callable -> a two-argument reward; a clear error otherwise."""
+    """A reward name (see :func:`reward_key`) or a callable -> a two-argument reward; a clear error otherwise."""
     if isinstance(reward, str):
-        if reward not in REWARDS:
-            raise ValueError(f"unknown reward {reward!r}; choose one of {sorted(REWARDS)} "
-                             "or pass a function f(now, before) -> float.")
-        return REWARDS[reward]
+        return REWARDS[reward_key(reward)]
     if not callable(reward):
         raise TypeError(f"reward must be a name or a callable, got {type(reward).__name__}.")
     return (lambda now, before: reward(now)) if _one_required_argument(reward) else reward

@@ -13,6 +13,7 @@ from __future__ import annotations
 import functools
 import subprocess
 import xml.etree.ElementTree as ET
+import xml.sax
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -51,6 +52,20 @@ MIXES = {  # the paper's two traffic mixes: type -> (share, mass in kg)
 
 
 # ----------------------------------------------------------------------------- the intersection
+def _not_a_net(path: Path) -> str | None:
+    """What makes `path` plainly not a SUMO network, in words (None if its root looks like one)."""
+    try:
+        with open(path, "rb") as f:
+            _, root = next(ET.iterparse(f, events=("start",)))
+    except (ET.ParseError, StopIteration) as error:
+        return f"it is not XML ({error or 'empty file'})"
+    if root.tag != "net":
+        return f"its root element is <{root.tag}>, not <net> (a route, configuration or other SUMO file?)"
+    if "version" not in root.attrib:
+        return "its <net> element has no version attribute, which netconvert always writes"
+    return None
+
+
 @dataclass(frozen=True)
 class Movement:
     """One way through the intersection, from an incoming lane to an outgoing lane."""
@@ -94,10 +109,19 @@ class Intersection:
         path = Path(net_file)
         if not path.is_file():
             raise FileNotFoundError(f"net file {path} does not exist; pass the path of a .net.xml.")
-        try:
-            net = sumolib.net.readNet(str(path), withPrograms=True, withInternal=False)
-        except Exception as error:  # sumolib raises SAX errors, KeyErrors... on a bad file
-            raise ValueError(f"net file {path} is not a valid SUMO network: {error}") from None
+        problem = _not_a_net(path)
+        if problem is None:
+            try:
+                net = sumolib.net.readNet(str(path), withPrograms=True, withInternal=False)
+            except KeyError as error:  # sumolib reads attributes as attrs[name]
+                problem = f"an element lacks the attribute {error}, which every SUMO network has"
+            except xml.sax.SAXParseException as error:
+                problem = f"it is not well-formed XML ({error})"
+            except Exception as error:  # ValueErrors... on a damaged file
+                problem = f"sumolib cannot read it ({type(error).__name__}: {error})"
+        if problem is not None:
+            raise ValueError(f"net file {path} is not a SUMO network (.net.xml): {problem}. SUMO networks "
+                             "are written by netconvert.")
         lights = net.getTrafficLights()
         if len(lights) != 1:
             raise ValueError(

@@ -76,8 +76,9 @@ def summary_stats(results, labels: Mapping[str, str] | None = None) -> pd.DataFr
     return stats
 
 
-def format_stats(stats: pd.DataFrame) -> pd.DataFrame:
-    """Stats as the paper prints them: "mean ± std" cells, the best of each column in ``**`` bold."""
+def format_stats(stats: pd.DataFrame, bold: bool = True) -> pd.DataFrame:
+    """Stats as the paper prints them: "mean ± std" cells, the best of each column in ``**`` bold
+    (markdown's; ``bold=False`` for plain text)."""
     table = pd.DataFrame(index=stats.index)
     for column, header, decimals, larger_better in TABLE_COLUMNS:
         mean, std = stats[(column, "mean")], stats[(column, "std")]
@@ -86,19 +87,20 @@ def format_stats(stats: pd.DataFrame) -> pd.DataFrame:
         cells = []
         for m, s, r in zip(mean, std, shown):
             text = f"{m:.{decimals}f}" if pd.isna(s) else f"{m:.{decimals}f} ± {s:.{decimals}f}"
-            cells.append(f"**{text}**" if r == best and len(mean) > 1 else text)
+            cells.append(f"**{text}**" if bold and r == best and len(mean) > 1 else text)
         table[header] = cells
     return table
 
 
-def summary_table(results, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
+def summary_table(results, labels: Mapping[str, str] | None = None, bold: bool = True) -> pd.DataFrame:
     """The paper's Table I layout: Method | Waiting (s) | Queue | Throughput | Travel (s) | CO2 (g).
 
     Each cell is "mean ± std" over the rows (the mean alone for a single row); the best value of
     each column (largest throughput, smallest of the others) is wrapped in ``**``, markdown's bold,
-    as the paper prints it. `labels` renames methods, e.g. ``{"dqn-momentum": "MBRF"}``.
+    as the paper prints it (``bold=False``: plain text). `labels` renames methods, e.g.
+    ``{"dqn-momentum": "MBRF"}``.
     """
-    return format_stats(summary_stats(results, labels))
+    return format_stats(summary_stats(results, labels), bold)
 
 
 def seed_means(rows: pd.DataFrame) -> pd.DataFrame:

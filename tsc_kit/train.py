@@ -33,13 +33,14 @@ during training would give, without a second process. Introduced in notebook 03.
 from __future__ import annotations
 
 import contextlib
+import inspect
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import pandas as pd
 
-from .env import EVAL_SEEDS, make_env
+from .env import EPISODE_KEYWORDS, EVAL_SEEDS, check_keywords, make_env
 from .metrics import METRICS
 
 TABLE_I = {
@@ -58,6 +59,7 @@ TABLE_I = {
 NET_ARCH = (64, 64)
 EVAL_FREQ = 10_000  # Table I: evaluation every 10,000 steps
 CURVE_SEEDS = EVAL_SEEDS[:3]  # held-out demand seeds of the learning curve
+_SET_BY_TRAIN_DQN = ("self", "policy", "env", "device", "_init_setup_model", "env_options", "dqn_options")
 _NOT_SAVED = ["learning_curve", "training_episodes", "train_seconds"]  # kept out of the .zip files
 
 
@@ -150,7 +152,8 @@ def train_dqn(reward: str | Callable = "momentum", traffic: str | dict | None = 
     `checkpoint_dir` keeps a ``.zip`` of the model at every evaluation point, `save_path` the
     final model (load either with ``DQN.load`` or pass it to :func:`tsc_kit.evaluate`).
     `env_options` go to :func:`tsc_kit.make_env` for training and evaluation alike (e.g.
-    ``{"episode_s": 200}``); other keywords override :data:`TABLE_I` or go to ``DQN`` itself.
+    ``{"episode_s": 200}``); other keywords override :data:`TABLE_I` or go to ``DQN`` itself
+    (an unknown one is a TypeError naming the closest, before SUMO starts).
     Training starts SUMO in this process, replacing any simulation open here. Notebook 03.
     """
     import torch
@@ -161,6 +164,11 @@ def train_dqn(reward: str | Callable = "momentum", traffic: str | dict | None = 
     if int(total_timesteps) < 1 or int(eval_freq) < 1:
         raise ValueError(f"total_timesteps={total_timesteps} and eval_freq={eval_freq} must be positive.")
     env_options = dict(env_options or {})
+    check_keywords("train_dqn(env_options=...)", env_options, EPISODE_KEYWORDS)
+    dqn_keywords = list(dict.fromkeys(k for f in (train_dqn, DQN.__init__) for k in inspect.signature(f).parameters
+                                      if k not in _SET_BY_TRAIN_DQN))
+    check_keywords("train_dqn()", dqn_options, dqn_keywords,
+                   {k: f"an environment keyword: pass env_options={{{k!r}: ...}}" for k in EPISODE_KEYWORDS})
     env = make_env(reward, traffic, **env_options)  # unknown reward / traffic names fail here
     name = f"dqn-{env.reward_name}_seed{seed}"
     options = {**TABLE_I, **dqn_options}
