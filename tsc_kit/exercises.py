@@ -1,0 +1,326 @@
+"""Exercises that check themselves: one check per exercise of the lessons, called in its cell.
+
+Every check prints ``correct`` (with what it found) or ``not yet`` (with a hint) and returns True or
+False; it never raises, so a lesson runs as shipped, its TODO lines untouched. The worked solutions
+in ``notebooks/solutions/`` assert that every check returns True. Checks are named
+``lessonNN_topic``, in the order of the lessons' exercises.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+
+from .tables import TABLE_COLUMNS
+
+
+def report(ok: bool, found: str, hint: str) -> bool:
+    """Print "correct: `found`" or "not yet: `hint`"; return `ok` as a bool."""
+    print(f"correct: {found}" if ok else f"not yet: {hint}")
+    return bool(ok)
+
+
+def _check(fn):
+    """A check that never raises: an error in the student's answer is a "not yet" that names it."""
+    @functools.wraps(fn)
+    def checked(*args, **kwargs) -> bool:
+        try:
+            return fn(*args, **kwargs)
+        except Exception as error:  # an unfinished answer must not stop the lesson
+            return report(False, "", f"checking your answer raised {type(error).__name__}: {error}")
+    return checked
+
+
+def _worse(metric: str, mine: float, other: float) -> bool:
+    """True if `mine` is worse than `other` on a Table I metric (throughput: larger is better)."""
+    larger_better = {c: up for c, _, _, up in TABLE_COLUMNS}[metric]
+    return mine < other if larger_better else mine > other
+
+
+# ----------------------------------------------------------------------------- lesson 00
+@_check
+def lesson00_other_traffic(traffic, radius_m, frames) -> bool:
+    """00.1: other traffic than the lesson's heterogeneous mix, drawn closer than 100 m."""
+    from .scenario import resolve_mix
+
+    types = set(frames[-1].veh_type)
+    ok = traffic != "heterogeneous" and radius_m < 100 and types <= set(resolve_mix(traffic))
+    return report(ok, f"{sorted(types)} drawn within {radius_m} m",
+                  'set traffic to "homogeneous" or a mix such as {"car": 0.5, "bus": 0.5}, and radius_m '
+                  "below 100 to zoom in")
+
+
+@_check
+def lesson00_halting_by_type(halting, frames) -> bool:
+    """00.2: halting vehicles counted per type over all the frames."""
+    expected = Counter()
+    for f in frames:
+        expected.update(np.array(f.veh_type)[np.asarray(f.speed) < 0.1].tolist())
+    given = {k: v for k, v in dict(halting).items() if v}
+    ok = given == dict(expected)
+    top = expected.most_common(1)[0][0] if expected else "none"
+    return report(ok, f"{dict(expected)}; most often stopped: {top}",
+                  "count every type, not only cars: loop over set(f.veh_type), or add "
+                  "np.array(f.veh_type)[f.speed < 0.1] to the Counter")
+
+
+@_check
+def lesson00_compare(cycle_metrics, random_metrics, better) -> bool:
+    """00.3: the metrics on which switching every 20 s beats random actions."""
+    if not cycle_metrics:
+        return report(False, "", "run the episode: cycle_metrics = tsc_kit.run_episode(cycle_env, every_20_s)")
+    expected = {m for m, *_ in TABLE_COLUMNS if _worse(m, random_metrics[m], cycle_metrics[m])}
+    ok = set(better) == expected
+    return report(ok, f"every_20_s is better on {sorted(expected)}",
+                  "compare the two dicts metric by metric (throughput: more is better; the others: less)")
+
+
+# ----------------------------------------------------------------------------- lesson 01
+@_check
+def lesson01_policy(policy, intersection) -> bool:
+    """01.1: a policy that serves the phase with more halting vehicles, tried on hand-made states."""
+    from .state import empty_snapshot
+
+    lanes = [sorted({m.in_lane for m in intersection.served(g)}) for g in range(len(intersection.greens))]
+    wrong = []
+    for want, queued in ((0, lanes[0]), (1, lanes[1])):
+        veh_lane = np.repeat(queued, 3)  # three halting vehicles on every lane of one phase
+        for green in (0, 1):
+            s = empty_snapshot(n_lanes=len(intersection.in_lanes), green=green, veh_lane=veh_lane,
+                               speed=np.zeros(len(veh_lane)), mass=np.full(len(veh_lane), 1500.0),
+                               waiting=np.zeros(len(veh_lane)), veh_type=("car",) * len(veh_lane))
+            if int(policy(s)) != want:
+                wrong.append(f"queues on phase {want}'s lanes, green {green}: it returned {policy(s)}")
+    return report(not wrong, "it serves the longer queue",
+                  "; ".join(wrong) + ". Compare snapshot.lane_halting[ns_lanes].sum() with the E-W lanes'")
+
+
+@_check
+def lesson01_shortest_green(predicted, env) -> bool:
+    """01.2: the prediction of the shortest green that flicker gets under env's timing rules (the
+    episode's first green, which starts without a yellow, and its last, cut by the end, left out)."""
+    from .render import signal_runs
+
+    runs = signal_runs(env.series()["signal"], env.intersection)
+    shortest = int(runs[runs.kind == "green"].duration_s.iloc[1:-1].min())
+    t = env.timing
+    ok = predicted is not None and int(predicted) == shortest
+    return report(ok, f"{shortest} s with delta_t={t.delta_t}, yellow_s={t.yellow_s}, min_green_s={t.min_green_s}",
+                  "a change is granted only at the start of a step, once the green has run min_green_s; "
+                  "the yellow takes the first yellow_s seconds of the step it starts in")
+
+
+@_check
+def lesson01_queue_entry(q_by_hand, snapshot, lane) -> bool:
+    """01.3: the queue entry of one lane, by hand."""
+    expected = min(snapshot.lane_halting[lane] / snapshot.lane_capacity[lane], 1.0)
+    ok = np.isclose(q_by_hand, expected)
+    halting, capacity = snapshot.lane_halting[lane], snapshot.lane_capacity[lane]
+    return report(ok, f"q = {halting} halting / {capacity:.2f} = {expected:.3f}",
+                  "count the vehicles of last.veh_lane == lane with speed < 0.1, divide by last.lane_capacity[lane]")
+
+
+# ----------------------------------------------------------------------------- lesson 02
+@_check
+def lesson02_own_reward(scores) -> bool:
+    """02.1: a reward whose mean per step is highest for `longest queue`."""
+    ok = scores.idxmax() == "longest queue"
+    gap = scores["longest queue"] - scores.drop("longest queue").max()
+    return report(ok, f"longest queue leads by {gap:.3f} per step",
+                  f"it prefers {scores.idxmax()!r}. Flicker scores about as high as longest queue under "
+                  "every level reward, but switches a little more often: subtract a switching penalty "
+                  "(section 6), e.g. momentum_with_switch_penalty(now, before, c=2.0)")
+
+
+def truck_mass_change(rollouts, masses, max_kg: float = 100_000) -> tuple[float | None, str, str]:
+    """The truck mass (kg, to 0.1 %) at which the momentum's preferred rollout changes, or None in
+    [0, max_kg]; with the preferred rollouts below and above it."""
+    from .rewards import score_table
+
+    def preferred(kg):
+        return score_table(rollouts, ["momentum"], masses={**masses, "truck": float(kg)}).momentum.idxmax()
+
+    grid = np.linspace(0, max_kg, 21)
+    prefs = [preferred(kg) for kg in grid]
+    change = next((k for k in range(1, len(grid)) if prefs[k] != prefs[0]), None)
+    if change is None:
+        return None, prefs[0], prefs[0]
+    low, high = grid[change - 1], grid[change]
+    while high - low > 1e-3 * high:  # bisect to where it changes
+        mid = (low + high) / 2
+        low, high = (mid, high) if preferred(mid) == prefs[0] else (low, mid)
+    return float(high), prefs[0], preferred(high)
+
+
+@_check
+def lesson02_truck_mass(answer, rollouts, masses) -> bool:
+    """02.2: the truck mass (kg) at which the momentum's preferred behaviour changes, or "never" (0-100 t)."""
+    kg, below, above = truck_mass_change(rollouts, masses)
+    if kg is None:
+        ok = isinstance(answer, str) and answer.strip().lower() == "never"
+        return report(ok, f"from 0 to 100 t the momentum always prefers {below!r}",
+                      'try the masses from 0 to 100,000 kg; if the preference never changes, answer "never"')
+    ok = not isinstance(answer, str) and abs(float(answer) - kg) <= 0.1 * kg
+    return report(ok, f"at about {kg:,.0f} kg the preference changes from {below!r} to {above!r}",
+                  "refine the grid where the preferred behaviour changes")
+
+
+@_check
+def lesson02_switch_penalty(c, rollouts) -> bool:
+    """02.3: the smallest switching penalty c for which `hold` scores above `flicker` (within 5 %)."""
+    from .rewards import score
+
+    def per_step(s):
+        return score(s, "momentum").mean(), np.mean([a.green != b.green for a, b in zip(s[1:], s[:-1])])
+
+    (m_flicker, s_flicker), (m_hold, s_hold) = per_step(rollouts["flicker"]), per_step(rollouts["hold"])
+    threshold = (m_flicker - m_hold) / (s_flicker - s_hold)
+    ok = threshold <= c <= 1.05 * threshold
+    hint = ("hold still scores below flicker: c must be larger" if c < threshold else
+            "hold wins, but a smaller c already does it: find the threshold")
+    return report(ok, f"c > {threshold:.2f}: the momentum gap {m_flicker - m_hold:.2f} over the gap in switches "
+                      f"per step {s_flicker - s_hold:.3f}", hint + " (the table of section 6 has both gaps)")
+
+
+# ----------------------------------------------------------------------------- lesson 03
+@_check
+def lesson03_another_reward(curve) -> bool:
+    """03.1: a learning curve of an agent trained on another reward than the momentum."""
+    methods = set(curve["method"])
+    ok = len(curve) > 0 and "dqn-momentum" not in methods
+    return report(ok, f"trained {sorted(methods)}", 'set my_reward to another reward, e.g. "queue" or "diff-waiting"')
+
+
+@_check
+def lesson03_training_seeds(table, train_seeds) -> bool:
+    """03.2: every shipped training seed's momentum agent evaluated."""
+    expected = {f"seed {s}" for s in train_seeds}
+    ok = set(table["method"]) == expected
+    spread = table.groupby("method")["throughput"].mean()
+    return report(ok, f"throughput from {spread.min():.0f} to {spread.max():.0f} vehicles across {len(spread)} seeds",
+                  f"evaluate the agents of all training seeds {list(train_seeds)}: train_seeds = PRESET['train_seeds']")
+
+
+@_check
+def lesson03_generalisation(compared, behind) -> bool:
+    """03.2: the homogeneous agent in heterogeneous traffic; the metrics where it is behind Max Pressure."""
+    if not (compared["traffic"] == "heterogeneous").all():
+        return report(False, "", 'evaluate on traffic = "heterogeneous"')
+    means = compared.groupby("method")[[c for c, *_ in TABLE_COLUMNS]].mean()
+    agent = next(m for m in means.index if m != "max-pressure")
+    expected = {m for m in means.columns if _worse(m, means.loc[agent, m], means.loc["max-pressure", m])}
+    ok = set(behind) == expected
+    return report(ok, f"behind Max Pressure on {sorted(expected) or 'no metric'}",
+                  "list the metric columns on which the agent's mean is worse (throughput: lower; others: higher)")
+
+
+# ----------------------------------------------------------------------------- lesson 04
+@_check
+def lesson04_bus_share(my_mix, bus_co2_share, summary) -> bool:
+    """04.1: a mix with 40 % buses, and the buses' share of the CO2 read from its summary."""
+    from .scenario import resolve_mix
+
+    share = resolve_mix(my_mix).get("bus", (0.0, 0.0))[0]
+    if not np.isclose(share, 0.4):
+        return report(False, "", f"the buses are {share:.0%} of your mix: make them 40 %, "
+                                 "e.g. {'car': 0.6, 'bus': 0.4}")
+    expected = float(summary.xs("bus", level="type")["co2_share"].iloc[0])
+    ok = bus_co2_share is not None and abs(bus_co2_share - expected) < 0.01
+    return report(ok, f"buses, 40 % of the vehicles, emit {expected:.0%} of the CO2",
+                  "read the bus row's co2_share in the summary table")
+
+
+@_check
+def lesson04_matched_masses(matched, tolerance: float = 0.02) -> bool:
+    """04.2: masses for which every class's share of the momentum is within 2 points of its CO2 share."""
+    gap = float((matched["momentum"] - matched["CO2"]).abs().max())
+    return report(gap <= tolerance, f"largest gap {gap:.3f}",
+                  f"the largest gap is {gap:.3f} (aim for {tolerance}); a class's momentum share grows with its "
+                  "mass: raise the masses of classes whose momentum share is below their CO2 share")
+
+
+@_check
+def lesson04_co2_weights(weights, per_vehicle, rollouts, agrees) -> bool:
+    """04.3: CO2-weighted "masses", and whether that reward prefers the same episode as the momentum."""
+    from .rewards import score
+
+    expected = {t: 1500.0 * per_vehicle[t] / per_vehicle["car"] for t in per_vehicle.index}
+    if not all(np.isclose(weights.get(t, np.nan), w) for t, w in expected.items()):
+        return report(False, "", "weight each type by 1500 kg x its CO2 per vehicle / a car's")
+    best = [max(rollouts, key=lambda n: score(rollouts[n], "momentum", m).mean()) for m in (None, weights)]
+    ok = agrees is (best[0] == best[1])
+    return report(ok, f"momentum prefers {best[0]!r}, the CO2-weighted reward {best[1]!r}",
+                  "agrees = True if both columns have their largest value in the same row")
+
+
+# ----------------------------------------------------------------------------- lesson 05
+@_check
+def lesson05_own_claim(verdict, result) -> bool:
+    """05.1: the verdict of your claim on the shipped results."""
+    here = result["here"].iloc[0]
+    ok = verdict is not None and verdict == here
+    return report(ok, f"{result['claim'].iloc[0]!r}: {'holds' if here else 'does not hold'} here",
+                  "verdict = True if the claim holds here (the 'here' column), False if it does not")
+
+
+@_check
+def lesson05_ratio(ratio, stats) -> bool:
+    """05.2: the MBRF / DQN-Wait CO2 ratio this reproduction finds (homogeneous)."""
+    from .tables import MBRF, WAIT
+
+    co2 = stats[("co2_g", "mean")]
+    expected = co2[MBRF] / co2[WAIT]
+    ok = ratio is not None and abs(ratio - expected) < 0.005
+    return report(ok, f"{expected:.3f}: MBRF emits {1 - expected:.1%} less than DQN-Wait (the paper: about half)",
+                  "divide MBRF's mean co2_g by DQN-Wait's, in stats['homogeneous']")
+
+
+@_check
+def lesson05_pooled(changes, test, stats, pooled) -> bool:
+    """05.3: whether a test's verdict changes from the seeds' means to the pooled episodes."""
+    expected = test(stats) != test(pooled)
+    ok = changes is not None and bool(changes) == expected
+    return report(ok, f"seeds' means {test(stats)}, pooled {test(pooled)}: the verdict "
+                      f"{'changes' if expected else 'stays'}", "changes = True if the two verdicts differ")
+
+
+# ----------------------------------------------------------------------------- lesson 06
+@_check
+def lesson06_low_penetration(p_low, low) -> bool:
+    """06.1: one vehicle in twenty reports."""
+    ok = p_low <= 0.05
+    waits = ", ".join(f"{r.method} {r.waiting_time_s:.1f} s" for r in low.itertuples())
+    return report(ok, f"waiting at penetration {p_low}: {waits}", "set p_low = 0.05 (one vehicle in twenty)")
+
+
+@_check
+def lesson06_heavier_demand(heavy, table, matters) -> bool:
+    """06.2: heavier demand than the kit's, and whether a 50 m detector range changes Max Pressure."""
+    from .scenario import DEMAND_RANGES
+
+    heavier = all(heavy[d][0] >= lo and heavy[d][1] >= hi for d, (lo, hi) in DEMAND_RANGES.items())
+    if not heavier or heavy == DEMAND_RANGES:
+        return report(False, "", "raise the ranges above the kit's own, "
+                                 "e.g. {'s': (500, 700), 'l': (100, 200), 'r': (100, 200)}")
+    waits = table.groupby("sensing", sort=False)["waiting_time_s"].mean()
+    expected = bool(waits.nunique() > 1)
+    ok = matters is not None and bool(matters) == expected
+    return report(ok, f"waiting {waits.round(2).to_dict()} s: the range {'matters' if expected else 'does not matter'}",
+                  "matters = True if the two rows' waiting times differ")
+
+
+@_check
+def lesson06_own_config(my_config, env) -> bool:
+    """06.3: an environment made from a .sumocfg other than the shipped one."""
+    from .scenario import PROTECTED_LEFT
+
+    ok = Path(my_config).resolve() != (PROTECTED_LEFT / "protected_left.sumocfg").resolve()
+    return report(ok, f"{Path(my_config).name}: signal {env.intersection.tl_id}, {len(env.intersection.greens)} greens",
+                  "point my_config at a .sumocfg of your own (one signal)")
+
+
+CHECKS = {name: fn for name, fn in globals().items() if name.startswith("lesson")}
+__all__ = ["CHECKS", "report", *CHECKS]
