@@ -251,7 +251,7 @@ def lesson04_co2_weights(weights, per_vehicle, rollouts, agrees) -> bool:
     if not all(np.isclose(weights.get(t, np.nan), w) for t, w in expected.items()):
         return report(False, "", "weight each type by 1500 kg x its CO2 per vehicle / a car's")
     best = [max(rollouts, key=lambda n: score(rollouts[n], "momentum", m).mean()) for m in (None, weights)]
-    ok = agrees is (best[0] == best[1])
+    ok = agrees is not None and bool(agrees) == (best[0] == best[1])
     return report(ok, f"momentum prefers {best[0]!r}, the CO2-weighted reward {best[1]!r}",
                   "agrees = True if both columns have their largest value in the same row")
 
