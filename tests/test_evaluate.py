@@ -169,6 +169,49 @@ def test_plot_all_series_has_the_papers_five_figures():
     plt.close(fig)
 
 
+def test_every_figure_has_one_legend_and_one_colour_per_method():
+    from tsc_kit.tables import STYLES
+
+    fig = tsc_kit.plot_all_series(fake_curves())
+    assert len(fig.legends) == 1 and not [ax for ax in fig.axes if ax.get_legend()]
+    for ax in fig.axes:
+        for line in ax.get_lines():
+            if line.get_label() == "Max Pressure":
+                assert line.get_color() == STYLES["max-pressure"][0]
+    plt.close(fig)
+
+
+def test_identical_curves_share_one_marked_line_and_bands_stay_above_zero():
+    curves = fake_curves()
+    lqf = curves[curves["method"] == "max-pressure"].assign(method="lqf")
+    same = pd.concat([curves[curves["method"] == "max-pressure"], lqf], ignore_index=True)
+    same.loc[same["eval_seed"] == 1, "queue_length"] += 40  # a std far above the mean
+    ax = tsc_kit.plot_series(same, "queue_length")
+    labelled = [line.get_label() for line in ax.get_lines() if not line.get_label().startswith("_")]
+    assert labelled == ["Max Pressure = Longest Queue (identical)"]
+    assert len(ax.get_lines()) == 2  # drawn twice: dashes in the second colour over the first
+    band = ax.collections[0].get_paths()[0].vertices
+    assert band[:, 1].min() >= 0
+    plt.close("all")
+
+
+def test_paired_differences_to_a_reference():
+    from tsc_kit.plots import paired_differences, plot_differences
+
+    rows = pd.DataFrame({"method": ["max-pressure"] * 2 + ["dqn-momentum"] * 4, "eval_seed": [1, 2, 1, 2, 1, 2],
+                         "train_seed": [None, None, 0, 0, 1, 1], "co2_g": [100.0, 200.0, 99.0, 198.0, 101.0, 196.0]})
+    d = paired_differences(rows, metrics=["co2_g"], relative=False).set_index("method").loc["dqn-momentum"]
+    assert d["mean"] == pytest.approx(-1.5) and d["seeds"] == 2  # per seed: 100 - 100, 197 - 200
+    assert d["se"] == pytest.approx(np.std([0.0, -3.0], ddof=1) / np.sqrt(2))
+    relative = paired_differences(rows, metrics=["co2_g"]).set_index("method").loc["dqn-momentum", "mean"]
+    assert relative == pytest.approx(-1.5 / 150 * 100)
+    fig = plot_differences(rows, metrics=["co2_g"])
+    assert "Max Pressure" in fig.get_supxlabel()
+    with pytest.raises(ValueError, match="reference 'lqf'"):
+        paired_differences(rows, reference="lqf")
+    plt.close("all")
+
+
 # ----------------------------------------------------------------------------- command line
 def test_cli_evaluate_prints_the_table(capsys):
     assert main(["evaluate", "max-pressure", "lqf", "--traffic", "heterogeneous", "--seeds", "0", "1",

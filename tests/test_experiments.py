@@ -52,7 +52,8 @@ def test_smoke_grid_on_dask_writes_every_output(smoke):
             if method.startswith("dqn-"):
                 for seed in preset.train_seeds:
                     assert checkpoint_path(out, traffic, method[4:], seed).is_file()
-        for name in ("fig3_waiting_time_s", "fig5_throughput", "fig7_co2_g", "figs3-7", "learning_curves"):
+        for name in ("fig3_waiting_time_s", "fig5_throughput", "fig7_co2_g", "figs3-7", "differences",
+                     "learning_curves"):
             assert (out / "figures" / f"{traffic}_{name}.png").stat().st_size > 10_000
     assert "dqn-speed" not in grid_methods("homogeneous") and "dqn-speed" in grid_methods("heterogeneous")
     text = (out / "tables.md").read_text()

@@ -269,16 +269,7 @@ def _ordered(df: pd.DataFrame, traffic: str, keys: Iterable[str]) -> pd.DataFram
 def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float = float("nan"),
                   where: str = "") -> dict[str, pd.DataFrame]:
     """Write the CSVs, tables, figures and logs of finished tasks into `out`."""
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    from .plots import FIGURES, plot_all_series, plot_series
-    from .train import plot_learning_curves
-
     figures = out / "figures"
-    figures.mkdir(parents=True, exist_ok=True)
     by_traffic: dict[str, pd.DataFrame] = {}
     notes = [f"# tsc_kit reproduction, preset `{preset.name}`", "",
              f"{preset.purpose}. DQN: {preset.total_timesteps:,} training steps per run "
@@ -306,21 +297,9 @@ def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float 
         series = _ordered(pd.concat([r["series"] for r in mine], ignore_index=True), traffic,
                           ["train_seed", "eval_seed", "time_s"])
         series.to_csv(out / f"series_{traffic}.csv.gz", index=False)
-        for k, metric in enumerate(FIGURES, 3):
-            ax = plot_series(series, metric)
-            ax.set_title(f"{traffic}: {ax.get_title()}", fontsize=10)
-            ax.figure.savefig(figures / f"{traffic}_fig{k}_{metric}.png", dpi=110, bbox_inches="tight")
-            plt.close(ax.figure)
-        fig = plot_all_series(series)
-        fig.savefig(figures / f"{traffic}_figs3-7.png", dpi=90, bbox_inches="tight")
-        plt.close(fig)
         learning = [r["curve"] for r in mine if r["curve"] is not None]
-        if learning:
-            fig = plot_learning_curves(pd.concat(learning, ignore_index=True))
-            fig.suptitle(f"{traffic}: learning curves (greedy policy, {preset.n_curve_seeds} held-out "
-                         "demand seed(s) per point)", fontsize=10, y=1.02)
-            fig.savefig(figures / f"{traffic}_learning_curves.png", dpi=110, bbox_inches="tight")
-            plt.close(fig)
+        draw_figures(figures, traffic, rows, series, pd.concat(learning, ignore_index=True) if learning else None,
+                     preset.n_curve_seeds)
 
     def frame(key: str, columns: Sequence[str]) -> pd.DataFrame:
         parts = [r[key].assign(traffic=r["task"].traffic, method=r["task"].method)
@@ -344,6 +323,52 @@ def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float 
     (out / "tables.md").write_text("\n".join(notes))
     (out / "run.json").write_text(json.dumps(_run_info(preset, wall_s, where), indent=2) + "\n")
     return by_traffic
+
+
+def draw_figures(figures: Path, traffic: str, rows: pd.DataFrame, series: pd.DataFrame,
+                 curves: pd.DataFrame | None, n_curve_seeds: int) -> None:
+    """Draw one traffic's figures into the folder `figures`: the paper's Figs. 3-7 (one file each
+    and all five), the paired differences to Max Pressure, and the learning curves."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    from .plots import FIGURES, plot_all_series, plot_differences, plot_series
+    from .train import plot_learning_curves
+
+    figures.mkdir(parents=True, exist_ok=True)
+    for k, metric in enumerate(FIGURES, 3):
+        ax = plot_series(series, metric)
+        ax.set_title(f"{traffic}: {ax.get_title()}", fontsize=10)
+        ax.figure.savefig(figures / f"{traffic}_fig{k}_{metric}.png", dpi=110, bbox_inches="tight")
+        plt.close(ax.figure)
+    fig = plot_all_series(series)
+    fig.savefig(figures / f"{traffic}_figs3-7.png", dpi=90, bbox_inches="tight")
+    plt.close(fig)
+    if "max-pressure" in set(rows["method"]) and rows["method"].nunique() > 1:
+        fig = plot_differences(rows)
+        fig.suptitle(f"{traffic}: at the end of the episode, against Max Pressure", fontsize=10)
+        fig.savefig(figures / f"{traffic}_differences.png", dpi=110, bbox_inches="tight")
+        plt.close(fig)
+    if curves is not None and len(curves):
+        fig = plot_learning_curves(curves)
+        fig.suptitle(f"{traffic}: learning curves (greedy policy, {n_curve_seeds} held-out "
+                     "demand seed(s) per point)", fontsize=10)
+        fig.savefig(figures / f"{traffic}_learning_curves.png", dpi=110, bbox_inches="tight")
+        plt.close(fig)
+
+
+def redraw_figures(out: str | Path) -> None:
+    """Draw the figures of a reproduction's folder again from its CSVs (no simulation runs)."""
+    from .shipped import load_curves, load_rows, load_series, run_info
+
+    n_curve_seeds = len(run_info(out)["curve_seeds"])
+    for traffic in TRAFFICS:
+        if (Path(out) / f"{traffic}.csv").is_file():
+            curves = load_curves(traffic, out)
+            draw_figures(Path(out) / "figures", traffic, load_rows(traffic, out), load_series(traffic, out),
+                         curves, n_curve_seeds)
 
 
 def _run_info(preset: Preset, wall_s: float, where: str) -> dict:

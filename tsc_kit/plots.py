@@ -1,17 +1,25 @@
-"""Figures of evaluation results: the per-second curves behind the paper's Figs. 3-7.
+"""Figures of evaluation results: the per-second curves behind the paper's Figs. 3-7, and the view
+a reader needs to compare methods that end within 1 % of each other.
 
-The input is the `curves` DataFrame of ``tsc_kit.evaluate(policy, series=True)`` (several methods
-concatenated with ``pd.concat``). Each figure draws one line per method, the mean over seeds at
-every second, and a band of +- one standard deviation over seeds. Functions return the matplotlib
-Axes or Figure, so a notebook can restyle or save them. Introduced in notebook 03.
+The input of the curves is the `curves` DataFrame of ``tsc_kit.evaluate(policy, series=True)``
+(several methods concatenated with ``pd.concat``). Each figure draws one line per method, the mean
+over seeds at every second, and a band of +- one standard deviation over seeds, clipped at 0 (no
+metric is negative). Every method has one colour and line style in every figure
+(:data:`tsc_kit.tables.STYLES`); methods whose curves are identical (Max Pressure and LQF on the
+kit's intersection) share one line drawn in both their colours and one legend entry that says so.
+A figure has one legend. :func:`plot_differences` draws each method's paired difference to a
+reference at the end of the episode, with an interval. Functions return the matplotlib Axes or
+Figure, so a notebook can restyle or save them. Introduced in notebook 03.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
+import numpy as np
 import pandas as pd
 
+from .tables import TABLE_COLUMNS, style
 from .tables import label as method_label
 
 FIGURES = {  # column of the curves -> (the paper's figure, y-axis label)
@@ -21,10 +29,57 @@ FIGURES = {  # column of the curves -> (the paper's figure, y-axis label)
     "travel_time_s": ("Fig. 6", "average travel time (s)"),
     "co2_g": ("Fig. 7", "cumulative CO2 (g)"),
 }
+BAND = "line: mean over seeds; band: ±1 std, clipped at 0"
+
+
+def identical_groups(means: Mapping[str, pd.Series]) -> list[list[str]]:
+    """The methods grouped by identical curves (same index, equal values), in their order."""
+    groups: list[list[str]] = []
+    for method, curve in means.items():
+        for group in groups:
+            other = means[group[0]]
+            if curve.index.equals(other.index) and np.allclose(curve.to_numpy(), other.to_numpy(), equal_nan=True):
+                group.append(method)
+                break
+        else:
+            groups.append([method])
+    return groups
+
+
+def draw_lines(ax, means: Mapping[str, pd.Series], stds: Mapping[str, pd.Series] | None = None,
+               labels: Mapping[str, str] | None = None, **line_options) -> None:
+    """One line per method in its fixed style, a band of +-1 std clipped at 0; identical curves once,
+    dashed in the colours of all their methods, labelled "A = B (identical)"."""
+    for group in identical_groups(means):
+        mean = means[group[0]]
+        name = " = ".join(method_label(m, labels) for m in group) + (" (identical)" if len(group) > 1 else "")
+        first = {**style(group[0]), **line_options, **({"linestyle": "-"} if len(group) > 1 else {})}
+        (line,) = ax.plot(mean.index, mean.to_numpy(), label=name, **first)
+        for k, other in enumerate(group[1:]):  # the same line again, dashes in the other colours
+            dashes = (4 * k, (4, 4 * (len(group) - 1)))
+            ax.plot(mean.index, mean.to_numpy(), **{**line_options, **style(other), "linestyle": dashes})
+        if stds is not None:
+            std = stds[group[0]]
+            ax.fill_between(mean.index, np.maximum(mean - std, 0).to_numpy(), (mean + std).to_numpy(),
+                            color=line.get_color(), alpha=0.15, linewidth=0)
+
+
+def figure_legend(fig, axes, title: str | None = None) -> None:
+    """One legend for the whole figure, outside the panels on the right."""
+    handles, names = axes[0].get_legend_handles_labels()
+    fig.legend(handles, names, loc="outside right upper", fontsize=8, title=title, title_fontsize=8)
+
+
+def _mean_std(curves: pd.DataFrame, metric: str) -> tuple[dict, dict]:
+    means, stds = {}, {}
+    for method, df in curves.groupby("method", sort=False):
+        by_time = df.groupby("time_s")[metric]
+        means[method], stds[method] = by_time.mean(), by_time.std(ddof=1).fillna(0.0)
+    return means, stds
 
 
 def plot_series(curves: pd.DataFrame, metric: str = "throughput", ax=None, band: bool = True,
-                labels: dict | None = None):
+                labels: dict | None = None, legend: bool = True):
     """One line per method of `metric` over the episode (mean over seeds), a +-1 std band; the Axes.
 
     `metric` is one of :data:`FIGURES`: ``waiting_time_s`` and ``travel_time_s`` are running means
@@ -41,35 +96,96 @@ def plot_series(curves: pd.DataFrame, metric: str = "throughput", ax=None, band:
                          "tsc_kit.evaluate(policy, series=True).")
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 3.5))
-    for method, df in curves.groupby("method", sort=False):
-        by_time = df.groupby("time_s")[metric]
-        mean, std = by_time.mean(), by_time.std(ddof=1).fillna(0.0)
-        (line,) = ax.plot(mean.index, mean.to_numpy(), label=method_label(method, labels))
-        if band:
-            ax.fill_between(mean.index, (mean - std).to_numpy(), (mean + std).to_numpy(),
-                            color=line.get_color(), alpha=0.2, linewidth=0)
+    means, stds = _mean_std(curves, metric)
+    draw_lines(ax, means, stds if band else None, labels)
     figure, label = FIGURES[metric]
     ax.set_xlabel("simulation time (s)")
     ax.set_ylabel(label)
     ax.set_title(f"{label[0].upper()}{label[1:]} ({figure} of the paper)", fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    if legend:
+        ax.legend(fontsize=8, title=BAND if band else None, title_fontsize=7)
     return ax
 
 
 def plot_all_series(curves: pd.DataFrame, metrics: Sequence[str] | None = None, band: bool = True,
                     labels: dict | None = None):
-    """The paper's Figs. 3-7 side by side, one panel per metric (default: all five); the Figure."""
+    """The paper's Figs. 3-7 side by side, one panel per metric (default: all five), one legend; the Figure."""
     import matplotlib.pyplot as plt
 
     metrics = list(FIGURES) if metrics is None else list(metrics)
-
     columns = min(len(metrics), 3)
     rows = -(-len(metrics) // columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns, 3.5 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns + 2, 3.5 * rows), squeeze=False,
+                             layout="constrained")
     for ax, metric in zip(axes.flat, metrics):
-        plot_series(curves, metric, ax=ax, band=band, labels=labels)
+        plot_series(curves, metric, ax=ax, band=band, labels=labels, legend=False)
     for ax in list(axes.flat)[len(metrics):]:
         ax.set_visible(False)
-    fig.tight_layout()
+    figure_legend(fig, axes.flat, BAND if band else None)
+    return fig
+
+
+def paired_differences(rows: pd.DataFrame, reference: str = "max-pressure",
+                       metrics: Sequence[str] | None = None, relative: bool = True) -> pd.DataFrame:
+    """Each method's difference to `reference` on the same demand seeds: mean and standard error.
+
+    `rows` are per-episode results (``evaluate()`` rows, a reproduction's CSV; the last value of
+    every cumulative curve is the episode's metric). A trained method is first averaged over its
+    training seeds for each demand seed, then every method is paired with the reference seed by
+    seed. ``relative``: in % of the reference's mean. One row per (method, metric): ``mean``,
+    ``se`` (standard error over the seeds) and ``seeds``.
+    """
+    metrics = [c for c, *_ in TABLE_COLUMNS] if metrics is None else list(metrics)
+    methods = list(dict.fromkeys(rows["method"]))
+    if reference not in methods:
+        raise ValueError(f"reference {reference!r} is not among the methods {methods}.")
+    per_seed = rows.groupby(["method", "eval_seed"], sort=False)[metrics].mean()
+    ref = per_seed.loc[reference]
+    out = []
+    for method in methods:
+        if method == reference:
+            continue
+        mine = per_seed.loc[method]
+        seeds = mine.index.intersection(ref.index)
+        diff = mine.loc[seeds] - ref.loc[seeds]
+        if relative:
+            diff = 100 * diff / ref.loc[seeds].mean()
+        for metric in metrics:
+            d = diff[metric]
+            se = d.std(ddof=1) / np.sqrt(len(d)) if len(d) > 1 else np.nan
+            out.append({"method": method, "metric": metric, "mean": d.mean(), "se": se, "seeds": len(d)})
+    return pd.DataFrame(out)
+
+
+def plot_differences(rows: pd.DataFrame, reference: str = "max-pressure", metrics: Sequence[str] | None = None,
+                     labels: dict | None = None, relative: bool = True):
+    """The view the cumulative Figs. 3-7 cannot give: each method's paired difference to `reference`
+    at the end of the episode, mean ± 2 standard errors over the demand seeds, one panel per metric;
+    an interval that crosses 0 is a difference these seeds cannot tell from none. The Figure.
+    """
+    import matplotlib.pyplot as plt
+
+    diffs = paired_differences(rows, reference, metrics, relative)
+    metrics = list(dict.fromkeys(diffs["metric"]))
+    headers = {c: h for c, h, *_ in TABLE_COLUMNS}
+    methods = list(dict.fromkeys(diffs["method"]))
+    fig, axes = plt.subplots(1, len(metrics), figsize=(2.6 * len(metrics) + 2, 0.45 * len(methods) + 1.4),
+                             sharey=True, squeeze=False, layout="constrained")
+    y = np.arange(len(methods))[::-1]
+    for ax, metric in zip(axes.flat, metrics):
+        d = diffs[diffs["metric"] == metric].set_index("method").loc[methods]
+        for k, method in enumerate(methods):
+            ax.errorbar(d.loc[method, "mean"], y[k], xerr=2 * d.loc[method, "se"], fmt="o", capsize=3,
+                        color=style(method).get("color"))
+        ax.axvline(0, color="black", linewidth=0.8)
+        ax.set_title(headers.get(metric, metric), fontsize=10)
+        ax.grid(alpha=0.3, axis="x")
+    same = diffs.groupby("method", sort=False).apply(lambda d: bool((d["mean"] == 0).all() and (d["se"] == 0).all()))
+    names = [method_label(m, labels) + (f"\n(= {method_label(reference, labels)})" if same[m] else "") for m in methods]
+    axes.flat[0].set_yticks(y, names)
+    unit = f"% of {method_label(reference, labels)}'s mean" if relative else "metric's unit"
+    n = int(diffs["seeds"].max())
+    fig.supxlabel(f"difference to {method_label(reference, labels)} on the same {n} demand seeds ({unit}); "
+                  "dot: mean, bar: ±2 standard errors", fontsize=9)
     return fig

@@ -3,7 +3,8 @@
 Every table of the kit (evaluate(), the reproduction CSVs, learning curves, the lessons) uses the
 same columns: ``method`` (``"max-pressure"``, ``"dqn-momentum"``...), ``traffic``, ``train_seed``
 (empty for controllers, which are not trained), ``eval_seed`` and the metrics of
-:data:`tsc_kit.METRICS`. :data:`LABELS` names each method as the paper's rows do.
+:data:`tsc_kit.METRICS`. :data:`LABELS` names each method as the paper's rows do; :data:`STYLES`
+gives it one colour and line style in every figure.
 
 * :func:`summary_stats` / :func:`summary_table`: Table I's layout, mean +- std over episodes;
 * :func:`seed_means`, :func:`seed_stats` / :func:`seed_table`: the paper's averaging, mean +- std
@@ -39,8 +40,26 @@ LABELS = {  # method -> row name in the tables (the paper's, where the paper has
     "fixed-time": "Fixed time (Webster)",
     "actuated": "SUMO actuated",
 }
+STYLES = {  # method -> (colour, line style) in every figure of the kit, in both traffic mixes
+    "dqn-waiting": ("#8c564b", "-"),
+    "dqn-queue": ("#1f77b4", "-"),
+    "dqn-diff-waiting": ("#2ca02c", "-"),
+    "dqn-speed": ("#9467bd", "-"),
+    "dqn-momentum": ("#d62728", "-"),
+    "max-pressure": ("#ff7f0e", "--"),
+    "lqf": ("#17becf", "--"),
+    "fixed-time": ("#7f7f7f", ":"),
+    "actuated": ("#bcbd22", "-."),
+}
 WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
 PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
+
+
+def style(method: str) -> dict:
+    """Matplotlib keywords (color, linestyle) of `method`: fixed for the kit's methods (:data:`STYLES`),
+    matplotlib's next colour for others."""
+    colour, linestyle = STYLES.get(method, (None, "-"))
+    return {"linestyle": linestyle} if colour is None else {"color": colour, "linestyle": linestyle}
 
 
 def label(method: str, labels: Mapping[str, str] | None = None) -> str:

@@ -213,17 +213,31 @@ def _tidy(curves: list[pd.DataFrame], seed: int) -> pd.DataFrame:
     return pd.concat(curves, ignore_index=True).assign(train_seed=seed)[columns]
 
 
+CURVE_LABELS = {  # metric -> y label of a learning curve, with its unit
+    "waiting_time_s": "waiting time per vehicle (s)",
+    "queue_length": "queue (halting vehicles)",
+    "throughput": "throughput (vehicles per episode)",
+    "travel_time_s": "travel time per vehicle (s)",
+    "co2_g": "CO2 per episode (g)",
+    "phase_switches": "phase switches per episode",
+    "backlog": "backlog (vehicles not yet entered)",
+}
+
+
 def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = None,
                          labels: dict | None = None, band: bool = True):
-    """Learning curves: each metric against training steps, one line per method; the Figure.
+    """Learning curves: each metric against training steps, one line per method, one legend; the Figure.
 
     `curves` is ``model.learning_curve`` (several concatenated, or the ``learning_curves.csv`` of
-    a reproduction). The line is the mean over evaluation episodes; the band +- one standard
-    deviation over training seeds (of each seed's mean), or over episodes for a single seed.
+    a reproduction). The line is the mean over evaluation episodes (and training seeds); the band
+    +- one standard deviation over training seeds (of each seed's mean), or over evaluation
+    episodes for a method with a single training seed, clipped at 0; the legend says which.
+    Colours and identical curves as in :mod:`tsc_kit.plots`.
     """
     import matplotlib.pyplot as plt
 
-    from .tables import TABLE_COLUMNS, label
+    from .plots import draw_lines, figure_legend
+    from .tables import TABLE_COLUMNS
 
     headers = {column: header for column, header, *_ in TABLE_COLUMNS}
     metrics = list(headers) if metrics is None else list(metrics)
@@ -232,24 +246,29 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
         raise ValueError(f"unknown metrics {unknown}; choose from {list(METRICS)}.")
     columns = min(len(metrics), 3)
     rows = -(-len(metrics) // columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns, 3.5 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns + 2, 3.5 * rows), squeeze=False,
+                             layout="constrained")
+    over = set()
     for ax, metric in zip(axes.flat, metrics):
+        means, stds = {}, {}
         for method, df in curves.groupby("method", sort=False):
             per_seed = df.groupby(["timesteps", "train_seed"])[metric].mean().unstack()
             if per_seed.shape[1] > 1:
-                mean, std = per_seed.mean(axis=1), per_seed.std(axis=1, ddof=1)
+                means[method], stds[method] = per_seed.mean(axis=1), per_seed.std(axis=1, ddof=1)
+                over.add(f"{per_seed.shape[1]} training seeds")
             else:
                 by_step = df.groupby("timesteps")[metric]
-                mean, std = by_step.mean(), by_step.std(ddof=1).fillna(0.0)
-            (line,) = ax.plot(mean.index, mean.to_numpy(), marker=".", label=label(method, labels))
-            if band:
-                ax.fill_between(mean.index, (mean - std).to_numpy(), (mean + std).to_numpy(),
-                                color=line.get_color(), alpha=0.2, linewidth=0)
+                means[method], stds[method] = by_step.mean(), by_step.std(ddof=1).fillna(0.0)
+                over.add(f"{df['eval_seed'].nunique()} evaluation episodes")
+        draw_lines(ax, means, stds if band else None, labels, marker=".")
         ax.set_xlabel("training steps")
+        ax.set_ylabel(CURVE_LABELS.get(metric, metric))
         ax.set_title(headers.get(metric, metric), fontsize=10)
         ax.grid(alpha=0.3)
     for ax in list(axes.flat)[len(metrics):]:
         ax.set_visible(False)
-    axes.flat[0].legend(fontsize=8)
-    fig.tight_layout()
+    note = "greedy policy on held-out demand; line: mean"
+    if band:
+        note += f"\nband: ±1 std over {' or '.join(sorted(over))}, clipped at 0"
+    figure_legend(fig, axes.flat, note)
     return fig
