@@ -11,7 +11,7 @@ from .episode import as_policy, run_episode
 from .evaluate import evaluate
 from .experiments import PRESETS, reproduce
 from .metrics import METRICS
-from .plots import plot_all_series, plot_series
+from .plots import plot_all_series, plot_differences, plot_series
 from .render import FrameRecorder, animate_episode, draw_intersection, record_episode
 from .rewards import REWARDS, combine, score, score_table
 from .scenario import MIXES, Intersection
@@ -23,8 +23,8 @@ from .train import TABLE_I, plot_learning_curves, train_dqn
 __all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "Snapshot", "Timing",
            "TrafficSignalEnv", "combine", "make_env", "observe", "score", "score_table"]
 __all__ += ["CONTROLLERS", "Controller", "as_policy", "evaluate", "make_controller", "run_episode"]
-__all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_series", "seed_table",
-            "summary_stats", "summary_table"]
+__all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_differences", "plot_series",
+            "seed_table", "summary_stats", "summary_table"]
 __all__ += ["PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_dqn"]
 __all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "record_episode"]
 

@@ -85,9 +85,9 @@ PRESETS = {
                     purpose="CI: every code path in under a minute on 2 cores; the numbers mean nothing "
                             "(600 steps, 100 s episodes, 2 training seeds)"),
     "class": Preset("class", total_timesteps=12_000, eval_freq=3_000, n_eval_seeds=5, n_curve_seeds=2,
-                    purpose="a lecture break: about 15 minutes on 2 cores"),
+                    purpose="a lecture break: an estimated 10-17 minutes on 2 cores"),
     "paper": Preset("paper", total_timesteps=50_000, eval_freq=10_000, n_eval_seeds=10, n_curve_seeds=3,
-                    purpose="the full grid, within 60 minutes on 2 cores"),
+                    purpose="the full grid: 39.4 minutes measured on 2 cores"),
 }
 # Steps: the paper does not say how many. Its reference configuration trains 100,000; here the
 # learning curves flatten by about 10,000 steps (50 episodes), so `paper` trains 50,000 (250
