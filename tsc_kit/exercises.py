@@ -206,7 +206,7 @@ def lesson03_training_seeds(table, train_seeds) -> bool:
 
 @_check
 def lesson03_generalisation(compared, behind) -> bool:
-    """03.2: the homogeneous agent in heterogeneous traffic; the metrics where it is behind Max Pressure."""
+    """03.3: the homogeneous agent in heterogeneous traffic; the metrics where it is behind Max Pressure."""
     if not (compared["traffic"] == "heterogeneous").all():
         return report(False, "", 'evaluate on traffic = "heterogeneous"')
     means = compared.groupby("method")[[c for c, *_ in TABLE_COLUMNS]].mean()
