@@ -52,7 +52,8 @@ def test_smoke_grid_on_dask_writes_every_output(smoke):
             if method.startswith("dqn-"):
                 for seed in preset.train_seeds:
                     assert checkpoint_path(out, traffic, method[4:], seed).is_file()
-        for name in ("fig3_waiting_time_s", "fig5_throughput", "fig7_co2_g", "figs3-7", "learning_curves"):
+        for name in ("fig3_waiting_time_s", "fig5_throughput", "fig7_co2_g", "figs3-7", "differences",
+                     "learning_curves"):
             assert (out / "figures" / f"{traffic}_{name}.png").stat().st_size > 10_000
     assert "dqn-speed" not in grid_methods("homogeneous") and "dqn-speed" in grid_methods("heterogeneous")
     text = (out / "tables.md").read_text()
@@ -104,6 +105,21 @@ def test_unknown_names_list_the_valid_ones(capsys):
     with pytest.raises(SystemExit):
         main(["reproduce", "--methods", "dqn-pressure"])
     assert "unknown method" in capsys.readouterr().err
+
+
+def test_a_folder_with_a_reproduction_is_refused_unless_forced(tmp_path, capsys):
+    from tsc_kit.paths import SHIPPED_RESULTS
+
+    before = {p: p.stat().st_mtime for p in SHIPPED_RESULTS.iterdir()}
+    with pytest.raises(FileExistsError, match="the results the kit ships.*--force"):
+        reproduce("smoke", SHIPPED_RESULTS, progress=False)
+    with pytest.raises(SystemExit) as exit_:
+        main(["reproduce", "--preset", "paper", "--out", str(SHIPPED_RESULTS)])
+    assert exit_.value.code == 2 and "--force" in capsys.readouterr().err
+    assert {p: p.stat().st_mtime for p in SHIPPED_RESULTS.iterdir()} == before  # nothing written
+    (tmp_path / "run.json").write_text("{}")
+    with pytest.raises(FileExistsError, match="holds a reproduction"):
+        reproduce("smoke", tmp_path, progress=False)
 
 
 def test_grid_has_27_dqn_runs_and_8_controller_runs():

@@ -11,7 +11,8 @@ workers need no shared disk; they need tsc_kit installed.
 
     python -m tsc_kit reproduce --preset class --out results/class --jobs 2
 
-writes into ``--out``: ``homogeneous.csv`` and ``heterogeneous.csv`` (one row per evaluation
+refuses a folder that already holds a reproduction (the shipped ``results/paper``) unless ``--force``,
+and writes into ``--out``: ``homogeneous.csv`` and ``heterogeneous.csv`` (one row per evaluation
 episode: ``method``, ``train_seed``, ``eval_seed`` and the metric columns of
 :func:`tsc_kit.evaluate`), ``tables.md`` (Tables I and II, with the paper's beside them),
 ``figures/`` (the paper's Figs. 3-7 and the learning curves), ``checkpoints/<traffic>/
@@ -36,6 +37,7 @@ import pandas as pd
 
 from .env import EVAL_SEEDS
 from .metrics import METRICS
+from .paths import SHIPPED_RESULTS
 from .tables import markdown_table, paper_table, seed_table, summary_table
 from .timing import Timing
 
@@ -83,9 +85,9 @@ PRESETS = {
                     purpose="CI: every code path in under a minute on 2 cores; the numbers mean nothing "
                             "(600 steps, 100 s episodes, 2 training seeds)"),
     "class": Preset("class", total_timesteps=12_000, eval_freq=3_000, n_eval_seeds=5, n_curve_seeds=2,
-                    purpose="a lecture break: about 15 minutes on 2 cores"),
+                    purpose="a lecture break: an estimated 10-17 minutes on 2 cores"),
     "paper": Preset("paper", total_timesteps=50_000, eval_freq=10_000, n_eval_seeds=10, n_curve_seeds=3,
-                    purpose="the full grid, within 60 minutes on 2 cores"),
+                    purpose="the full grid: 39.4 minutes measured on 2 cores"),
 }
 # Steps: the paper does not say how many. Its reference configuration trains 100,000; here the
 # learning curves flatten by about 10,000 steps (50 episodes), so `paper` trains 50,000 (250
@@ -204,8 +206,11 @@ def run_tasks(fn, tasks: Sequence, preset, jobs: int = 1, scheduler=None) -> Ite
 # ----------------------------------------------------------------------------- the whole grid
 def reproduce(preset: str | Preset = "smoke", out: str | Path | None = None, jobs: int = 1,
               scheduler=None, traffics: Sequence[str] | None = None, methods: Sequence[str] | None = None,
-              progress: bool = True) -> dict[str, pd.DataFrame]:
+              progress: bool = True, force: bool = False) -> dict[str, pd.DataFrame]:
     """Run the grid of `preset` and write its files into `out` (default ``results/<preset>``).
+
+    A folder that already holds a reproduction (its ``run.json``), such as the shipped
+    ``results/paper``, is refused before anything runs: ``force=True`` (``--force``) overwrites it.
 
     ``jobs=N`` runs N tasks at a time in worker processes on this machine (-1: one per core);
     `scheduler`, a Dask scheduler address or a ``dask.distributed.Client``, runs them on that
@@ -219,6 +224,10 @@ def reproduce(preset: str | Preset = "smoke", out: str | Path | None = None, job
     if jobs < 1:
         raise ValueError(f"jobs={jobs}: use a positive number of processes (or -1 for every core).")
     tasks = grid_tasks(preset, traffics, methods)
+    if (out / "run.json").is_file() and not force:
+        what = "the results the kit ships" if out.resolve() == SHIPPED_RESULTS.resolve() else "a reproduction"
+        raise FileExistsError(f"{out} already holds {what} (its run.json), which this run would overwrite. "
+                              "Choose another --out, or pass --force (force=True) to overwrite it.")
     where = f"the Dask cluster at {scheduler}" if scheduler is not None else f"{jobs} local process(es)"
     if progress:
         print(f"tsc_kit reproduce --preset {preset.name}: {len(tasks)} tasks on {where}, writing {out}",
@@ -260,16 +269,7 @@ def _ordered(df: pd.DataFrame, traffic: str, keys: Iterable[str]) -> pd.DataFram
 def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float = float("nan"),
                   where: str = "") -> dict[str, pd.DataFrame]:
     """Write the CSVs, tables, figures and logs of finished tasks into `out`."""
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    from .plots import FIGURES, plot_all_series, plot_series
-    from .train import plot_learning_curves
-
     figures = out / "figures"
-    figures.mkdir(parents=True, exist_ok=True)
     by_traffic: dict[str, pd.DataFrame] = {}
     notes = [f"# tsc_kit reproduction, preset `{preset.name}`", "",
              f"{preset.purpose}. DQN: {preset.total_timesteps:,} training steps per run "
@@ -297,21 +297,9 @@ def write_outputs(results: list[dict], preset: Preset, out: Path, wall_s: float 
         series = _ordered(pd.concat([r["series"] for r in mine], ignore_index=True), traffic,
                           ["train_seed", "eval_seed", "time_s"])
         series.to_csv(out / f"series_{traffic}.csv.gz", index=False)
-        for k, metric in enumerate(FIGURES, 3):
-            ax = plot_series(series, metric)
-            ax.set_title(f"{traffic}: {ax.get_title()}", fontsize=10)
-            ax.figure.savefig(figures / f"{traffic}_fig{k}_{metric}.png", dpi=110, bbox_inches="tight")
-            plt.close(ax.figure)
-        fig = plot_all_series(series)
-        fig.savefig(figures / f"{traffic}_figs3-7.png", dpi=90, bbox_inches="tight")
-        plt.close(fig)
         learning = [r["curve"] for r in mine if r["curve"] is not None]
-        if learning:
-            fig = plot_learning_curves(pd.concat(learning, ignore_index=True))
-            fig.suptitle(f"{traffic}: learning curves (greedy policy, {preset.n_curve_seeds} held-out "
-                         "demand seed(s) per point)", fontsize=10, y=1.02)
-            fig.savefig(figures / f"{traffic}_learning_curves.png", dpi=110, bbox_inches="tight")
-            plt.close(fig)
+        draw_figures(figures, traffic, rows, series, pd.concat(learning, ignore_index=True) if learning else None,
+                     preset.n_curve_seeds)
 
     def frame(key: str, columns: Sequence[str]) -> pd.DataFrame:
         parts = [r[key].assign(traffic=r["task"].traffic, method=r["task"].method)
@@ -357,6 +345,52 @@ def write_intervals(out: str | Path) -> Path:
     return out / "intervals.md"
 
 
+def draw_figures(figures: Path, traffic: str, rows: pd.DataFrame, series: pd.DataFrame,
+                 curves: pd.DataFrame | None, n_curve_seeds: int) -> None:
+    """Draw one traffic's figures into the folder `figures`: the paper's Figs. 3-7 (one file each
+    and all five), the paired differences to Max Pressure, and the learning curves."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    from .plots import FIGURES, plot_all_series, plot_differences, plot_series
+    from .train import plot_learning_curves
+
+    figures.mkdir(parents=True, exist_ok=True)
+    for k, metric in enumerate(FIGURES, 3):
+        ax = plot_series(series, metric)
+        ax.set_title(f"{traffic}: {ax.get_title()}", fontsize=10)
+        ax.figure.savefig(figures / f"{traffic}_fig{k}_{metric}.png", dpi=110, bbox_inches="tight")
+        plt.close(ax.figure)
+    fig = plot_all_series(series)
+    fig.savefig(figures / f"{traffic}_figs3-7.png", dpi=90, bbox_inches="tight")
+    plt.close(fig)
+    if "max-pressure" in set(rows["method"]) and rows["method"].nunique() > 1:
+        fig = plot_differences(rows)
+        fig.suptitle(f"{traffic}: at the end of the episode, against Max Pressure", fontsize=10)
+        fig.savefig(figures / f"{traffic}_differences.png", dpi=110, bbox_inches="tight")
+        plt.close(fig)
+    if curves is not None and len(curves):
+        fig = plot_learning_curves(curves)
+        fig.suptitle(f"{traffic}: learning curves (greedy policy, {n_curve_seeds} held-out "
+                     "demand seed(s) per point)", fontsize=10)
+        fig.savefig(figures / f"{traffic}_learning_curves.png", dpi=110, bbox_inches="tight")
+        plt.close(fig)
+
+
+def redraw_figures(out: str | Path) -> None:
+    """Draw the figures of a reproduction's folder again from its CSVs (no simulation runs)."""
+    from .shipped import load_curves, load_rows, load_series, run_info
+
+    n_curve_seeds = len(run_info(out)["curve_seeds"])
+    for traffic in TRAFFICS:
+        if (Path(out) / f"{traffic}.csv").is_file():
+            curves = load_curves(traffic, out)
+            draw_figures(Path(out) / "figures", traffic, load_rows(traffic, out), load_series(traffic, out),
+                         curves, n_curve_seeds)
+
+
 def _run_info(preset: Preset, wall_s: float, where: str) -> dict:
     from importlib.metadata import version
 
@@ -386,12 +420,14 @@ def add_reproduce(subparsers) -> None:
     p.add_argument("--traffic", nargs="+", choices=TRAFFICS, help="only these traffic mixes")
     p.add_argument("--methods", nargs="+", metavar="METHOD",
                    help="only these methods, e.g. dqn-momentum max-pressure")
+    p.add_argument("--force", action="store_true",
+                   help="overwrite a folder that already holds a reproduction (such as the shipped results/paper)")
     p.set_defaults(func=_run_reproduce)
 
 
 def _run_reproduce(args) -> int:
     reproduce(args.preset, args.out, jobs=args.jobs, scheduler=args.scheduler, traffics=args.traffic,
-              methods=args.methods)
+              methods=args.methods, force=args.force)
     return 0
 
 

@@ -257,7 +257,7 @@ def plot_regime_map(table: pd.DataFrame):
 
     levels = sorted(table["demand_scale"].unique())
     traffics = [t for t in TRAFFICS if t in set(table["traffic"])]
-    fig = Figure(figsize=(4.6 * len(MAP_METRICS), 1.4 + 1.1 * len(traffics)), layout="constrained")
+    fig = Figure(figsize=(5.4 * len(MAP_METRICS), 1.6 + 1.2 * len(traffics)), layout="constrained")
     axes = fig.subplots(1, len(MAP_METRICS), squeeze=False)[0]
     for ax, (metric, (title, _)) in zip(axes, MAP_METRICS.items()):
         for i, traffic in enumerate(traffics):
@@ -270,7 +270,7 @@ def plot_regime_map(table: pd.DataFrame):
                                        edgecolor="white", lw=2))
                 mark = "*" if row.separated else ""
                 ax.text(j + 0.5, i + 0.5, f"{label(row.best)}{mark}\n{row['mean']:.1f}\n(next: {label(row.runner_up)})",
-                        ha="center", va="center", fontsize=7.5)
+                        ha="center", va="center", fontsize=6.8)
         ax.set(xlim=(0, len(levels)), ylim=(len(traffics), 0), title=title)
         ax.set_xticks(np.arange(len(levels)) + 0.5, [f"demand x{v:g}" for v in levels])
         ax.set_yticks(np.arange(len(traffics)) + 0.5, traffics)

@@ -3,7 +3,8 @@
 Every table of the kit (evaluate(), the reproduction CSVs, learning curves, the lessons) uses the
 same columns: ``method`` (``"max-pressure"``, ``"dqn-momentum"``...), ``traffic``, ``train_seed``
 (empty for controllers, which are not trained), ``eval_seed`` and the metrics of
-:data:`tsc_kit.METRICS`. :data:`LABELS` names each method as the paper's rows do.
+:data:`tsc_kit.METRICS`. :data:`LABELS` names each method as the paper's rows do; :data:`STYLES`
+gives it one colour and line style in every figure.
 
 * :func:`summary_stats` / :func:`summary_table`: Table I's layout, mean +- std over episodes;
 * :func:`seed_means`, :func:`seed_stats` / :func:`seed_table`: the paper's averaging, mean +- std
@@ -33,6 +34,7 @@ TABLE_COLUMNS = (
     ("co2_g", "CO2 (g)", 1, False),
     ("delay_s", "Delay (s)", 1, False),  # not in the paper; shown when the rows have it
 )
+PAPER_METRICS = tuple(column for column, *_ in TABLE_COLUMNS[:5])  # the five columns of the paper's tables
 LABELS = {  # method -> row name in the tables (the paper's, where the paper has the method)
     "dqn-waiting": "DQN-Wait",
     "dqn-queue": "DQN-Queue",
@@ -44,8 +46,26 @@ LABELS = {  # method -> row name in the tables (the paper's, where the paper has
     "fixed-time": "Fixed time (Webster)",
     "actuated": "SUMO actuated",
 }
+STYLES = {  # method -> (colour, line style) in every figure of the kit, in both traffic mixes
+    "dqn-waiting": ("#8c564b", "-"),
+    "dqn-queue": ("#1f77b4", "-"),
+    "dqn-diff-waiting": ("#2ca02c", "-"),
+    "dqn-speed": ("#9467bd", "-"),
+    "dqn-momentum": ("#d62728", "-"),
+    "max-pressure": ("#ff7f0e", "--"),
+    "lqf": ("#17becf", "--"),
+    "fixed-time": ("#7f7f7f", ":"),
+    "actuated": ("#bcbd22", "-."),
+}
 WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
 PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
+
+
+def style(method: str) -> dict:
+    """Matplotlib keywords (color, linestyle) of `method`: fixed for the kit's methods (:data:`STYLES`),
+    matplotlib's next colour for others."""
+    colour, linestyle = STYLES.get(method, (None, "-"))
+    return {"linestyle": linestyle} if colour is None else {"color": colour, "linestyle": linestyle}
 
 
 def label(method: str, labels: Mapping[str, str] | None = None) -> str:
@@ -81,8 +101,9 @@ def summary_stats(results, labels: Mapping[str, str] | None = None) -> pd.DataFr
     return stats
 
 
-def format_stats(stats: pd.DataFrame) -> pd.DataFrame:
-    """Stats as the paper prints them: "mean ± std" cells, the best of each column in ``**`` bold."""
+def format_stats(stats: pd.DataFrame, bold: bool = True) -> pd.DataFrame:
+    """Stats as the paper prints them: "mean ± std" cells, the best of each column in ``**`` bold
+    (markdown's; ``bold=False`` for plain text)."""
     table = pd.DataFrame(index=stats.index)
     for column, header, decimals, larger_better in TABLE_COLUMNS:
         if (column, "mean") not in stats:
@@ -93,19 +114,20 @@ def format_stats(stats: pd.DataFrame) -> pd.DataFrame:
         cells = []
         for m, s, r in zip(mean, std, shown):
             text = f"{m:.{decimals}f}" if pd.isna(s) else f"{m:.{decimals}f} ± {s:.{decimals}f}"
-            cells.append(f"**{text}**" if r == best and len(mean) > 1 else text)
+            cells.append(f"**{text}**" if bold and r == best and len(mean) > 1 else text)
         table[header] = cells
     return table
 
 
-def summary_table(results, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
+def summary_table(results, labels: Mapping[str, str] | None = None, bold: bool = True) -> pd.DataFrame:
     """The paper's Table I layout: Method | Waiting (s) | Queue | Throughput | Travel (s) | CO2 (g).
 
     Each cell is "mean ± std" over the rows (the mean alone for a single row); the best value of
     each column (largest throughput, smallest of the others) is wrapped in ``**``, markdown's bold,
-    as the paper prints it. `labels` renames methods, e.g. ``{"dqn-momentum": "MBRF"}``.
+    as the paper prints it (``bold=False``: plain text). `labels` renames methods, e.g.
+    ``{"dqn-momentum": "MBRF"}``.
     """
-    return format_stats(summary_stats(results, labels))
+    return format_stats(summary_stats(results, labels), bold)
 
 
 def seed_means(rows: pd.DataFrame) -> pd.DataFrame:

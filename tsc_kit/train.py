@@ -34,13 +34,14 @@ during training would give, without a second process. Introduced in notebook 03.
 from __future__ import annotations
 
 import contextlib
+import inspect
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import pandas as pd
 
-from .env import EVAL_SEEDS, make_env
+from .env import EPISODE_KEYWORDS, EVAL_SEEDS, check_keywords, make_env
 from .metrics import METRICS
 
 TABLE_I = {
@@ -77,6 +78,7 @@ ALGO_DEFAULTS = {"dqn": TABLE_I, "ppo": PPO_DEFAULTS, "a2c": A2C_DEFAULTS}
 NET_ARCH = (64, 64)  # every algorithm: two hidden layers of 64, ReLU (PPO and A2C: for the policy and the value)
 EVAL_FREQ = 10_000  # Table I: evaluation every 10,000 steps
 CURVE_SEEDS = EVAL_SEEDS[:3]  # held-out demand seeds of the learning curve
+_SET_BY_TRAIN_DQN = ("self", "policy", "env", "device", "_init_setup_model", "env_options", "algo_options", "algo")
 _NOT_SAVED = ["learning_curve", "training_episodes", "train_seconds"]  # kept out of the .zip files
 
 
@@ -179,7 +181,8 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
     `checkpoint_dir` keeps a ``.zip`` of the model at every evaluation point, `save_path` the
     final model (pass either to :func:`tsc_kit.evaluate`, which finds the algorithm in the file).
     `env_options` go to :func:`tsc_kit.make_env` for training and evaluation alike (e.g.
-    ``{"episode_s": 200}``); other keywords override the defaults or go to the algorithm itself.
+    ``{"episode_s": 200}``); other keywords override the defaults or go to the algorithm itself
+    (an unknown one is a TypeError naming the closest, before SUMO starts).
     Training starts SUMO in this process, replacing any simulation open here.
     """
     import stable_baselines3
@@ -193,6 +196,12 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
     if int(total_timesteps) < 1 or int(eval_freq) < 1:
         raise ValueError(f"total_timesteps={total_timesteps} and eval_freq={eval_freq} must be positive.")
     env_options = dict(env_options or {})
+    algo_class = getattr(stable_baselines3, algo.upper())
+    check_keywords(f"train_agent({algo!r}, env_options=...)", env_options, EPISODE_KEYWORDS)
+    algo_keywords = list(dict.fromkeys(k for f in (train_agent, algo_class.__init__)
+                                       for k in inspect.signature(f).parameters if k not in _SET_BY_TRAIN_DQN))
+    check_keywords(f"train_agent({algo!r})", algo_options, algo_keywords,
+                   {k: f"an environment keyword: pass env_options={{{k!r}: ...}}" for k in EPISODE_KEYWORDS})
     env = make_env(reward, traffic, **env_options)  # unknown reward / traffic names fail here
     method = f"{algo}-{env.reward_name}"
     options = {**ALGO_DEFAULTS[algo], **algo_options}
@@ -204,8 +213,8 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
         checkpoint_dir.mkdir(parents=True, exist_ok=True)
 
     with _torch_threads(torch_threads):
-        model = getattr(stable_baselines3, algo.upper())("MlpPolicy", env, seed=seed, device="cpu",
-                                                         verbose=verbose, policy_kwargs=policy_kwargs, **options)
+        model = algo_class("MlpPolicy", env, seed=seed, device="cpu", verbose=verbose,
+                           policy_kwargs=policy_kwargs, **options)
         recorder = _recorder(int(eval_freq), checkpoint_dir, f"{method}_seed{seed}")
         start = time.perf_counter()
         model.learn(int(total_timesteps), callback=recorder, progress_bar=progress_bar)
@@ -237,17 +246,31 @@ def _tidy(curves: list[pd.DataFrame], seed: int) -> pd.DataFrame:
     return pd.concat(curves, ignore_index=True).assign(train_seed=seed)[columns]
 
 
+CURVE_LABELS = {  # metric -> y label of a learning curve, with its unit
+    "waiting_time_s": "waiting time per vehicle (s)",
+    "queue_length": "queue (halting vehicles)",
+    "throughput": "throughput (vehicles per episode)",
+    "travel_time_s": "travel time per vehicle (s)",
+    "co2_g": "CO2 per episode (g)",
+    "phase_switches": "phase switches per episode",
+    "backlog": "backlog (vehicles not yet entered)",
+}
+
+
 def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = None,
                          labels: dict | None = None, band: bool = True):
-    """Learning curves: each metric against training steps, one line per method; the Figure.
+    """Learning curves: each metric against training steps, one line per method, one legend; the Figure.
 
     `curves` is ``model.learning_curve`` (several concatenated, or the ``learning_curves.csv`` of
-    a reproduction). The line is the mean over evaluation episodes; the band +- one standard
-    deviation over training seeds (of each seed's mean), or over episodes for a single seed.
+    a reproduction). The line is the mean over evaluation episodes (and training seeds); the band
+    +- one standard deviation over training seeds (of each seed's mean), or over evaluation
+    episodes for a method with a single training seed, clipped at 0; the legend says which.
+    Colours and identical curves as in :mod:`tsc_kit.plots`.
     """
     import matplotlib.pyplot as plt
 
-    from .tables import TABLE_COLUMNS, label
+    from .plots import draw_lines, figure_legend
+    from .tables import TABLE_COLUMNS
 
     headers = {column: header for column, header, *_ in TABLE_COLUMNS}
     metrics = [m for m in headers if m in curves] if metrics is None else list(metrics)
@@ -256,24 +279,29 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
         raise ValueError(f"unknown metrics {unknown}; choose from {list(METRICS)}.")
     columns = min(len(metrics), 3)
     rows = -(-len(metrics) // columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns, 3.5 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns + 2, 3.5 * rows), squeeze=False,
+                             layout="constrained")
+    over = set()
     for ax, metric in zip(axes.flat, metrics):
+        means, stds = {}, {}
         for method, df in curves.groupby("method", sort=False):
             per_seed = df.groupby(["timesteps", "train_seed"])[metric].mean().unstack()
             if per_seed.shape[1] > 1:
-                mean, std = per_seed.mean(axis=1), per_seed.std(axis=1, ddof=1)
+                means[method], stds[method] = per_seed.mean(axis=1), per_seed.std(axis=1, ddof=1)
+                over.add(f"{per_seed.shape[1]} training seeds")
             else:
                 by_step = df.groupby("timesteps")[metric]
-                mean, std = by_step.mean(), by_step.std(ddof=1).fillna(0.0)
-            (line,) = ax.plot(mean.index, mean.to_numpy(), marker=".", label=label(method, labels))
-            if band:
-                ax.fill_between(mean.index, (mean - std).to_numpy(), (mean + std).to_numpy(),
-                                color=line.get_color(), alpha=0.2, linewidth=0)
+                means[method], stds[method] = by_step.mean(), by_step.std(ddof=1).fillna(0.0)
+                over.add(f"{df['eval_seed'].nunique()} evaluation episodes")
+        draw_lines(ax, means, stds if band else None, labels, marker=".")
         ax.set_xlabel("training steps")
+        ax.set_ylabel(CURVE_LABELS.get(metric, metric))
         ax.set_title(headers.get(metric, metric), fontsize=10)
         ax.grid(alpha=0.3)
     for ax in list(axes.flat)[len(metrics):]:
         ax.set_visible(False)
-    axes.flat[0].legend(fontsize=8)
-    fig.tight_layout()
+    note = "greedy policy on held-out demand; line: mean"
+    if band:
+        note += f"\nband: ±1 std over {' or '.join(sorted(over))}, clipped at 0"
+    figure_legend(fig, axes.flat, note)
     return fig
