@@ -104,3 +104,39 @@ def test_the_interval_table_of_the_shipped_grid():
     cell = table.loc[tables.MBRF, "Throughput"]
     mean, low, high = (float(v) for v in cell.replace("[", "").replace("]", "").replace(",", "").split())
     assert low <= mean <= high
+
+
+# ----------------------------------------------------------------------------- the shipped sweep
+SHIPPED = tsc_kit.paths.SHIPPED_REGIMES
+
+
+def test_the_shipped_outputs_are_made_from_the_shipped_cells(tmp_path):
+    import shutil
+
+    shutil.copytree(SHIPPED / "cells", tmp_path / "cells")
+    regimes.summarize(regimes.SWEEP_PRESETS["full"], tmp_path)
+    for name in ("regimes.csv", "tables.md", "claims.md", "regime_map.csv", "pairs.csv"):
+        assert (tmp_path / name).read_text() == (SHIPPED / name).read_text(), name
+    assert json_of(SHIPPED / "run.json")["cells_missing"] == []
+
+
+def json_of(path):
+    import json
+
+    return json.loads(path.read_text())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("key", ["heterogeneous_x1.6_max-pressure", "homogeneous_x1.3_dqn-momentum_seed2"])
+def test_a_shipped_cell_is_regenerated_exactly(key):
+    cell = next(c for c in sweep_cells(regimes.SWEEP_PRESETS["full"]) if c.key == key)
+    _, rows, _ = regimes.run_cell(cell, regimes.SWEEP_PRESETS["full"])
+    shipped_rows = pd.read_csv(SHIPPED / "cells" / f"{key}.csv").astype({"train_seed": "Int64"})
+    pd.testing.assert_frame_equal(rows.reset_index(drop=True), shipped_rows, check_dtype=False)
+
+
+def test_the_readme_quotes_the_shipped_tables_verbatim():
+    generated = {line for name in ("tables.md", "claims.md") for line in (SHIPPED / name).read_text().splitlines()}
+    quoted = [line for line in (SHIPPED / "README.md").read_text().splitlines()
+              if line.startswith("| ") and not line.startswith(("| Method |", "| demand |"))]
+    assert len(quoted) >= 20 and [line for line in quoted if line not in generated] == []
