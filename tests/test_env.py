@@ -235,26 +235,23 @@ def test_bad_input_is_refused_before_sumo_starts(kwargs, message, tmp_path):
     assert set(Path(tempfile.gettempdir()).glob("tsc_kit_*")) == before, "nothing was written"
 
 
-def test_malformed_files_are_refused(tmp_path):
+@pytest.mark.parametrize("content, message", [
+    ("<net><edge id='x'", "not a SUMO network .* no version attribute"),
+    ("<net version='1.20'><edge id='x'", "not a SUMO network .* not well-formed XML"),
+    ("<routes/>", "its root element is <routes>, not <net>"),
+    ("<net><location/></net>", "no version attribute"),
+    ('<net version="1.20"><edge id="a"><lane id="a_0"/></edge></net>', "lacks the attribute 'speed'"),
+])
+def test_a_malformed_net_says_what_is_wrong(content, message, tmp_path):
+    net = tmp_path / "bad.net.xml"
+    net.write_text(content)
+    with pytest.raises(ValueError, match=message):
+        tsc_kit.make_env(net_file=net)
+
+
+def test_malformed_route_files_are_refused(tmp_path):
     bad = tmp_path / "bad.xml"
     bad.write_text("<net><edge id='x'")
-    with pytest.raises(ValueError, match="not a SUMO network .* no version attribute"):
-        tsc_kit.make_env(net_file=bad)
-    bad.write_text("<net version='1.20'><edge id='x'")
-    with pytest.raises(ValueError, match="not a SUMO network .* not well-formed XML"):
-        tsc_kit.make_env(net_file=bad)
-    routes_as_net = tmp_path / "r.net.xml"
-    routes_as_net.write_text("<routes/>")
-    with pytest.raises(ValueError, match="its root element is <routes>, not <net>"):
-        tsc_kit.make_env(net_file=routes_as_net)
-    no_version = tmp_path / "v.net.xml"
-    no_version.write_text("<net><location/></net>")
-    with pytest.raises(ValueError, match="no version attribute"):
-        tsc_kit.make_env(net_file=no_version)
-    no_speed = tmp_path / "s.net.xml"
-    no_speed.write_text('<net version="1.20"><edge id="a"><lane id="a_0"/></edge></net>')
-    with pytest.raises(ValueError, match="lacks the attribute 'speed'"):
-        tsc_kit.make_env(net_file=no_speed)
     with pytest.raises(ValueError, match="not valid XML"):
         tsc_kit.make_env(route_file=bad)
     wrong = tmp_path / "wrong.rou.xml"
