@@ -136,7 +136,7 @@ def paired_differences(rows: pd.DataFrame, reference: str = "max-pressure",
     seed. ``relative``: in % of the reference's mean. One row per (method, metric): ``mean``,
     ``se`` (standard error over the seeds) and ``seeds``.
     """
-    metrics = [c for c, *_ in TABLE_COLUMNS] if metrics is None else list(metrics)
+    metrics = [c for c, *_ in TABLE_COLUMNS if c in rows] if metrics is None else list(metrics)
     methods = list(dict.fromkeys(rows["method"]))
     if reference not in methods:
         raise ValueError(f"reference {reference!r} is not among the methods {methods}.")
