@@ -19,7 +19,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .tables import TABLE_COLUMNS, style
+from .tables import TABLE_COLUMNS, paired_difference, style
 from .tables import label as method_label
 
 FIGURES = {  # column of the curves -> (the paper's figure, y-axis label)
@@ -128,41 +128,32 @@ def plot_all_series(curves: pd.DataFrame, metrics: Sequence[str] | None = None, 
 
 def paired_differences(rows: pd.DataFrame, reference: str = "max-pressure",
                        metrics: Sequence[str] | None = None, relative: bool = True) -> pd.DataFrame:
-    """Each method's difference to `reference` on the same demand seeds: mean and standard error.
+    """Each method's difference to `reference` on the same demand seeds, with its 95 % interval.
 
-    `rows` are per-episode results (``evaluate()`` rows, a reproduction's CSV; the last value of
-    every cumulative curve is the episode's metric). A trained method is first averaged over its
-    training seeds for each demand seed, then every method is paired with the reference seed by
-    seed. ``relative``: in % of the reference's mean. One row per (method, metric): ``mean``,
-    ``se`` (standard error over the seeds) and ``seeds``.
+    `rows` are per-episode results (``evaluate()`` rows, a reproduction's CSV). The pairing and the
+    interval are :func:`tsc_kit.tables.paired_difference`'s (a trained method averaged over its
+    training seeds per demand seed, bootstrapped over the shared demand seeds). ``relative``: in % of
+    the reference's mean. One row per (method, metric): ``mean``, ``low``, ``high`` and ``seeds``.
     """
     metrics = [c for c, *_ in TABLE_COLUMNS if c in rows] if metrics is None else list(metrics)
     methods = list(dict.fromkeys(rows["method"]))
     if reference not in methods:
         raise ValueError(f"reference {reference!r} is not among the methods {methods}.")
-    per_seed = rows.groupby(["method", "eval_seed"], sort=False)[metrics].mean()
-    ref = per_seed.loc[reference]
     out = []
-    for method in methods:
-        if method == reference:
-            continue
-        mine = per_seed.loc[method]
-        seeds = mine.index.intersection(ref.index)
-        diff = mine.loc[seeds] - ref.loc[seeds]
-        if relative:
-            diff = 100 * diff / ref.loc[seeds].mean()
+    for method in (m for m in methods if m != reference):
         for metric in metrics:
-            d = diff[metric]
-            se = d.std(ddof=1) / np.sqrt(len(d)) if len(d) > 1 else np.nan
-            out.append({"method": method, "metric": metric, "mean": d.mean(), "se": se, "seeds": len(d)})
+            gap = paired_difference(rows, method, reference, metric)
+            scale = 100 / rows.loc[rows["method"] == reference, metric].mean() if relative else 1.0
+            out.append({"method": method, "metric": metric, "mean": gap["difference"] * scale,
+                        "low": gap["low"] * scale, "high": gap["high"] * scale, "seeds": gap["demands"]})
     return pd.DataFrame(out)
 
 
 def plot_differences(rows: pd.DataFrame, reference: str = "max-pressure", metrics: Sequence[str] | None = None,
                      labels: dict | None = None, relative: bool = True):
     """The view the cumulative Figs. 3-7 cannot give: each method's paired difference to `reference`
-    at the end of the episode, mean ± 2 standard errors over the demand seeds, one panel per metric;
-    an interval that crosses 0 is a difference these seeds cannot tell from none. The Figure.
+    at the end of the episode, mean and 95 % interval (:func:`paired_differences`), one panel per
+    metric; an interval that crosses 0 is a difference these seeds cannot tell from none. The Figure.
     """
     import matplotlib.pyplot as plt
 
@@ -176,16 +167,17 @@ def plot_differences(rows: pd.DataFrame, reference: str = "max-pressure", metric
     for ax, metric in zip(axes.flat, metrics):
         d = diffs[diffs["metric"] == metric].set_index("method").loc[methods]
         for k, method in enumerate(methods):
-            ax.errorbar(d.loc[method, "mean"], y[k], xerr=2 * d.loc[method, "se"], fmt="o", capsize=3,
+            mean, low, high = d.loc[method, ["mean", "low", "high"]]
+            ax.errorbar(mean, y[k], xerr=[[mean - low], [high - mean]], fmt="o", capsize=3,
                         color=style(method).get("color"))
         ax.axvline(0, color="black", linewidth=0.8)
         ax.set_title(headers.get(metric, metric), fontsize=10)
         ax.grid(alpha=0.3, axis="x")
-    same = diffs.groupby("method", sort=False).apply(lambda d: bool((d["mean"] == 0).all() and (d["se"] == 0).all()))
+    same = diffs.groupby("method", sort=False).apply(lambda d: bool((d[["mean", "low", "high"]] == 0).all().all()))
     names = [method_label(m, labels) + (f"\n(= {method_label(reference, labels)})" if same[m] else "") for m in methods]
     axes.flat[0].set_yticks(y, names)
     unit = f"% of {method_label(reference, labels)}'s mean" if relative else "metric's unit"
     n = int(diffs["seeds"].max())
     fig.supxlabel(f"difference to {method_label(reference, labels)} on the same {n} demand seeds ({unit}); "
-                  "dot: mean, bar: ±2 standard errors", fontsize=9)
+                  "dot: mean, bar: 95 % bootstrap interval", fontsize=9)
     return fig

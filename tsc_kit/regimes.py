@@ -30,7 +30,7 @@ from .env import EVAL_SEEDS
 from .experiments import GRID_CONTROLLERS, TRAFFICS, run_tasks
 from .metrics import METRICS
 from .paths import PACKAGE, SHIPPED_REGIMES
-from .tables import interval_table, label, markdown_table, paired_difference
+from .tables import interval_table, label, markdown_table, paired_difference, style
 
 SWEEP_REWARDS = {  # DQN with each of them; "speed", the mass-blind momentum, only where masses differ
     "homogeneous": ("momentum", "queue", "diff-waiting", "waiting", "co2"),
@@ -243,12 +243,6 @@ REWARD_PAIRS = (("dqn-momentum", "dqn-co2"), ("ppo-momentum", "ppo-co2"),  # mom
                 ("dqn-momentum", "ppo-momentum"), ("dqn-co2", "ppo-co2"))  # DQN or PPO
 
 
-METHOD_COLOURS = {"dqn-momentum": "#c44e52", "dqn-speed": "#dd8452", "dqn-queue": "#55a868",
-                  "dqn-diff-waiting": "#8172b3", "dqn-waiting": "#937860", "dqn-co2": "#da8bc3",
-                  "ppo-momentum": "#8c0a19", "ppo-co2": "#9c4a8a", "max-pressure": "#4c72b0", "lqf": "#64b5cd",
-                  "fixed-time": "#7f7f7f", "actuated": "#bcbd22"}
-
-
 def plot_regime_map(table: pd.DataFrame):
     """The regime map: per metric a grid of (mix x demand level) cells naming the best method, in its
     colour; ``*`` where its paired 95 % interval against the runner-up excludes 0."""
@@ -266,7 +260,7 @@ def plot_regime_map(table: pd.DataFrame):
                 if row.empty:
                     continue
                 row = row.iloc[0]
-                ax.add_patch(Rectangle((j, i), 1, 1, facecolor=METHOD_COLOURS.get(row.best, "#cccccc"), alpha=0.55,
+                ax.add_patch(Rectangle((j, i), 1, 1, facecolor=style(row.best).get("color", "#cccccc"), alpha=0.55,
                                        edgecolor="white", lw=2))
                 mark = "*" if row.separated else ""
                 ax.text(j + 0.5, i + 0.5, f"{label(row.best)}{mark}\n{row['mean']:.1f}\n(next: {label(row.runner_up)})",

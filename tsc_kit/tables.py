@@ -56,6 +56,9 @@ STYLES = {  # method -> (colour, line style) in every figure of the kit, in both
     "lqf": ("#17becf", "--"),
     "fixed-time": ("#7f7f7f", ":"),
     "actuated": ("#bcbd22", "-."),
+    "dqn-co2": ("#e377c2", "-"),
+    "ppo-momentum": ("#d62728", ":"),
+    "ppo-co2": ("#e377c2", ":"),
 }
 WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
 PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
