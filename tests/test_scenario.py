@@ -1,5 +1,6 @@
 """The intersection assets, the vehicle mixes and the seeded demand."""
 
+import math
 import re
 import xml.etree.ElementTree as ET
 
@@ -18,6 +19,22 @@ def test_committed_nets_match_their_sources(name, tmp_path):
     rebuilt = scenario.build_net(name, tmp_path / "rebuilt.net.xml").read_text()
     committed = scenario.NETS[name] / f"{name}.net.xml"
     assert without_header(rebuilt) == without_header(committed.read_text())
+
+
+@pytest.mark.parametrize("name, tl_ids", [("arterial3", ["A1", "A2", "A3"]), ("grid2x2", ["G11", "G12", "G21", "G22"])])
+def test_shipped_networks_have_their_signals(name, tl_ids):
+    import sumolib
+
+    net = sumolib.net.readNet(str(scenario.NETS[name] / f"{name}.net.xml"), withPrograms=True)
+    assert sorted(t.getID() for t in net.getTrafficLights()) == tl_ids
+    for tl in net.getTrafficLights():
+        assert len({a.getID() for a, _, _ in tl.getConnections()}) == 8
+        (program,) = tl.getPrograms().values()
+        assert len([p for p in program.getPhases() if "G" in p.state]) == 2
+    inner = [e for e in net.getEdges() if {e.getFromNode().getID(), e.getToNode().getID()} <= set(tl_ids)]
+    assert len(inner) == {"arterial3": 4, "grid2x2": 8}[name]  # both ways between neighbouring signals
+    for e in inner:
+        assert math.dist(e.getFromNode().getCoord(), e.getToNode().getCoord()) == pytest.approx(300.0)
 
 
 def test_intersection_is_four_arms_two_phases():

@@ -28,6 +28,8 @@ PROTECTED_LEFT = ASSETS / "protected_left"  # a second junction: four greens, a 
 NETS = {  # the shipped nets, each built by netconvert from plain XML sources <folder>/src/<name>.*.xml
     "intersection": ASSETS,
     "protected_left": PROTECTED_LEFT,
+    "arterial3": ASSETS / "arterial3",  # three signals A1-A3 on a west-east corridor, 300 m apart
+    "grid2x2": ASSETS / "grid2x2",  # four signals G11-G22 (row, column) on a 300 m grid
 }
 NET_SOURCES = {"--node-files": "nod", "--edge-files": "edg", "--connection-files": "con", "--tllogic-files": "tll"}
 
