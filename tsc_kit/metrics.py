@@ -48,12 +48,14 @@ class EpisodeRecorder:
         self.departed: list[int] = []  # vehicles that entered in this second
         self.arrived: list[int] = []  # vehicles that completed their trip in this second
         self.travel_s: list[float] = []  # sum of the travel times of those trips
-        self.signal: list[str] = []  # the signal state SUMO shows in this second
+        self.signal: list[str] = []  # the signal state SUMO shows in this second (networks: one per signal)
+        self.junction_queues: list[list[int]] = []  # halting vehicles on each signal's incoming lanes
         self.phase_switches = 0
         self.backlog = 0
         self.delay_s = 0.0  # set by the env, which asks SUMO (see the table above)
 
-    def second(self, time_s, queue, halting, co2_mg, departed, arrived, travel_s, signal) -> None:
+    def second(self, time_s, queue, halting, co2_mg, departed, arrived, travel_s, signal,
+               junction_queues=()) -> None:
         self.time_s.append(time_s)
         self.queue.append(queue)
         self.halting.append(halting)
@@ -62,6 +64,7 @@ class EpisodeRecorder:
         self.arrived.append(arrived)
         self.travel_s.append(travel_s)
         self.signal.append(signal)
+        self.junction_queues.append(junction_queues)
 
     def metrics(self) -> dict[str, float]:
         """The episode's metrics (see the table in this module's docstring)."""

@@ -103,33 +103,35 @@ class Intersection:
         """Movements that have green (G or g) in a green phase."""
         return [m for m in self.movements if self.greens[green][m.link] in "Gg"]
 
-    @classmethod
-    def from_net(cls, net_file: str | Path = NET_FILE) -> Intersection:
-        """Parse `net_file`; a clear ValueError if it is missing, malformed or not one signal."""
-        import sumolib
+    # the demand's view of the scene (a Network has the same three)
+    intersections = property(lambda self: (self,))
 
+    def route_edges(self, a: str, b: str) -> tuple[str, ...]:
+        return (a, b)
+
+    def route_share(self, a: str, b: str) -> float:
+        return 1.0
+
+    @classmethod
+    def from_net(cls, net_file: str | Path = NET_FILE, tl_id: str | None = None) -> Intersection:
+        """Parse `net_file`; a clear ValueError if it is missing, malformed or not one signal.
+
+        A net with several signals needs `tl_id`, the one to read (``make_network_env`` reads them all).
+        """
         path = Path(net_file)
-        if not path.is_file():
-            raise FileNotFoundError(f"net file {path} does not exist; pass the path of a .net.xml.")
-        problem = _not_a_net(path)
-        if problem is None:
-            try:
-                net = sumolib.net.readNet(str(path), withPrograms=True, withInternal=False)
-            except KeyError as error:  # sumolib reads attributes as attrs[name]
-                problem = f"an element lacks the attribute {error}, which every SUMO network has"
-            except xml.sax.SAXParseException as error:
-                problem = f"it is not well-formed XML ({error})"
-            except Exception as error:  # ValueErrors... on a damaged file
-                problem = f"sumolib cannot read it ({type(error).__name__}: {error})"
-        if problem is not None:
-            raise ValueError(f"net file {path} is not a SUMO network (.net.xml): {problem}. SUMO networks "
-                             "are written by netconvert.")
+        net = read_net(path)
         lights = net.getTrafficLights()
-        if len(lights) != 1:
-            raise ValueError(
-                f"net file {path} has {len(lights)} traffic lights; tsc_kit controls exactly one."
-            )
-        tls = lights[0]
+        if tl_id is None and len(lights) > 1:
+            raise ValueError(f"net file {path} has {len(lights)} traffic lights "
+                             f"({', '.join(sorted(t.getID() for t in lights))}); make_env controls one. For a "
+                             "network of signals use tsc_kit.make_network_env(net_file=...), one agent per signal.")
+        if not lights:
+            raise ValueError(f"net file {path} has no traffic light; tsc_kit controls signalised junctions. Give "
+                             "the junction type=\"traffic_light\" in the nodes file and rebuild it with netconvert.")
+        by_id = {t.getID(): t for t in lights}
+        if tl_id is not None and tl_id not in by_id:
+            raise ValueError(f"net file {path} has no traffic light {tl_id!r}; its signals are {sorted(by_id)}.")
+        tls = by_id[tl_id] if tl_id is not None else lights[0]
         links = sorted(tls.getConnections(), key=lambda c: c[2])
         in_lanes = tuple(dict.fromkeys(c[0].getID() for c in links))
         out_lanes = tuple(dict.fromkeys(c[1].getID() for c in links))
@@ -171,6 +173,93 @@ class Intersection:
     @property
     def in_edges(self) -> tuple[str, ...]:
         return tuple(dict.fromkeys(lane.rsplit("_", 1)[0] for lane in self.in_lanes))
+
+
+
+@dataclass(frozen=True)
+class Network:
+    """A net with several signals: one :class:`Intersection` per traffic light, and the routes of
+    the kit's demand across it. Notebook 08.
+
+    The demand's routes run from every entry at the network's edge to every exit (no U-turns), by
+    the shortest path. A route's rate is drawn from :data:`DEMAND_RANGES` by the direction of its
+    first turn (through, left, right), divided among the routes that share that first movement: so
+    every entry's first movements carry the single intersection's demand, and what turns in from the
+    side streets adds to it downstream.
+    """
+
+    net_file: Path
+    intersections: tuple[Intersection, ...]
+    routes: tuple[tuple[str, str, str], ...]  # (entry edge, exit edge, direction of the first turn)
+    paths: dict  # (entry, exit) -> the route's edges
+    shares: dict  # (entry, exit) -> 1 / the routes sharing its first movement
+
+    @property
+    def tl_ids(self) -> tuple[str, ...]:
+        return tuple(x.tl_id for x in self.intersections)
+
+    def route_edges(self, a: str, b: str) -> tuple[str, ...]:
+        return self.paths[(a, b)]
+
+    def route_share(self, a: str, b: str) -> float:
+        return self.shares[(a, b)]
+
+    @classmethod
+    def from_net(cls, net_file: str | Path) -> Network:
+        """Every signal of `net_file` and the demand's routes; a clear ValueError if it has no signal."""
+        path = Path(net_file)
+        net = read_net(path)
+        lights = sorted(t.getID() for t in net.getTrafficLights())
+        if not lights:
+            raise ValueError(f"net file {path} has no traffic light; a network env has one agent per signal. "
+                             "Give junctions type=\"traffic_light\" in the nodes file and rebuild with netconvert.")
+        intersections = tuple(Intersection.from_net(path, tl) for tl in lights)
+        edges = [e for e in net.getEdges() if e.allows("passenger")]
+        entries = [e for e in edges if not e.getIncoming()]
+        exits = [e for e in edges if not e.getOutgoing()]
+        first, paths = {}, {}
+        for a in entries:
+            for b in exits:
+                if b.getToNode() is a.getFromNode():
+                    continue  # a U-turn
+                route, _ = net.getShortestPath(a, b)
+                if route and len(route) >= 2:
+                    ids = tuple(e.getID() for e in route)
+                    paths[(ids[0], ids[-1])] = ids
+                    first[(ids[0], ids[-1])] = (ids[0], ids[1], a.getConnections(route[1])[0].getDirection().lower())
+        if not paths:
+            raise ValueError(f"net file {path}: no route leads from an entry at the network's edge to an exit.")
+        sharing = {}
+        for movement in first.values():
+            sharing[movement] = sharing.get(movement, 0) + 1
+        routes = tuple((a, b, first[(a, b)][2]) for a, b in paths)
+        shares = {key: 1.0 / sharing[first[key]] for key in paths}
+        return cls(path, intersections, routes, paths, shares)
+
+@functools.lru_cache(maxsize=16)
+def _read_net(path: Path, mtime: float):
+    import sumolib
+
+    problem = _not_a_net(path)
+    if problem is None:
+        try:
+            return sumolib.net.readNet(str(path), withPrograms=True, withInternal=False)
+        except KeyError as error:  # sumolib reads attributes as attrs[name]
+            problem = f"an element lacks the attribute {error}, which every SUMO network has"
+        except xml.sax.SAXParseException as error:
+            problem = f"it is not well-formed XML ({error})"
+        except Exception as error:  # ValueErrors... on a damaged file
+            problem = f"sumolib cannot read it ({type(error).__name__}: {error})"
+    raise ValueError(f"net file {path} is not a SUMO network (.net.xml): {problem}. SUMO networks "
+                     "are written by netconvert.")
+
+
+def read_net(net_file: str | Path):
+    """The sumolib net of `net_file` (read once per version of the file); a clear error if it is not one."""
+    path = Path(net_file).resolve()
+    if not path.is_file():
+        raise FileNotFoundError(f"net file {net_file} does not exist; pass the path of a .net.xml.")
+    return _read_net(path, path.stat().st_mtime)
 
 
 def build_net(name: str = "intersection", out_file: str | Path | None = None) -> Path:
@@ -224,17 +313,18 @@ def resolve_mix(traffic: str | dict) -> dict[str, tuple[float, float]]:
 
 
 # ----------------------------------------------------------------------------- demand
-def draw_rates(seed: int, intersection: Intersection, ranges: dict = DEMAND_RANGES) -> dict:
-    """Arrival rate (veh/h) of every route, drawn uniformly from `ranges` by direction."""
+def draw_rates(seed: int, scene: Intersection | Network, ranges: dict = DEMAND_RANGES) -> dict:
+    """Arrival rate (veh/h) of every route, drawn uniformly from `ranges` by direction (a Network's
+    routes get their share of it)."""
     rng = np.random.default_rng([seed, 0])
-    return {(a, b): rng.uniform(*ranges[d]) for a, b, d in intersection.routes}
+    return {(a, b): rng.uniform(*ranges[d]) * scene.route_share(a, b) for a, b, d in scene.routes}
 
 
-def write_demand(path: str | Path, seed: int, intersection: Intersection, mix: dict,
+def write_demand(path: str | Path, seed: int, scene: Intersection | Network, mix: dict,
                  duration_s: int, ranges: dict = DEMAND_RANGES, begin_s: float = 0.0) -> int:
     """Write the route file of episode `seed`: Poisson departures for every route during
     [begin_s, begin_s + duration_s). Returns the count."""
-    rates = draw_rates(seed, intersection, ranges)
+    rates = draw_rates(seed, scene, ranges)
     rng = np.random.default_rng([seed, 1])
     names, shares = list(mix), np.array([share for share, _ in mix.values()])
     departures = []
@@ -251,7 +341,7 @@ def write_demand(path: str | Path, seed: int, intersection: Intersection, mix: d
         attrs = {**known[name], "mass": f"{mass:g}"}
         lines.append("    <vType " + " ".join(f'{k}="{v}"' for k, v in attrs.items()) + "/>")
     for a, b in rates:
-        lines.append(f'    <route id="{a}.{b}" edges="{a} {b}"/>')
+        lines.append(f'    <route id="{a}.{b}" edges="{" ".join(scene.route_edges(a, b))}"/>')
     for k, ((t, a, b), ty) in enumerate(zip(departures, types)):
         lines.append(f'    <vehicle id="{k}" type="{names[ty]}" route="{a}.{b}" depart="{t + begin_s:.1f}" '
                      'departLane="best" departSpeed="max"/>')

@@ -1,0 +1,138 @@
+"""One signal inside a running simulation: its clock, what it shows and what it senses.
+
+A :class:`Junction` joins the static :class:`~tsc_kit.scenario.Intersection` (lanes, movements,
+greens) to the live simulation. Every second it tells SUMO the state its
+:class:`~tsc_kit.timing.SignalClock` shows (or follows SUMO's own program) and adds up the CO2 on
+its incoming lanes; at every decision it reads the :class:`~tsc_kit.state.Snapshot` the policy and
+the reward see. The single environment has one junction, a network one per signal; both run the
+same code. What the signal senses (``penetration_rate``, ``sensing_range_m``) shapes the Snapshot,
+never the metrics. Introduced in notebook 06 (sensing) and notebook 08 (networks).
+"""
+
+from __future__ import annotations
+
+import zlib
+
+import numpy as np
+
+from .scenario import CAR_SPACE_M, HALTING_SPEED, Intersection
+from .state import Snapshot
+from .timing import SignalClock, Timing
+
+
+class Junction:
+    """One signalised intersection of a running simulation (``raw``: :func:`tsc_kit.sumo.fast`)."""
+
+    def __init__(self, intersection: Intersection, timing: Timing, tls_program: str | None = None,
+                 penetration_rate: float = 1.0, sensing_range_m: float | None = None):
+        self.intersection, self.tls_program = intersection, tls_program
+        self.penetration_rate, self.sensing_range_m = penetration_rate, sensing_range_m
+        self.clock = SignalClock(intersection.greens, timing, intersection.yellows)
+        self.tl_id = intersection.tl_id
+
+    def reset(self, raw, episode_seed: int) -> None:
+        """A new episode: the clock at its first green (or SUMO's program in charge)."""
+        self._raw, self.episode_seed = raw, episode_seed
+        self.clock.reset()
+        self._shown = None  # the state last sent to SUMO
+        if self.tls_program:
+            program = self.intersection.program_id if self.tls_program == "static" else "actuated"
+            raw.trafficlight_setProgram(self.tl_id, program)
+        else:
+            self._show(self.clock.state)
+        self._equipped: dict[str, bool] = {}
+        self._lane_co2_mg = [0.0] * len(self.intersection.in_lanes)  # during the current step
+
+    def request(self, action: int) -> bool:
+        """The green wanted for the next step; True if refused (min green). SUMO's program ignores it."""
+        return False if self.tls_program else self.clock.request(action)
+
+    # ------------------------------------------------------------------ every second
+    def before_second(self) -> str:
+        """The state shown during the coming second: the clock's, sent to SUMO, or SUMO's own program's."""
+        if self.tls_program:  # SUMO's program drives the signal; the clock follows it
+            signal = self._raw.trafficlight_getRedYellowGreenState(self.tl_id)
+            self.clock.follow(signal)
+            return signal
+        signal = self.clock.second()
+        self._show(signal)
+        return signal
+
+    def after_second(self) -> int:
+        """After SUMO's step: the CO2 on the incoming lanes added up; returns their halting vehicles."""
+        raw, co2 = self._raw, self._lane_co2_mg
+        for k, lane in enumerate(self.intersection.in_lanes):
+            co2[k] += raw.lane_getCO2Emission(lane)  # mg/s over this second
+        return sum(map(raw.lane_getLastStepHaltingNumber, self.intersection.in_lanes))
+
+    def _show(self, state: str) -> None:
+        if state != self._shown:
+            self._raw.trafficlight_setRedYellowGreenState(self.tl_id, state)
+            self._shown = state
+
+    # ------------------------------------------------------------------ at a decision
+    def snapshot(self, time_s: float) -> Snapshot:
+        """What the signal senses now (episode time `time_s`); the step's CO2 count starts again."""
+        raw, x = self._raw, self.intersection
+        ids, lanes = [], []
+        for k, lane in enumerate(x.in_lanes):
+            on_lane = self._seen(raw.lane_getLastStepVehicleIDs(lane), lane, from_end=True)
+            ids.extend(on_lane)
+            lanes.extend([k] * len(on_lane))
+        if self._full_sensing:
+            out_vehicles = np.array([raw.lane_getLastStepVehicleNumber(o) for o in x.out_lanes])
+            out_halting = np.array([raw.lane_getLastStepHaltingNumber(o) for o in x.out_lanes])
+        else:
+            out = [self._seen(raw.lane_getLastStepVehicleIDs(o), o, from_end=False) for o in x.out_lanes]
+            out_vehicles = np.array([len(v) for v in out])
+            out_halting = np.array([sum(raw.vehicle_getSpeed(i) < HALTING_SPEED for i in v) for v in out])
+        return Snapshot(
+            time_s=float(time_s),
+            green=self.clock.next_green,
+            n_green=len(x.greens),
+            green_time_s=float(self.clock.green_time_s),
+            min_green_ok=self.clock.min_green_ok,
+            lane_capacity=self._capacity(x.in_capacity),
+            out_vehicles=out_vehicles,
+            out_halting=out_halting,
+            veh_lane=np.array(lanes, dtype=int),
+            speed=np.array([raw.vehicle_getSpeed(i) for i in ids], dtype=float),
+            mass=np.array([raw.vehicle_getMass(i) for i in ids], dtype=float),
+            waiting=np.array([raw.vehicle_getAccumulatedWaitingTime(i) for i in ids], dtype=float),
+            veh_type=tuple(raw.vehicle_getTypeID(i) for i in ids),
+            veh_id=tuple(ids),
+            out_capacity=self._capacity(x.out_capacity),
+            lane_co2_g=self._step_co2_g(),
+        )
+
+    def _step_co2_g(self) -> np.ndarray:
+        co2 = np.array(self._lane_co2_mg) / 1000.0
+        self._lane_co2_mg = [0.0] * len(co2)
+        return co2
+
+    # ------------------------------------------------------------------ what the signal can sense
+    @property
+    def _full_sensing(self) -> bool:
+        return self.penetration_rate >= 1.0 and self.sensing_range_m is None
+
+    def _capacity(self, capacity: np.ndarray) -> np.ndarray:
+        """Vehicles that fit on the stretch of each lane the detectors cover."""
+        if self.sensing_range_m is None:
+            return capacity
+        return np.minimum(capacity, max(self.sensing_range_m / CAR_SPACE_M, 1.0))
+
+    def _seen(self, ids, lane: str, from_end: bool) -> list[str]:
+        """The vehicles of `ids` on `lane` that the signal sees: equipped ones (a seeded share of
+        ``penetration_rate``) within ``sensing_range_m`` of the stop line (the lane's start for exits)."""
+        if self._full_sensing:
+            return list(ids)
+        raw, reach = self._raw, self.sensing_range_m
+        length = raw.lane_getLength(lane) if from_end else 0.0
+        seen = []
+        for vid in ids:
+            if vid not in self._equipped:  # the same vehicles for the same seed, whatever the policy
+                draw = zlib.crc32(f"{self.episode_seed}:{vid}".encode()) / 2**32
+                self._equipped[vid] = draw < self.penetration_rate
+            if self._equipped[vid] and (reach is None or abs(length - raw.vehicle_getLanePosition(vid)) <= reach):
+                seen.append(vid)
+        return seen

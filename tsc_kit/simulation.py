@@ -1,0 +1,214 @@
+"""What the single and the network environment share: checked options, SUMO's start, every second.
+
+:class:`SignalSimulation` is the engine under :class:`tsc_kit.TrafficSignalEnv` (one signal) and
+:class:`tsc_kit.NetworkEnv` (several): it checks the scenario's keywords before SUMO starts, writes
+the episode's demand, starts libsumo, and then runs one simulated second at a time: every
+:class:`~tsc_kit.junction.Junction` shows its state, SUMO steps, and the network-wide metrics get
+their record (:mod:`tsc_kit.metrics`). The environments add the decision steps on top.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+import weakref
+from collections.abc import Callable
+from pathlib import Path
+
+from . import sumo
+from .controllers import actuated_program
+from .junction import Junction
+from .metrics import EpisodeRecorder
+from .rewards import get_reward, reward_key
+from .routes import check_route_files, read_sumocfg
+from .scenario import DEMAND_RANGES, read_net, resolve_mix, write_demand
+from .timing import Timing
+
+TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)
+
+
+class SignalSimulation:
+    """Options, SUMO and the per-second loop for one or several signals (``self.junctions``)."""
+
+    def _configure(self, reward, traffic, seed, net_file, route_file, sumocfg, begin_s, delta_t, yellow_s,
+                   min_green_s, max_green_s, episode_s, demand_ranges, tls_program, penetration_rate,
+                   sensing_range_m, demand_scale, sumo_args, read_scene: Callable) -> None:
+        """Check every keyword (a ValueError names the problem and the fix); nothing starts yet.
+
+        `read_scene(net_file)` returns the scene: an Intersection (one signal) or a Network.
+        """
+        self.timing = Timing(delta_t, yellow_s, min_green_s, max_green_s, episode_s)
+        self.reward_name = reward_key(reward) if isinstance(reward, str) else getattr(reward, "__name__", "custom")
+        self.reward_fn = get_reward(reward)
+        config = read_sumocfg(sumocfg) if sumocfg is not None else {}
+        self.scene = read_scene(net_file or config.get("net_file"))
+        if route_file is not None:
+            route_files = [route_file] if isinstance(route_file, (str, Path)) else list(route_file)
+        else:
+            route_files = config.get("route_files", [])
+        self.route_files = tuple(Path(f) for f in route_files)
+        self.additional_files = tuple(config.get("additional_files", ()))
+        self.begin_s = float(config.get("begin_s", 0.0) if begin_s is None else begin_s)
+        if not (self.begin_s >= 0 and self.begin_s.is_integer()):
+            raise ValueError(f"begin_s={begin_s!r}: the episode starts at a whole second >= 0 of simulation time.")
+        if self.route_files and traffic is not None:
+            raise ValueError("traffic= sets the mix of the kit's own generated demand; a route file brings its own "
+                             "vehicles and types. Leave traffic out, or change the vTypes in the route file.")
+        self.mix = resolve_mix(traffic or "homogeneous")
+        self.traffic = "route file" if self.route_files else traffic if isinstance(traffic, str) else \
+            "homogeneous" if traffic is None else "custom"
+        if self.route_files:
+            edges = {e.getID() for e in read_net(self.scene.net_file).getEdges()}
+            check_route_files(self.route_files, edges, self.begin_s, self.timing.episode_s)
+        self.demand_ranges = dict(demand_ranges or DEMAND_RANGES)
+        missing = {d for _, _, d in self.scene.routes} - set(self.demand_ranges)
+        if missing and not self.route_files:
+            raise ValueError(f"demand_ranges lacks the directions {sorted(missing)}.")
+        if tls_program not in (None, "actuated", "static"):
+            raise ValueError(f"tls_program={tls_program!r}: use None (the agent controls the signal), 'actuated' "
+                             "(SUMO's gap-based actuated logic on the net's greens) or 'static' (the net's own "
+                             "fixed program); with either of the last two, actions are ignored.")
+        self.tls_program = tls_program
+        if not 0.0 <= penetration_rate <= 1.0:
+            raise ValueError(f"penetration_rate={penetration_rate!r}: the share of vehicles that report to the "
+                             "signal is between 0 and 1 (default 1: every vehicle).")
+        if sensing_range_m is not None and not sensing_range_m > 0:
+            raise ValueError(f"sensing_range_m={sensing_range_m!r}: give the detectors' reach from the stop line "
+                             "in metres (> 0), or None for the whole lane.")
+        self.penetration_rate, self.sensing_range_m = float(penetration_rate), sensing_range_m
+        if isinstance(demand_scale, bool) or not isinstance(demand_scale, (int, float)) or not demand_scale > 0:
+            raise ValueError(f"demand_scale={demand_scale!r}: every movement's rate is multiplied by it; give a "
+                             "number > 0 (1: the kit's demand, 1.6: 60 % more).")
+        self.demand_scale = float(demand_scale)
+        self.sumo_args = tuple(sumo_args)
+        self._first_seed = seed
+        self.junctions = [Junction(x, self.timing, tls_program, self.penetration_rate, sensing_range_m)
+                          for x in self.scene.intersections]
+        self._workdir = Path(tempfile.mkdtemp(prefix="tsc_kit_"))
+        weakref.finalize(self, shutil.rmtree, self._workdir, True)  # removed with the env
+        self._running = False
+        self.episode_seed: int | None = None
+        self.recorder: EpisodeRecorder | None = None
+
+    # the timing rules, read from self.timing
+    delta_t = property(lambda self: self.timing.delta_t)
+    yellow_s = property(lambda self: self.timing.yellow_s)
+    min_green_s = property(lambda self: self.timing.min_green_s)
+    max_green_s = property(lambda self: self.timing.max_green_s)
+    episode_s = property(lambda self: self.timing.episode_s)
+
+    # ------------------------------------------------------------------ the episode's start
+    def _take_seed(self, seed: int | None) -> int | None:
+        """The seed of this reset: the one given, else (once) the constructor's."""
+        if seed is None and self._first_seed is not None:
+            seed, self._first_seed = self._first_seed, None
+        return seed
+
+    def _start(self, seed: int | None, rng) -> None:
+        """Write the episode's files and start SUMO with them; every junction reset. Without a
+        seed, the demand's seed is drawn from `rng` (the env's np_random)."""
+        self.episode_seed = int(seed) if seed is not None else int(rng.integers(TRAIN_SEEDS_BELOW))
+        self._workdir.mkdir(exist_ok=True)  # again, after a close()
+        route_files = list(self.route_files)
+        if not route_files:
+            route_files = [self._workdir / "demand.rou.xml"]
+            ranges = {d: (low * self.demand_scale, high * self.demand_scale) for d, (low, high)
+                      in self.demand_ranges.items()}
+            write_demand(route_files[0], self.episode_seed, self.scene, self.mix, self.episode_s,
+                         ranges, self.begin_s)
+        additional = list(self.additional_files)
+        if self.tls_program == "actuated":
+            additional.append(self._workdir / "actuated.add.xml")
+            additional[-1].write_text(actuated_program(self.scene.intersections, self.timing))
+        sumo.start(["-n", str(self.scene.net_file), "-r", ",".join(map(str, route_files)),
+                    *(["--additional-files", ",".join(map(str, additional))] if additional else []),
+                    "--begin", f"{self.begin_s:g}", "--seed", str(self.episode_seed % 2**31), "--step-length", "1",
+                    "--waiting-time-memory", str(self.episode_s + 1), "--time-to-teleport", "-1",
+                    "--device.tripinfo.probability", "1",  # SUMO's trip statistics, for delay_s
+                    *(["--scale", f"{self.demand_scale:g}"] if self.route_files and self.demand_scale != 1 else []),
+                    "--no-step-log", "--no-warnings", "--duration-log.disable",
+                    "--xml-validation", "never", *self.sumo_args], owner=self)
+        self._step = sumo.libsumo().simulationStep  # (it also runs the StepHooks' listeners)
+        self._raw = raw = sumo.fast()
+        self._edges = list(raw.edge_getIDList())  # internal edges included
+        self._depart: dict[str, float] = {}
+        self.recorder = EpisodeRecorder()
+        for junction in self.junctions:
+            junction.reset(raw, self.episode_seed)
+        self._time = int(self.begin_s)
+        self._running = True
+
+    # ------------------------------------------------------------------ one second
+    def _second(self) -> None:
+        """One simulation second: the signal clocks, SUMO's step, and the metrics' record."""
+        raw = self._raw
+        signals = [junction.before_second() for junction in self.junctions]
+        self._step()
+        self._time += 1
+
+        for vid in raw.simulation_getDepartedIDList():
+            self._depart[vid] = raw.vehicle_getDeparture(vid)
+        arrived = raw.simulation_getArrivedIDList()
+        travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
+        queues = [junction.after_second() for junction in self.junctions]
+        self.recorder.second(
+            self._time - self.begin_s,
+            sum(queues),
+            sum(map(raw.edge_getLastStepHaltingNumber, self._edges)),
+            sum(map(raw.edge_getCO2Emission, self._edges)),
+            raw.simulation_getDepartedNumber(),
+            len(arrived), travel, signals[0] if len(signals) == 1 else " ".join(signals),
+            queues,
+        )
+
+    def _finish(self) -> dict[str, float]:
+        """The episode is over: its metrics."""
+        self.recorder.backlog = len(self._raw.simulation_getPendingVehicles())
+        self.recorder.delay_s = self._delay_s()
+        self._running = False
+        return self.recorder.metrics()
+
+    def _delay_s(self) -> float:
+        """The delay_s metric (tsc_kit.metrics): time loss + insertion delay of every vehicle due."""
+        raw = self._raw
+        stat = lambda key: float(raw.simulation_getParameter("", f"device.tripinfo.{key}"))
+        completed = int(stat("count"))
+        lost = completed * (stat("timeLoss") + stat("departDelay"))
+        running, pending = raw.vehicle_getIDList(), raw.simulation_getPendingVehicles()
+        lost += sum(raw.vehicle_getTimeLoss(v) + raw.vehicle_getDepartDelay(v) for v in running)
+        lost += sum(raw.vehicle_getDepartDelay(v) for v in pending)
+        due = completed + len(running) + len(pending)
+        return lost / due if due else 0.0
+
+    # ------------------------------------------------------------------ results
+    def metrics(self) -> dict[str, float]:
+        """The metrics of the episode so far (final once the episode is over)."""
+        recorder = self._recorded()
+        if self._running and sumo.owns(self):
+            recorder.delay_s = self._delay_s()  # so far: over the vehicles due until now
+        return recorder.metrics()
+
+    def series(self):
+        """Per-second curves of the episode so far, a pandas DataFrame (see tsc_kit.metrics)."""
+        return self._recorded().series()
+
+    def _recorded(self) -> EpisodeRecorder:
+        if self.recorder is None:
+            raise RuntimeError("no episode has run yet, so there are no metrics: call env.reset() first.")
+        return self.recorder
+
+    def close(self):
+        sumo.close(owner=self)
+        self._running = False
+        shutil.rmtree(self._workdir, ignore_errors=True)  # reset() makes it again if needed
+
+    def _check_running(self) -> None:
+        if not self._running:
+            raise RuntimeError("the episode is over (or never started); call env.reset() first.")
+        if not sumo.owns(self):
+            self._running = False
+            raise sumo.SimulationTakenOver(
+                "this environment's SUMO simulation was replaced: another environment (or this one's "
+                "evaluation or training) started a simulation in this process, and libsumo runs one per "
+                "process. Call env.resume() to replay this episode to where it was, or env.reset().")
+
