@@ -215,8 +215,11 @@ class Network:
                              "Give junctions type=\"traffic_light\" in the nodes file and rebuild with netconvert.")
         intersections = tuple(Intersection.from_net(path, tl) for tl in lights)
         edges = [e for e in net.getEdges() if e.allows("passenger")]
-        entries = [e for e in edges if not e.getIncoming()]
-        exits = [e for e in edges if not e.getOutgoing()]
+        neighbours = lambda node: ({e.getFromNode() for e in node.getIncoming()}
+                                   | {e.getToNode() for e in node.getOutgoing()})
+        fringe = lambda node: len(neighbours(node)) == 1  # a dead end: where the network meets the world
+        entries = [e for e in edges if fringe(e.getFromNode())]
+        exits = [e for e in edges if fringe(e.getToNode())]
         first, paths = {}, {}
         for a in entries:
             for b in exits:

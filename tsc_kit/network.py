@@ -1,0 +1,235 @@
+"""Many signals: a network of intersections as a PettingZoo ParallelEnv, one agent per signal. Notebook 08.
+
+:func:`make_network_env` takes a shipped network (``net="arterial3"``, ``"grid2x2"``) or a user's
+(``net_file=``, ``route_file=``, ``sumocfg=``, ``begin_s=``) with any number of signals. The
+agents are the traffic-light ids. Each agent sees, does and earns what the single environment
+would on its own intersection: a :class:`~tsc_kit.state.Snapshot` per signal, the same observation,
+the same rewards, the same timing rules (one :class:`~tsc_kit.timing.SignalClock` per signal) and
+the same options (timings, demand, mixes, ``penetration_rate``, ``sensing_range_m``). Both
+environments run on one engine, :class:`tsc_kit.simulation.SignalSimulation`.
+
+At the last step every agent's info holds the network-wide metrics under the single env's names
+(:mod:`tsc_kit.metrics`; ``queue_length`` counts the halting vehicles on the incoming lanes of all
+signals), and :meth:`NetworkEnv.intersection_metrics` gives them signal by signal.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pandas as pd
+from pettingzoo import ParallelEnv
+
+from . import sumo
+from .scenario import NETS, Network, read_net
+from .simulation import SignalSimulation
+from .state import Snapshot, observe
+
+NETWORKS = {name: NETS[name] / f"{name}.net.xml" for name in ("arterial3", "grid2x2")}  # the shipped networks
+
+
+def network_file(net: str) -> Path:
+    """The net file of a shipped network; an unknown name lists the shipped ones."""
+    if net not in NETWORKS:
+        close = difflib.get_close_matches(str(net), list(NETWORKS), n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise ValueError(f"unknown network {net!r}{hint}; the shipped networks are {sorted(NETWORKS)}, or pass "
+                         "net_file= (or sumocfg=) for your own.")
+    return NETWORKS[net]
+
+
+def count_signals(net_file: str | Path) -> int:
+    """How many traffic lights a net has (read once per file)."""
+    return len(read_net(net_file).getTrafficLights())
+
+
+class NetworkEnv(SignalSimulation, ParallelEnv):
+    """Several signalised intersections in one SUMO simulation; a PettingZoo ``ParallelEnv``.
+
+    ``reset(seed=)`` -> ``(observations, infos)``; ``step({agent: green})`` -> ``(observations,
+    rewards, terminations, truncations, infos)``, each a dict by agent. Every live agent needs an
+    action at every step. After the last step (``episode_s``) every agent is truncated and
+    ``env.agents`` is empty. ``env.snapshots[agent]`` holds each signal's Snapshots (the reset one
+    first), ``env.series()`` the network's per-second curves.
+    """
+
+    metadata = {"name": "tsc_kit_network_v0", "render_modes": []}
+
+    def __init__(self, net: str | None = None, reward: str | Callable = "momentum",
+                 traffic: str | dict | None = None, seed: int | None = None, net_file: str | Path | None = None,
+                 route_file: str | Path | Sequence[str | Path] | None = None, sumocfg: str | Path | None = None,
+                 begin_s: float | None = None, delta_t: int = 5, yellow_s: int = 2, min_green_s: int = 5,
+                 max_green_s: int = 50, episode_s: int = 1000, demand_ranges: dict | None = None,
+                 tls_program: str | None = None, penetration_rate: float = 1.0,
+                 sensing_range_m: float | None = None, demand_scale: float = 1.0, sumo_args: tuple[str, ...] = ()):
+        if net is not None and (net_file is not None or sumocfg is not None):
+            raise ValueError("give net= (a shipped network) or net_file=/sumocfg= (your own), not both.")
+        if net is None and net_file is None and sumocfg is None:
+            raise ValueError(f"which network? Pass net= (one of {sorted(NETWORKS)}) or net_file=/sumocfg=.")
+        self.net = net
+        self._configure(reward, traffic, seed, network_file(net) if net else net_file, route_file, sumocfg,
+                        begin_s, delta_t, yellow_s, min_green_s, max_green_s, episode_s, demand_ranges,
+                        tls_program, penetration_rate, sensing_range_m, demand_scale, sumo_args,
+                        read_scene=Network.from_net)
+        self.network: Network = self.scene
+        self.possible_agents = list(self.network.tl_ids)
+        self.agents: list[str] = []
+        self.by_agent = dict(zip(self.possible_agents, self.junctions))
+        self._observation_spaces, self._action_spaces = {}, {}
+        for agent, junction in self.by_agent.items():
+            x = junction.intersection
+            n_green, n_lanes = len(x.greens), len(x.in_lanes)
+            self._observation_spaces[agent] = gym.spaces.Box(0.0, 1.0, (n_green + 1 + 2 * n_lanes,), np.float32)
+            self._action_spaces[agent] = gym.spaces.Discrete(n_green)
+        self.snapshots: dict[str, list[Snapshot]] = {a: [] for a in self.possible_agents}
+        self.actions: list[dict[str, int]] = []
+        self.rewards: dict[str, list[float]] = {a: [] for a in self.possible_agents}
+        self._rng = np.random.default_rng()
+
+    def observation_space(self, agent: str) -> gym.spaces.Box:
+        return self._observation_spaces[self._known(agent)]
+
+    def action_space(self, agent: str) -> gym.spaces.Discrete:
+        return self._action_spaces[self._known(agent)]
+
+    def _known(self, agent: str) -> str:
+        if agent not in self.by_agent:
+            raise ValueError(f"no agent {agent!r} in this network; its agents (traffic lights) are "
+                             f"{self.possible_agents}.")
+        return agent
+
+    # ------------------------------------------------------------------ PettingZoo API
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        seed = self._take_seed(seed)
+        if seed is not None:
+            self._rng = np.random.default_rng(seed)
+        self._start(seed, self._rng)
+        self.agents = list(self.possible_agents)
+        self.snapshots = {a: [j.snapshot(0.0)] for a, j in self.by_agent.items()}
+        self.actions = []
+        self.rewards = {a: [] for a in self.possible_agents}
+        observations = {a: observe(s[-1]) for a, s in self.snapshots.items()}
+        return observations, {a: {"time_s": 0.0, "episode_seed": self.episode_seed} for a in self.agents}
+
+    def step(self, actions: dict):
+        if not self.agents:
+            raise RuntimeError("the episode is over (or never started); call env.reset() first.")
+        self._check_running()
+        actions = checked_actions(actions, self.agents, {a: s.n for a, s in self._action_spaces.items()})
+        refused = {a: self.by_agent[a].request(g) for a, g in actions.items()}
+        for _ in range(self.delta_t):
+            self._second()
+        self.recorder.phase_switches = sum(j.clock.switches for j in self.junctions)
+        time_s = self._time - self.begin_s
+        observations, rewards, infos = {}, {}, {}
+        for agent, junction in self.by_agent.items():
+            before, now = self.snapshots[agent][-1], junction.snapshot(time_s)
+            self.snapshots[agent].append(now)
+            rewards[agent] = float(self.reward_fn(now, before))
+            self.rewards[agent].append(rewards[agent])
+            observations[agent] = observe(now)
+            infos[agent] = {"time_s": now.time_s, "green": now.green, "refused": refused[agent]}
+        self.actions.append(actions)
+        done = time_s >= self.episode_s
+        if done:
+            metrics = self._finish()
+            for info in infos.values():
+                info.update(metrics)
+            self.agents = []
+        terminations = dict.fromkeys(observations, False)
+        truncations = dict.fromkeys(observations, done)
+        return observations, rewards, terminations, truncations, infos
+
+    def resume(self) -> bool:
+        """Take the simulation back after another one replaced it (see TrafficSignalEnv.resume)."""
+        if sumo.owns(self) or not self.actions:
+            return False
+        actions, seed = list(self.actions), self.episode_seed
+        self.reset(seed=seed)
+        for step in actions:
+            self.step(step)
+        return True
+
+    def render(self):
+        raise NotImplementedError("draw a network with tsc_kit.draw_network(env=env) or animate its frames.")
+
+    # ------------------------------------------------------------------ one signal at a time
+    def agent_view(self, agent: str) -> AgentView:
+        """Signal `agent` seen the way the single env shows its one signal (for controllers and policies)."""
+        return AgentView(self, self._known(agent))
+
+    def intersection_metrics(self) -> pd.DataFrame:
+        """The episode so far signal by signal: one row per intersection.
+
+        ``queue_length``: mean halting vehicles on its incoming lanes per second; ``halted_veh_s``:
+        vehicle-seconds halted there (its share of the network's waiting); ``co2_g``: CO2 emitted on
+        its incoming lanes; ``phase_switches``: its changes of green.
+        """
+        queues = np.array(self._recorded().junction_queues, dtype=float).reshape(-1, len(self.junctions))
+        rows = []
+        for k, (agent, junction) in enumerate(self.by_agent.items()):
+            rows.append({"intersection": agent,
+                         "queue_length": float(queues[:, k].mean()) if len(queues) else 0.0,
+                         "halted_veh_s": float(queues[:, k].sum()),
+                         "co2_g": float(sum(s.co2_g for s in self.snapshots[agent])),
+                         "phase_switches": junction.clock.switches})
+        return pd.DataFrame(rows)
+
+
+class AgentView:
+    """One signal of a :class:`NetworkEnv`, with the attributes a controller or a policy reads from a
+    single env (``intersection``, ``clock``, ``snapshots``, the spaces; the rest is the network's)."""
+
+    def __init__(self, env: NetworkEnv, agent: str):
+        self.network_env, self.agent = env, agent
+        junction = env.by_agent[agent]
+        self.intersection, self.clock = junction.intersection, junction.clock
+        self.observation_space, self.action_space = env.observation_space(agent), env.action_space(agent)
+
+    @property
+    def snapshots(self) -> list[Snapshot]:
+        return self.network_env.snapshots[self.agent]
+
+    def __getattr__(self, name: str):
+        return getattr(self.network_env, name)
+
+
+def checked_actions(actions, agents: Sequence[str], n_actions: dict[str, int]) -> dict[str, int]:
+    """Every live agent's action, checked: a ValueError names missing or unknown agents and bad actions."""
+    if not hasattr(actions, "keys"):
+        raise TypeError(f"actions must be a dict agent -> green phase, got a {type(actions).__name__}; "
+                        f"e.g. {dict.fromkeys(agents, 0)}.")
+    unknown = sorted((a for a in actions if a not in agents), key=str)
+    missing = [a for a in agents if a not in actions]
+    if unknown or missing:
+        problems = ([f"no action for {missing}"] if missing else []) + \
+                   ([f"{unknown} are not live agents here"] if unknown else [])
+        raise ValueError(f"actions need one green phase per live agent: {'; '.join(problems)}. "
+                         f"The agents are {list(agents)}.")
+    checked = {}
+    for agent in agents:
+        action = np.asarray(actions[agent]).reshape(-1)
+        n = n_actions[agent]
+        if action.size != 1 or action.dtype.kind not in "iu" or not 0 <= int(action[0]) < n:
+            raise ValueError(f"action {actions[agent]!r} of agent {agent!r} is not a green phase; "
+                             f"choose an integer 0..{n - 1}.")
+        checked[agent] = int(action[0])
+    return checked
+
+
+def make_network_env(net: str | None = None, reward: str | Callable = "momentum",
+                     traffic: str | dict | None = None, seed: int | None = None, **options) -> NetworkEnv:
+    """A network of signals as a PettingZoo ParallelEnv; see :class:`NetworkEnv`. Notebook 08.
+
+    ``make_network_env("arterial3")``, ``make_network_env("grid2x2", reward="queue")`` or your own
+    ``make_network_env(net_file="city.net.xml", route_file="city.rou.xml")``. The keywords are the
+    single env's (:func:`tsc_kit.make_env`); an unknown one names the closest.
+    """
+    from .env import ENV_KEYWORDS, check_keywords
+
+    check_keywords("make_network_env()", options, ENV_KEYWORDS)
+    return NetworkEnv(net, reward=reward, traffic=traffic, seed=seed, **options)
