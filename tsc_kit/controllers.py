@@ -267,11 +267,64 @@ class FixedTime(Controller):
             self.plan = webster_plan(Intersection.from_net())
         return self.plan.slots_s
 
+    offset_s = 0  # the cycle at this signal runs this many seconds behind (see GreenWave)
+
     def act(self, snapshot: Snapshot) -> int:
         slots = self.slots()
-        t = snapshot.time_s % sum(slots)
+        t = (snapshot.time_s - self.offset_s) % sum(slots)
         ends = np.cumsum(slots)
         return int(np.searchsorted(ends, t, side="right"))
+
+
+class GreenWave(FixedTime):
+    """Fixed time with green-wave offsets: eastbound traffic meets green after green. Notebook 08.
+
+    Every signal runs the fixed-time plan (Webster's, see :class:`FixedTime`); the green that lets
+    west-east through traffic go starts at each signal ``offset_s`` = (its distance east of the
+    westernmost signal) / (the speed limit of its western approach) later than at the first, rounded
+    to whole decision steps (``delta_t``: decisions are only made that often). On the arterial
+    (300 m, 13.89 m/s) that is 21.6 s -> 20 s per signal; on the grid each row gets the same wave.
+    All signals must run one cycle. On a single intersection it is plain fixed time.
+    """
+
+    name = "green-wave"
+
+    def reset(self, env) -> None:
+        super().reset(env)
+        network = getattr(env, "network", None)
+        self.offset_s = 0
+        if network is None:
+            return
+        from .scenario import read_net
+
+        net = read_net(network.net_file)
+        cycles = set()
+        for tl_id in network.tl_ids:  # the plan every signal runs
+            plan = FixedTime(self.slots_s)
+            plan.reset(env.agent_view(tl_id))
+            cycles.add(sum(plan.slots()))
+        if len(cycles) > 1:
+            raise ValueError(f"a green wave needs one cycle at every signal; Webster gives {sorted(cycles)} s "
+                             "here. Pass slots_s=(...) for one plan at all signals.")
+        x0 = min(_eastbound(x, net)[0] for x in network.intersections)
+        x, speed, self.wave_green = _eastbound(env.intersection, net)
+        self.offset_s = int(round((x - x0) / speed / env.delta_t) * env.delta_t)
+
+
+def _eastbound(x: Intersection, net) -> tuple[float, float, int]:
+    """A signal's x position, the speed limit of its western approach and the green of its W-E through traffic."""
+    def heading(lane_id: str) -> tuple[float, float]:
+        edge = net.getLane(lane_id).getEdge()
+        (x1, y1), (x2, y2) = edge.getFromNode().getCoord(), edge.getToNode().getCoord()
+        return x2 - x1, y2 - y1
+
+    eastward = [m for m in x.movements if m.direction == "s"
+                and heading(x.in_lanes[m.in_lane])[0] > abs(heading(x.in_lanes[m.in_lane])[1])]
+    if not eastward:
+        raise ValueError(f"signal {x.tl_id} has no west-east through movement for a green wave.")
+    lane = net.getLane(x.in_lanes[eastward[0].in_lane])
+    green = int(np.argmax([sum(x.greens[g][m.link] in "Gg" for m in eastward) for g in range(len(x.greens))]))
+    return lane.getEdge().getToNode().getCoord()[0], lane.getSpeed(), green
 
 
 def actuated_program(intersections: Intersection | Sequence[Intersection], timing) -> str:
@@ -323,6 +376,7 @@ CONTROLLERS: dict[str, type[Controller]] = {
     "max-pressure": MaxPressure,
     "lqf": LongestQueueFirst,
     "fixed-time": FixedTime,
+    "green-wave": GreenWave,
     "actuated": Actuated,
 }
 

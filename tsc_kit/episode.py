@@ -11,7 +11,9 @@ what it is made for:
 
 :func:`run_episode` is the kit's one episode runner: evaluation, CO2 per vehicle, recorded frames
 and the learning curves all go through it. `hooks` are :class:`tsc_kit.sumo.StepHook` recorders
-(frames, per-vehicle emissions) that see every simulated second while it runs.
+(frames, per-vehicle emissions) that see every simulated second while it runs. On a network env
+(:mod:`tsc_kit.network`) it runs every signal: a controller of its own per signal, one function or
+model shared by all (notebook 08).
 """
 
 from __future__ import annotations
@@ -126,6 +128,17 @@ def as_policy(policy, name: str | None = None) -> Policy:
                     "stable-baselines3 model or the path of a saved model.")
 
 
+def per_signal(policy: Policy, agents) -> dict[str, Policy]:
+    """The policy of every signal of a network: a controller of its own for each (they keep state),
+    one shared function or model for all (parameter sharing)."""
+    import copy
+
+    if policy.kind != "controller":
+        return dict.fromkeys(agents, policy)
+    return {a: Policy(policy.name, policy.source if isinstance(policy.source, str) else copy.deepcopy(policy.source),
+                      "controller", policy.env_options).load() for a in agents}
+
+
 @contextlib.contextmanager
 def one_torch_thread(policy: Policy):
     """Run models with one torch thread, in workers and in this process alike: identical results."""
@@ -152,6 +165,8 @@ def run_episode(env, policy, *, seed: int | None = None, steps: int | None = Non
     ``metrics()``. SUMO runs in this process (replacing any simulation open here).
     """
     pol = as_policy(policy).load()
+    if hasattr(env, "possible_agents"):
+        return _run_network_episode(env, pol, seed, steps, hooks)
     with one_torch_thread(pol), contextlib.ExitStack() as recording:
         obs, info = env.reset(seed=seed)
         pol.reset(env)
@@ -164,10 +179,50 @@ def run_episode(env, policy, *, seed: int | None = None, steps: int | None = Non
     return info
 
 
+def _run_network_episode(env, pol: Policy, seed, steps, hooks) -> dict:
+    """run_episode on a network env: every signal acts on its own Snapshot (see per_signal)."""
+    policies = per_signal(pol, env.possible_agents)
+    with one_torch_thread(pol), contextlib.ExitStack() as recording:
+        obs, infos = env.reset(seed=seed)
+        for agent, agent_policy in policies.items():
+            agent_policy.reset(env.agent_view(agent))
+        for hook in hooks:
+            recording.enter_context(hook)
+        for _ in itertools.count() if steps is None else range(steps):
+            actions = {a: policies[a].act(obs[a], env.snapshots[a][-1]) for a in env.agents}
+            obs, _, _, _, infos = env.step(actions)
+            if not env.agents:
+                break
+    return infos[env.possible_agents[0]]
+
+
+def is_network(env_options: dict) -> bool:
+    """True if the scenario of `env_options` has several signals (``net=``, or a net file or .sumocfg
+    with more than one traffic light): it runs as a network env."""
+    from .network import count_signals
+    from .routes import read_sumocfg
+
+    if env_options.get("net") is not None:
+        return True
+    net_file = env_options.get("net_file")
+    if net_file is None and env_options.get("sumocfg") is not None:
+        net_file = read_sumocfg(env_options["sumocfg"])["net_file"]
+    return net_file is not None and Path(net_file).is_file() and count_signals(net_file) > 1
+
+
+def scenario_env(reward="queue", traffic=None, seed: int | None = None, **env_options):
+    """make_env, or make_network_env when the scenario has several signals (see is_network)."""
+    if is_network(env_options):
+        from .network import make_network_env
+
+        return make_network_env(reward=reward, traffic=traffic, seed=seed, **env_options)
+    return make_env(reward=reward, traffic=traffic, seed=seed, **env_options)
+
+
 @contextlib.contextmanager
 def policy_env(policy: Policy, traffic=None, seed: int | None = None, **env_options):
     """A fresh environment for `policy` (with the keywords it needs), closed afterwards."""
-    env = make_env(reward="queue", traffic=traffic, seed=seed, **{**env_options, **policy.env_options})
+    env = scenario_env(reward="queue", traffic=traffic, seed=seed, **{**env_options, **policy.env_options})
     try:
         yield env
     finally:

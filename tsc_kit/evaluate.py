@@ -18,27 +18,29 @@ from pathlib import Path
 
 import pandas as pd
 
-from .env import EPISODE_KEYWORDS, EVAL_SEEDS, check_keywords, make_env
-from .episode import Policy, as_policy, policy_env, run_episode
+from .env import EPISODE_KEYWORDS, EVAL_SEEDS, check_keywords
+from .episode import Policy, as_policy, policy_env, run_episode, scenario_env
 from .metrics import METRICS
 
 SERIES_COLUMNS = ("time_s", "queue_length", "waiting_time_s", "throughput", "travel_time_s", "co2_g")
 
 
 # ----------------------------------------------------------------------------- episodes
-def _run_chunk(policy: Policy, seeds, traffic, series, env_options):
-    """Episodes of several seeds in one process (a joblib task): [(metrics row, curves or None)]."""
+def _run_chunk(policy: Policy, seeds, traffic, series, env_options, per_intersection=False):
+    """Episodes of several seeds in one process (a joblib task): [(metrics row, curves, by signal)]."""
     policy, done = policy.load(), []
     for seed in seeds:
         with policy_env(policy, traffic, seed, **env_options) as env:
             info = run_episode(env, policy, seed=seed)
             curves = env.series()[list(SERIES_COLUMNS)].assign(eval_seed=int(seed)) if series else None
-        done.append(({"eval_seed": int(seed), **{k: info[k] for k in METRICS}}, curves))
+            signals = env.intersection_metrics().assign(eval_seed=int(seed)) if per_intersection else None
+        done.append(({"eval_seed": int(seed), **{k: info[k] for k in METRICS}}, curves, signals))
     return done
 
 
 def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | None = None,
-             jobs: int = 1, *, series: bool = False, name: str | None = None, **env_options):
+             jobs: int = 1, *, series: bool = False, name: str | None = None, per_intersection: bool = False,
+             **env_options):
     """Evaluate `policy` on one episode per seed; a DataFrame with one row per episode.
 
     Columns: ``method`` (`name`, else the policy's own name), ``traffic``, ``eval_seed`` and the
@@ -51,8 +53,14 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
     every episode (``method``, ``traffic``, ``eval_seed``, ``time_s``, ``queue_length``, running
     mean ``waiting_time_s`` and ``travel_time_s``, cumulative ``throughput`` and ``co2_g``), for
     :func:`tsc_kit.plot_series`. A policy must not carry memory from one episode to the next.
+
+    A scenario with several signals (``net="arterial3"``, or a net file or .sumocfg with more than
+    one traffic light) runs as a network (:func:`tsc_kit.make_network_env`): a controller name runs
+    one controller per signal, a function or model is shared by every signal; the metrics are the
+    network's. ``per_intersection=True`` adds a last returned table, one row per (eval_seed,
+    intersection) (:meth:`tsc_kit.NetworkEnv.intersection_metrics`).
     """
-    check_keywords("evaluate()", env_options, EPISODE_KEYWORDS,
+    check_keywords("evaluate()", env_options, ("net", *EPISODE_KEYWORDS),
                    {"seed": "evaluate() takes seeds=[...], one episode each"})
     pol = as_policy(policy, name)
     seeds = [int(s) for s in (EVAL_SEEDS if seeds is None else seeds)]
@@ -63,25 +71,33 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
     jobs = (os.cpu_count() or 1) if jobs == -1 else int(jobs)
     if jobs < 1:
         raise ValueError(f"jobs={jobs}: use a positive number of processes (or -1 for every core).")
-    probe = make_env(traffic=traffic, **{**env_options, **pol.env_options})  # bad options fail here
+    probe = scenario_env(traffic=traffic, **{**env_options, **pol.env_options})  # bad options fail here
     traffic_name = probe.traffic
+    if per_intersection and not hasattr(probe, "intersection_metrics"):
+        probe.close()
+        raise ValueError("per_intersection=True is for networks of signals (net=... or a net with several "
+                         "traffic lights); this scenario has one signal, whose metrics are the table itself.")
     probe.close()
 
     jobs = min(jobs, len(seeds))
     if jobs == 1:
-        episodes = _run_chunk(pol, seeds, traffic, series, env_options)
+        episodes = _run_chunk(pol, seeds, traffic, series, env_options, per_intersection)
     else:
-        episodes = _run_parallel(pol, seeds, traffic, series, env_options, jobs)
+        episodes = _run_parallel(pol, seeds, traffic, series, env_options, jobs, per_intersection)
 
     label = {"method": pol.name, "traffic": traffic_name}
-    results = pd.DataFrame([{**label, **row} for row, _ in episodes])
-    if not series:
-        return results
-    curves = pd.concat([c for _, c in episodes], ignore_index=True).assign(**label)
-    return results, curves[["method", "traffic", "eval_seed", *SERIES_COLUMNS]]
+    results = pd.DataFrame([{**label, **row} for row, _, _ in episodes])
+    out = [results]
+    if series:
+        curves = pd.concat([c for _, c, _ in episodes], ignore_index=True).assign(**label)
+        out.append(curves[["method", "traffic", "eval_seed", *SERIES_COLUMNS]])
+    if per_intersection:
+        signals = pd.concat([s for _, _, s in episodes], ignore_index=True).assign(**label)
+        out.append(signals[["method", "traffic", "eval_seed", *signals.columns[:-3]]])
+    return out[0] if len(out) == 1 else tuple(out)
 
 
-def _run_parallel(pol: Policy, seeds, traffic, series, env_options, jobs):
+def _run_parallel(pol: Policy, seeds, traffic, series, env_options, jobs, per_intersection=False):
     from joblib import Parallel, delayed
 
     chunks = [seeds[k::jobs] for k in range(jobs)]
@@ -93,6 +109,6 @@ def _run_parallel(pol: Policy, seeds, traffic, series, env_options, jobs):
         else:
             pol = Policy(pol.name, pol.source, pol.kind, pol.env_options, model_class=pol.model_class)
         done = Parallel(n_jobs=jobs, backend="loky")(
-            delayed(_run_chunk)(pol, chunk, traffic, series, env_options) for chunk in chunks)
-    by_seed = {row["eval_seed"]: (row, curves) for part in done for row, curves in part}
+            delayed(_run_chunk)(pol, chunk, traffic, series, env_options, per_intersection) for chunk in chunks)
+    by_seed = {row["eval_seed"]: (row, curves, signals) for part in done for row, curves, signals in part}
     return [by_seed[s] for s in seeds]
