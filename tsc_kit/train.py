@@ -42,6 +42,7 @@ from pathlib import Path
 import pandas as pd
 
 from .env import EPISODE_KEYWORDS, EVAL_SEEDS, check_keywords, make_env
+from .episode import is_network
 from .metrics import METRICS
 
 TABLE_I = {
@@ -117,20 +118,23 @@ def _recorder(eval_freq: int, checkpoint_dir: Path | None, name: str):
                 self.model.save(checkpoint_dir / f"{name}_{steps}_steps.zip", exclude=_NOT_SAVED)
 
         def _episode_seed(self):
-            return (self.training_env.reset_infos[0] or {}).get("episode_seed")
+            return (self.training_env.unwrapped.reset_infos[0] or {}).get("episode_seed")
 
         def _on_training_start(self) -> None:
             self._seed = self._episode_seed()
+            self._evaluated = 0  # evaluation points passed (a network's vector env steps by its signals)
             self._snapshot()
 
         def _on_step(self) -> bool:
-            info = self.locals["infos"][0]
-            if "episode" in info:  # Monitor's end-of-episode record; the env already reset
+            infos = self.locals["infos"]
+            if "episode" in infos[0]:  # Monitor's end-of-episode record; the env already reset
+                returns = [float(info["episode"]["r"]) for info in infos if "episode" in info]
                 self.episodes.append({"timesteps": int(self.num_timesteps), "episode_seed": self._seed,
-                                      "return": float(info["episode"]["r"]),
-                                      **{k: info[k] for k in METRICS if k in info}})
+                                      "return": sum(returns) / len(returns),  # a network's: mean over signals
+                                      **{k: infos[0][k] for k in METRICS if k in infos[0]}})
                 self._seed = self._episode_seed()
-            if self.num_timesteps % eval_freq == 0:
+            if self.num_timesteps // eval_freq > self._evaluated:
+                self._evaluated = self.num_timesteps // eval_freq
                 self._snapshot()
             return True
 
@@ -197,13 +201,22 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
         raise ValueError(f"total_timesteps={total_timesteps} and eval_freq={eval_freq} must be positive.")
     env_options = dict(env_options or {})
     algo_class = getattr(stable_baselines3, algo.upper())
-    check_keywords(f"train_agent({algo!r}, env_options=...)", env_options, EPISODE_KEYWORDS)
+    check_keywords(f"train_agent({algo!r}, env_options=...)", env_options, ("net", *EPISODE_KEYWORDS))
     algo_keywords = list(dict.fromkeys(k for f in (train_agent, algo_class.__init__)
                                        for k in inspect.signature(f).parameters if k not in _SET_BY_TRAIN_DQN))
     check_keywords(f"train_agent({algo!r})", algo_options, algo_keywords,
                    {k: f"an environment keyword: pass env_options={{{k!r}: ...}}" for k in EPISODE_KEYWORDS})
-    env = make_env(reward, traffic, **env_options)  # unknown reward / traffic names fail here
-    method = f"{algo}-{env.reward_name}"
+    if is_network(env_options):  # one policy shared by every signal
+        from stable_baselines3.common.vec_env import VecMonitor
+
+        from .network import make_network_env, shared_policy_env
+
+        network_env = make_network_env(reward=reward, traffic=traffic, **env_options)
+        env, reward_name = VecMonitor(shared_policy_env(network_env)), network_env.reward_name
+    else:
+        env = make_env(reward, traffic, **env_options)  # unknown reward / traffic names fail here
+        reward_name = env.reward_name
+    method = f"{algo}-{reward_name}"
     options = {**ALGO_DEFAULTS[algo], **algo_options}
     optimizer = {"fused": True} if algo != "a2c" else {}  # Adam's fused kernel; A2C runs RMSprop
     policy_kwargs = {"net_arch": list(NET_ARCH), "activation_fn": torch.nn.ReLU,
@@ -237,6 +250,29 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
         save_path.parent.mkdir(parents=True, exist_ok=True)
         model.save(save_path, exclude=_NOT_SAVED)
     return model
+
+
+def train_network(reward: str | Callable = "momentum", algo: str = "dqn", net: str | None = "arterial3",
+                  traffic: str | dict | None = None, seed: int = 0, total_timesteps: int = 100_000, *,
+                  env_options: dict | None = None, **options):
+    """Train one policy shared by every signal of a network (parameter sharing); the model. Notebook 08.
+
+    :func:`train_agent` on :func:`tsc_kit.make_network_env`: `net` names a shipped network (or pass
+    ``net=None, env_options={"net_file": ...}``). Every signal's experience trains the same network of
+    weights (:func:`tsc_kit.network.shared_policy_env`), so ``total_timesteps`` counts decisions of
+    all signals: 100,000 on the three-signal arterial is about 33,000 per signal. Progress bar,
+    checkpoints, learning curve (evaluated on the network with :func:`tsc_kit.evaluate`) and the
+    other keywords as in :func:`train_agent`. The model then runs every signal of the network:
+    ``evaluate(model, net="arterial3")``.
+    """
+    env_options = dict(env_options or {})
+    if net is not None:
+        env_options["net"] = net
+    if not is_network(env_options):
+        raise ValueError("train_network() trains on a network of signals: pass net= (one of "
+                         "tsc_kit.network.NETWORKS) or env_options={'net_file': <a net with several signals>}; "
+                         "for one intersection use train_agent().")
+    return train_agent(algo, reward, traffic, seed, total_timesteps, env_options=env_options, **options)
 
 
 def _tidy(curves: list[pd.DataFrame], seed: int) -> pd.DataFrame:
