@@ -11,6 +11,7 @@ from .episode import as_policy, run_episode
 from .evaluate import evaluate
 from .experiments import PRESETS, reproduce
 from .metrics import METRICS
+from .network import NETWORKS, NetworkEnv, make_network_env
 from .plots import plot_all_series, plot_differences, plot_series
 from .render import FrameRecorder, animate_episode, draw_intersection, record_episode
 from .rewards import REWARDS, combine, score, score_table
@@ -18,7 +19,7 @@ from .scenario import MIXES, Intersection
 from .state import Snapshot, observe
 from .tables import LABELS, markdown_table, paper_table, seed_table, summary_stats, summary_table
 from .timing import SignalClock, Timing
-from .train import ALGO_DEFAULTS, TABLE_I, plot_learning_curves, train_agent, train_dqn
+from .train import ALGO_DEFAULTS, TABLE_I, plot_learning_curves, train_agent, train_dqn, train_network
 
 __all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "Snapshot", "Timing",
            "TrafficSignalEnv", "combine", "make_env", "observe", "score", "score_table"]
@@ -27,6 +28,7 @@ __all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_
             "seed_table", "summary_stats", "summary_table"]
 __all__ += ["ALGO_DEFAULTS", "PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_agent", "train_dqn"]
 __all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "record_episode"]
+__all__ += ["NETWORKS", "NetworkEnv", "make_network_env", "train_network"]
 
 ENV_ID = "tsc_kit/Intersection-v0"
 if ENV_ID not in gym.registry:
