@@ -1,0 +1,197 @@
+"""Networks of signals: the PettingZoo env, its demand, evaluation, the green wave and shared-policy training."""
+
+import subprocess
+
+import numpy as np
+import pandas as pd
+import pytest
+from pettingzoo.test import parallel_api_test
+
+import tsc_kit
+from tsc_kit import scenario
+from tsc_kit.episode import as_policy, per_signal
+from tsc_kit.network import NETWORKS, make_network_env, shared_policy_env
+from tsc_kit.scenario import NET_FILE, Network, write_demand
+from tsc_kit.sumo import binary
+
+SEEDS = [1_000_000, 1_000_001]
+
+
+@pytest.mark.parametrize("net", sorted(NETWORKS))
+def test_passes_the_pettingzoo_parallel_api_test(net):
+    env = make_network_env(net, episode_s=60, traffic="heterogeneous")
+    parallel_api_test(env, num_cycles=15)
+    env.close()
+
+
+@pytest.mark.parametrize("net, agents", [("arterial3", ["A1", "A2", "A3"]), ("grid2x2", ["G11", "G12", "G21", "G22"])])
+def test_agents_are_the_signals_and_the_episode_ends_for_all(net, agents):
+    env = make_network_env(net, seed=4, episode_s=50)
+    obs, infos = env.reset()
+    assert env.possible_agents == env.agents == agents and infos["A1" if net == "arterial3" else "G11"]["episode_seed"] == 4
+    for k in range(10):
+        obs, rewards, terms, truncs, infos = env.step({a: k % 2 for a in env.agents})
+    assert env.agents == [] and all(truncs.values()) and not any(terms.values())
+    for agent in agents:  # every agent: the single env's observation of its own signal, and the metrics
+        assert np.array_equal(obs[agent], tsc_kit.observe(env.snapshots[agent][-1]))
+        assert len(env.snapshots[agent]) == 11 and len(env.rewards[agent]) == 10
+        assert set(tsc_kit.METRICS) <= set(infos[agent])
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(dict.fromkeys(agents, 0))
+    env.close()
+
+
+def test_each_agent_is_the_single_env_on_its_intersection(tmp_path):
+    """A network env on the kit's one intersection, with the same route file, is the single env."""
+    x = scenario.Intersection.from_net(NET_FILE)
+    routes = tmp_path / "demand.rou.xml"
+    write_demand(routes, 7, x, scenario.MIXES["heterogeneous"], 300)
+    actions = [0, 0, 1, 1, 1, 0, 1, 0, 0, 0, 1] * 6
+    single = tsc_kit.make_env("momentum", route_file=routes, episode_s=300, penetration_rate=0.6)
+    single.reset(seed=7)
+    for a in actions[:60]:
+        single.step(a)
+    network = make_network_env(net_file=NET_FILE, reward="momentum", route_file=routes, episode_s=300,
+                               penetration_rate=0.6)
+    network.reset(seed=7)
+    for a in actions[:60]:
+        network.step({"C": a})
+    assert network.rewards["C"] == single.rewards
+    for s, n in zip(single.snapshots, network.snapshots["C"]):
+        assert np.array_equal(tsc_kit.observe(s), tsc_kit.observe(n)) and np.array_equal(s.speed, n.speed)
+    assert network.metrics() == single.metrics()
+    single.close()
+    network.close()
+
+
+def test_network_demand_is_seeded_and_runs_from_edge_to_edge(tmp_path):
+    network = Network.from_net(NETWORKS["arterial3"])
+    assert len(network.routes) == 56  # 8 entries x 7 exits (no U-turns)
+    for (a, b), path in network.paths.items():
+        assert path[0] == a and path[-1] == b and len(path) >= 2
+    first = {}  # every first movement carries the single intersection's demand in all
+    for a, b, d in network.routes:
+        first.setdefault((a, network.paths[(a, b)][1], d), []).append(network.shares[(a, b)])
+    assert all(abs(sum(shares) - 1.0) < 1e-12 for shares in first.values())
+    rates = scenario.draw_rates(3, network)
+    for (a, b), rate in rates.items():
+        d = next(d for x, y, d in network.routes if (x, y) == (a, b))
+        low, high = scenario.DEMAND_RANGES[d]
+        assert low * network.shares[(a, b)] <= rate <= high * network.shares[(a, b)]
+    one, two, other = (tmp_path / f"{k}.rou.xml" for k in "abc")
+    write_demand(one, 3, network, scenario.MIXES["heterogeneous"], 1000)
+    write_demand(two, 3, network, scenario.MIXES["heterogeneous"], 1000)
+    write_demand(other, 4, network, scenario.MIXES["heterogeneous"], 1000)
+    assert one.read_text() == two.read_text() != other.read_text()
+    assert 'edges="WA1 A1A2 A2A3 A3E"' in one.read_text()
+
+
+def test_bad_input_is_a_clear_error_before_sumo_starts(tmp_path):
+    with pytest.raises(ValueError, match="arterial3.*grid2x2"):
+        make_network_env("arterial")
+    with pytest.raises(ValueError, match="make_network_env"):
+        tsc_kit.make_env(net_file=NETWORKS["grid2x2"])
+    with pytest.raises(ValueError, match="not both"):
+        make_network_env("arterial3", net_file=NETWORKS["grid2x2"])
+    with pytest.raises(TypeError, match="delta_t"):
+        make_network_env("arterial3", delta_time=5)
+    nodes = tmp_path / "plain.nod.xml"  # the kit's junction without its signal
+    nodes.write_text((scenario.ASSETS / "src" / "intersection.nod.xml").read_text().replace(
+        'type="traffic_light" tl="C"', 'type="priority"'))
+    plain = tmp_path / "plain.net.xml"
+    subprocess.run([str(binary("netconvert")), "-n", str(nodes), "-e", str(scenario.ASSETS / "src" /
+                    "intersection.edg.xml"), "-o", str(plain)], check=True, capture_output=True)
+    with pytest.raises(ValueError, match="no traffic light"):
+        make_network_env(net_file=plain)
+    env = make_network_env("arterial3", episode_s=20)
+    with pytest.raises(ValueError, match="no agent 'B7'.*A1"):
+        env.observation_space("B7")
+    env.reset(seed=1)
+    with pytest.raises(ValueError, match=r"no action for \['A3'\]"):
+        env.step({"A1": 0, "A2": 1})
+    with pytest.raises(ValueError, match=r"\['B7'\] are not live agents"):
+        env.step({"A1": 0, "A2": 1, "A3": 0, "B7": 1})
+    with pytest.raises(ValueError, match="agent 'A2' is not a green phase"):
+        env.step({"A1": 0, "A2": 2, "A3": 0})
+    with pytest.raises(TypeError, match="dict agent"):
+        env.step([0, 1, 0])
+    env.step({"A1": 0, "A2": 1, "A3": 0})  # the episode goes on after refused input
+    assert env.snapshots["A1"][-1].time_s == 5.0
+    env.close()
+
+
+def test_evaluate_runs_a_controller_per_signal_and_shares_functions(tmp_path):
+    rows, signals = tsc_kit.evaluate("max-pressure", net="arterial3", seeds=SEEDS, per_intersection=True,
+                                     episode_s=300)
+    assert list(rows.columns[:3]) == ["method", "traffic", "eval_seed"] and len(rows) == 2
+    assert list(signals["intersection"]) == ["A1", "A2", "A3"] * 2
+    for seed, group in signals.groupby("eval_seed"):  # the network's queue is the sum of the signals'
+        row = rows.set_index("eval_seed").loc[seed]
+        assert group["queue_length"].sum() == pytest.approx(row["queue_length"])
+        assert group["phase_switches"].sum() == row["phase_switches"]
+    assert rows.equals(tsc_kit.evaluate("max-pressure", net="arterial3", seeds=SEEDS, jobs=2, episode_s=300))
+    seen = []
+    hold = lambda snapshot: seen.append(snapshot.n_lanes) or 0
+    tsc_kit.evaluate(hold, net="grid2x2", seeds=SEEDS[:1], episode_s=20)
+    assert len(seen) == 4 * 4  # one shared function, asked by all four signals at each of 4 decisions
+    with pytest.raises(ValueError, match="per_intersection"):
+        tsc_kit.evaluate("lqf", seeds=SEEDS[:1], episode_s=20, per_intersection=True)
+
+
+def test_green_wave_offsets_follow_distance_over_speed():
+    env = make_network_env("arterial3", episode_s=20)
+    env.reset(seed=1)
+    policies = per_signal(as_policy("green-wave"), env.possible_agents)
+    for agent, policy in policies.items():
+        policy.reset(env.agent_view(agent))
+    offsets = {a: p._impl.offset_s for a, p in policies.items()}
+    assert offsets == {"A1": 0, "A2": 20, "A3": 45}  # 300 m and 600 m at 13.89 m/s, on the 5 s grid
+    assert {p._impl.wave_green for p in policies.values()} == {1}  # the east-west green
+    env.close()
+    green = lambda rows: rows.set_index("eval_seed")
+    wave = tsc_kit.evaluate("green-wave", net="arterial3", seeds=SEEDS[:1], episode_s=200)
+    fixed = tsc_kit.evaluate("fixed-time", net="arterial3", seeds=SEEDS[:1], episode_s=200)
+    assert not green(wave).drop(columns="method").equals(green(fixed).drop(columns="method"))
+
+
+def test_shared_policy_training_runs_and_evaluates_on_the_network():
+    model = tsc_kit.train_network("queue", "ppo", "arterial3", total_timesteps=240, eval_freq=120,
+                                  eval_seeds=SEEDS[:1], env_options={"episode_s": 40}, progress_bar=False,
+                                  n_steps=8, batch_size=24)
+    assert list(model.learning_curve["timesteps"]) == [0, 120, 240]
+    assert model.learning_curve["method"].unique().tolist() == ["ppo-queue"]
+    assert len(model.training_episodes) == 240 // (3 * 8)
+    rows = tsc_kit.evaluate(model, net="arterial3", seeds=SEEDS[:1], episode_s=40)
+    assert rows["throughput"].iloc[0] > 0
+    with pytest.raises(ValueError, match="train_agent"):
+        tsc_kit.train_network(net=None, total_timesteps=10)
+
+
+def test_shared_policy_needs_one_kind_of_signal(tmp_path):
+    env = make_network_env("arterial3", episode_s=20)
+    vec = shared_policy_env(env)
+    assert vec.num_envs == 3 and vec.observation_space == env.observation_space("A1")
+    obs = vec.reset()
+    assert obs.shape == (3, 19)
+    vec.step_async(np.array([0, 1, 0]))
+    obs, rewards, dones, infos = vec.step_wait()
+    assert obs.shape == (3, 19) and rewards.shape == (3,) and not dones.any()
+    vec.close()
+    env._observation_spaces["A2"] = tsc_kit.make_env().observation_space  # pretend A2 differed
+    env._observation_spaces["A2"] = type(env._observation_spaces["A2"])(0.0, 1.0, (23,), np.float32)
+    with pytest.raises(ValueError, match="same observation and action spaces"):
+        shared_policy_env(env)
+
+
+def test_metrics_of_a_network_episode_are_plausible():
+    env = make_network_env("grid2x2", seed=3, episode_s=300)
+    env.reset()
+    while env.agents:
+        _, _, _, _, infos = env.step(dict.fromkeys(env.agents, 0))
+    metrics = infos["G11"]
+    series = env.series()
+    assert metrics["throughput"] == series["throughput"].iloc[-1] > 0
+    assert pd.Series(series["signal"]).str.split().map(len).eq(4).all()  # every signal's state, every second
+    table = env.intersection_metrics()
+    assert table["halted_veh_s"].sum() == pytest.approx(metrics["queue_length"] * 300)
+    env.close()
