@@ -15,6 +15,7 @@ import sys
 from .controllers import CONTROLLERS
 from .env import EVAL_SEEDS
 from .experiments import add_reproduce
+from .network_study import add_network
 from .regimes import add_sweep
 from .scenario import MIXES
 
@@ -77,6 +78,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_evaluate(subparsers)
     add_reproduce(subparsers)
     add_sweep(subparsers)
+    add_network(subparsers)
     return parser
 
 
