@@ -1,5 +1,6 @@
 """The drawing, the frame recorder, the animation and the signal timeline (tsc_kit.render)."""
 
+import inspect
 import re
 
 import matplotlib
@@ -12,6 +13,7 @@ from matplotlib.figure import Figure
 
 import tsc_kit
 from tsc_kit import render
+from tsc_kit.network import make_network_env, network_file
 from tsc_kit.scenario import Intersection
 
 matplotlib.use("Agg")
@@ -201,3 +203,78 @@ def test_capture_needs_a_running_simulation():
     env.close()
     with pytest.raises(RuntimeError, match="no SUMO simulation"):
         render.capture_frame()
+
+
+# ----------------------------------------------------------------------------- networks
+ARTERIAL = network_file("arterial3")
+NETWORK_RUNNER = "possible_agents" in inspect.getsource(tsc_kit.episode)  # run_episode takes network envs
+
+
+def bar_colours(fig: Figure) -> list[str]:
+    return [to_hex(c) for c in collections(fig)[0].get_facecolor()]
+
+
+def test_draw_a_hand_made_network_frame():
+    xs = render._signals(str(ARTERIAL))
+    states = {"A1": xs[0].greens[0], "A2": xs[1].greens[1], "A3": xs[2].yellow(0, 1)}
+    lane = xs[1].in_lanes[0]
+    frame = render.make_frame([dict(lane=lane, speed=0.0), dict(lane=lane, speed=0.0, vclass="bus"),
+                               dict(lane=xs[0].out_lanes[0], speed=10.0)], time_s=42, signals=states)
+    fig = tsc_kit.draw_network(frame, net_file=ARTERIAL)
+    ax = fig.axes[0]
+    assert len(collections(fig)[1].get_paths()) == 3
+    expected = [render.SIGNAL_COLOURS[states[x.tl_id][link]]
+                for x in xs for link, _ in render._geometry(str(ARTERIAL), x.tl_id, -6.0).signal_bars]
+    assert bar_colours(fig) == expected and len(expected) == sum(len(s) for s in states.values())
+    assert sorted(t.get_text() for t in ax.texts) == ["A1: 0 queued", "A2: 2 queued", "A3: 0 queued"]
+    assert ax.get_title() == "t = 42 s"
+    assert ax.get_xlabel() == "x (m)" and ax.get_ylabel() == "y (m)"
+    assert len(fig.legends) == 1 and ax.get_legend() is None  # one legend, below the map
+    width, height = fig.get_size_inches()
+    assert width > 1.5 * height  # a west-east corridor: wide
+
+
+def test_draw_the_empty_network_at_first_greens(monkeypatch):
+    monkeypatch.setattr(render, "sumo_running", lambda: False)
+    fig = tsc_kit.draw_network(net_file=network_file("grid2x2"), queues=False)
+    xs = render._signals(str(network_file("grid2x2")))
+    assert [t.get_text() for t in fig.axes[0].texts] == ["G11", "G12", "G21", "G22"]
+    assert set(bar_colours(fig)) == {render.SIGNAL_COLOURS[s] for x in xs for s in x.greens[0]}
+    assert len(collections(fig)[1].get_paths()) == 0
+    with pytest.raises(ValueError, match="which network"):
+        tsc_kit.draw_network()
+
+
+def test_network_frames_hold_every_signal_and_animate():
+    env = make_network_env("arterial3", seed=3, traffic="heterogeneous", episode_s=20)
+    env.reset(seed=1)
+    with render.FrameRecorder() as recorder:
+        while env.agents:
+            env.step({a: k % 2 for k, a in enumerate(env.agents)})
+    frames = recorder.frames
+    assert [f.time_s for f in frames] == list(range(21))
+    assert all(list(f.signals) == env.possible_agents and f.signal == f.signals["A1"] for f in frames)
+    shown = [" ".join(f.signals[a] for a in env.possible_agents) for f in frames[1:]]
+    assert shown == list(env.series()["signal"])  # the states shown in each second, every signal
+    fig = tsc_kit.draw_network(env=env)  # the env's state now
+    assert len(collections(fig)[1].get_paths()) == frames[-1].n_vehicles > 0
+    assert fig.axes[0].get_title() == "t = 20 s"
+    other = short_env()
+    other.reset(seed=2)
+    frame = render.capture_frame(env=env)  # the network's episode replayed
+    assert frame.time_s == 20 and frame.veh_id == frames[-1].veh_id and frame.signals == frames[-1].signals
+    html = tsc_kit.animate_episode(frames, net_file=env.network.net_file, every=5)
+    assert html.data.count("data:image/png;base64") == 5  # seconds 0, 5, 10, 15, 20
+    assert "http" not in html.data
+    other.close()
+    env.close()
+
+
+@pytest.mark.skipif(not NETWORK_RUNNER, reason="run_episode does not run network envs yet")
+def test_record_a_network_episode():
+    env = make_network_env("grid2x2", seed=3, episode_s=20)
+    frames = render.record_episode(env, lambda snapshot: 1, seed=1, every_s=5)
+    assert [f.time_s for f in frames] == [0, 5, 10, 15, 20]
+    assert set(frames[-1].signals) == set(env.possible_agents)
+    assert env.actions[-1] == dict.fromkeys(env.possible_agents, 1)
+    env.close()

@@ -12,7 +12,7 @@ from .evaluate import evaluate
 from .experiments import PRESETS, reproduce
 from .metrics import METRICS
 from .plots import plot_all_series, plot_differences, plot_series
-from .render import FrameRecorder, animate_episode, draw_intersection, record_episode
+from .render import FrameRecorder, animate_episode, draw_intersection, draw_network, record_episode
 from .rewards import REWARDS, combine, score, score_table
 from .scenario import MIXES, Intersection
 from .state import Snapshot, observe
@@ -26,7 +26,7 @@ __all__ += ["CONTROLLERS", "Controller", "as_policy", "evaluate", "make_controll
 __all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_differences", "plot_series",
             "seed_table", "summary_stats", "summary_table"]
 __all__ += ["ALGO_DEFAULTS", "PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_agent", "train_dqn"]
-__all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "record_episode"]
+__all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "draw_network", "record_episode"]
 
 ENV_ID = "tsc_kit/Intersection-v0"
 if ENV_ID not in gym.registry:

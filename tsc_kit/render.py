@@ -4,16 +4,19 @@ SUMO's GUI does not exist in a notebook or on a server, so the kit draws the int
 with matplotlib: lanes and junction from the net file (sumolib), one signal bar per link at the stop
 lines, vehicles shaped by type (car, truck, bus, motorcycle) and coloured by speed.
 
-* :func:`capture_frame` reads the live simulation (or an env's own episode) into a :class:`Frame`
-  (positions, types, speeds and the signal state); :class:`FrameRecorder` captures one every
-  simulation second while an episode runs, and :func:`record_episode` runs a whole episode with a
-  policy and returns its frames. Frames outlive the simulation, so an episode can be replayed
-  after SUMO moved on.
-* :func:`draw_intersection` draws a frame (or an env's episode, or the live simulation);
-  :func:`animate_episode` turns frames into an animation that plays inside the notebook, offline.
+* :func:`capture_frame` reads the live simulation (or an env's own episode, single or network) into
+  a :class:`Frame` (positions, types, speeds and the state of every signal); :class:`FrameRecorder`
+  captures one every simulation second while an episode runs, and :func:`record_episode` runs a
+  whole episode with a policy and returns its frames. Frames outlive the simulation, so an episode
+  can be replayed after SUMO moved on.
+* :func:`draw_intersection` draws a frame (or an env's episode, or the live simulation) around one
+  signal, :func:`draw_network` the whole network of a :class:`tsc_kit.network.NetworkEnv`;
+  :func:`animate_episode` turns frames into an animation that plays inside the notebook, offline
+  (around one signal, or the whole network with ``net_file=``).
 * :func:`signal_runs` and :func:`plot_signal_timeline` show the greens and yellows second by second.
 
-Introduced in notebook 00 (drawing, animation) and notebook 01 (signal timeline, recording).
+Introduced in notebook 00 (drawing, animation), notebook 01 (signal timeline, recording) and
+notebook 08 (networks).
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from __future__ import annotations
 import itertools
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
@@ -33,7 +36,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 
 from .episode import run_episode
-from .scenario import HALTING_SPEED, NET_FILE, Intersection
+from .scenario import HALTING_SPEED, NET_FILE, Intersection, read_net
 from .sumo import StepHook, libsumo
 
 SPEED_CMAP = "RdYlGn"  # red = stopped, green = at the speed limit
@@ -50,6 +53,7 @@ class Frame:
 
     Per-vehicle arrays cover every vehicle in the network. ``x, y`` is the front bumper (SUMO's
     position), ``angle`` the heading in degrees clockwise from north (SUMO's convention).
+    ``signal`` is the state of one signal (the drawn one); ``signals`` that of every traffic light.
     """
 
     time_s: float
@@ -64,6 +68,7 @@ class Frame:
     speed: np.ndarray  # m/s
     length: np.ndarray  # m
     width: np.ndarray  # m
+    signals: dict[str, str] = field(default_factory=dict)  # every traffic light's id -> its state
 
     @property
     def n_vehicles(self) -> int:
@@ -75,15 +80,16 @@ class Frame:
         return np.array([halted.count(lane) for lane in lanes], dtype=int)
 
 
-def empty_frame(time_s: float = 0.0, signal: str = "") -> Frame:
+def empty_frame(time_s: float = 0.0, signal: str = "", signals: dict | None = None) -> Frame:
     """A frame with no vehicles (the roads only)."""
-    z = np.zeros(0)
-    return Frame(time_s, signal, (), (), (), (), z, z, z, z, z, z)
+    return make_frame([], time_s, signal, signals)
 
 
-def make_frame(vehicles: Sequence[dict], time_s: float = 0.0, signal: str = "") -> Frame:
+def make_frame(vehicles: Sequence[dict], time_s: float = 0.0, signal: str = "",
+               signals: dict | None = None) -> Frame:
     """A hand-made frame from dicts with keys x, y, angle, speed and optionally type, vclass,
-    length, width, lane, id; for tests and for drawing situations that SUMO did not produce."""
+    length, width, lane, id; for tests and for drawing situations that SUMO did not produce.
+    `signals` maps traffic-light ids to their states (a network's drawing reads them)."""
     sizes = {"passenger": (5.0, 1.8), "truck": (7.5, 2.4), "bus": (12.0, 2.5), "motorcycle": (2.2, 0.9)}
     classes = [v.get("vclass", "passenger") for v in vehicles]
     length, width = zip(*(sizes.get(c, sizes["passenger"]) for c in classes)) if vehicles else ((), ())
@@ -93,7 +99,7 @@ def make_frame(vehicles: Sequence[dict], time_s: float = 0.0, signal: str = "") 
                  tuple(v.get("type", c) for v, c in zip(vehicles, classes)), tuple(classes),
                  tuple(v.get("lane", "") for v in vehicles),
                  column("x", zeros), column("y", zeros), column("angle", zeros), column("speed", zeros),
-                 column("length", length), column("width", width))
+                 column("length", length), column("width", width), dict(signals or {}))
 
 
 def sumo_running() -> bool:
@@ -104,24 +110,30 @@ def sumo_running() -> bool:
         return False
 
 
-def capture_frame(tl_id: str | None = None, *, env=None) -> Frame:
-    """The live simulation as a :class:`Frame`: every vehicle, and the signal of `tl_id`
-    (the first traffic light if None). Needs a running simulation (after ``env.reset()``).
+def is_network(env) -> bool:
+    """True for a network env (:class:`tsc_kit.network.NetworkEnv`, one agent per signal)."""
+    return hasattr(env, "possible_agents")
 
-    With `env`, the frame of that env's own episode, whatever ran since: if another simulation took
-    libsumo over, the episode is replayed first (``env.resume()``); its time counts from the
-    episode's start, as the env's snapshots do."""
+
+def capture_frame(tl_id: str | None = None, *, env=None) -> Frame:
+    """The live simulation as a :class:`Frame`: every vehicle, the state of every signal, and
+    ``signal``, the state of `tl_id` (the first traffic light if None). Needs a running simulation
+    (after ``env.reset()``).
+
+    With `env` (a single or a network env), the frame of that env's own episode, whatever ran
+    since: if another simulation took libsumo over, the episode is replayed first
+    (``env.resume()``); its time counts from the episode's start, as the env's snapshots do."""
     if env is not None:
-        if not env.snapshots:
+        if not (any(env.snapshots.values()) if is_network(env) else env.snapshots):
             raise RuntimeError("this environment has no episode to show yet; call env.reset() first.")
         env.resume()
-        frame = capture_frame(env.intersection.tl_id)
+        frame = capture_frame(env.possible_agents[0] if is_network(env) else env.intersection.tl_id)
         return replace(frame, time_s=frame.time_s - env.begin_s)
     ls = libsumo()
     if not ls.simulation.isLoaded():
         raise RuntimeError("no SUMO simulation is running; call env.reset() first, or pass a Frame.")
+    lights = ls.trafficlight.getIDList()
     if tl_id is None:
-        lights = ls.trafficlight.getIDList()
         tl_id = lights[0] if lights else None
     v = ls.vehicle
     ids = tuple(v.getIDList())
@@ -139,6 +151,7 @@ def capture_frame(tl_id: str | None = None, *, env=None) -> Frame:
         speed=np.array([v.getSpeed(i) for i in ids], dtype=float),
         length=np.array([kinds[t][1] for t in types], dtype=float),
         width=np.array([kinds[t][2] for t in types], dtype=float),
+        signals={tl: ls.trafficlight.getRedYellowGreenState(tl) for tl in lights},
     )
 
 
@@ -175,8 +188,10 @@ def record_episode(env, policy, *, seed: int | None = None, every_s: int = 1,
                    steps: int | None = None) -> list[Frame]:
     """Run an episode of `policy` on `env` (:func:`tsc_kit.run_episode`: reset with `seed`, `steps`
     decisions, default the whole episode) and return its frames, one every `every_s` seconds
-    (notebook 00). `policy` is any kind the runner takes, e.g. ``lambda snapshot: 0``."""
-    recorder = FrameRecorder(every_s=every_s, tl_id=env.intersection.tl_id)
+    (notebook 00). `policy` is any kind the runner takes, e.g. ``lambda snapshot: 0``. On a network
+    env every signal follows `policy` (notebook 08); the frames hold every signal's state."""
+    tl_id = env.possible_agents[0] if is_network(env) else env.intersection.tl_id
+    recorder = FrameRecorder(every_s=every_s, tl_id=tl_id)
     run_episode(env, policy, seed=seed, steps=steps, hooks=[recorder])
     return recorder.frames
 
@@ -212,10 +227,11 @@ def compass(vector) -> str:
 
 
 @lru_cache(maxsize=8)
-def _geometry(net_file: str) -> _Geometry:
+def _roads(net_file: str):
+    """The sumolib net of `net_file`, its lanes (polygon, left boundary, is leftmost lane) and its
+    junction outlines: what every drawing of that net shares."""
     import sumolib
 
-    intersection = _intersection(net_file)
     net = sumolib.net.readNet(net_file, withInternal=True)
     lanes = []
     for edge in net.getEdges(withInternal=False):
@@ -226,6 +242,15 @@ def _geometry(net_file: str) -> _Geometry:
             lanes.append((poly, _offset(shape, w / 2), k == n - 1))
     junctions = tuple(np.array(node.getShape(), float) for node in net.getNodes()
                       if len(node.getShape()) >= 3 and node.getType() != "dead_end")
+    return net, tuple(lanes), junctions
+
+
+@lru_cache(maxsize=32)
+def _geometry(net_file: str, tl_id: str | None = None, bar_m: float = 1.6) -> _Geometry:
+    """The roads of `net_file` and the stop lines, signal bars and approaches of signal `tl_id`.
+    The bars reach `bar_m` up the lanes from the stop lines (negative: into the junction)."""
+    intersection = _intersection(net_file, tl_id)
+    net, lanes, junctions = _roads(net_file)
     stop_lines = {lid: np.array(net.getLane(lid).getShape(), float)[-2:] for lid in intersection.in_lanes}
     centre = np.mean([line[-1] for line in stop_lines.values()], axis=0)
     bars = []
@@ -237,7 +262,7 @@ def _geometry(net_file: str) -> _Geometry:
         for j, link in enumerate(links):
             s0, s1 = -w / 2 + j * w / len(links), -w / 2 + (j + 1) * w / len(links)
             p0, p1 = b + s0 * left, b + s1 * left
-            bars.append((link, np.array([p0, p1, p1 - 1.6 * d, p0 - 1.6 * d])))
+            bars.append((link, np.array([p0, p1, p1 - bar_m * d, p0 - bar_m * d])))
     approaches = {}
     for lane_id, (a, _) in stop_lines.items():
         approaches.setdefault(compass(a - centre), []).append(lane_id)
@@ -249,12 +274,17 @@ def _geometry(net_file: str) -> _Geometry:
         lateral = (ends - centre) - np.dot(ends - centre, axis) * axis  # the incoming lanes' side
         reach = float(np.dot(ends - centre, axis))
         labels.append((label, (axis, _unit(lateral), reach), tuple(lane_ids)))
-    return _Geometry(centre, tuple(lanes), junctions, tuple(bars), tuple(labels))
+    return _Geometry(centre, lanes, junctions, tuple(bars), tuple(labels))
 
 
-@lru_cache(maxsize=8)
-def _intersection(net_file: str) -> Intersection:
-    return Intersection.from_net(net_file)
+@lru_cache(maxsize=32)
+def _intersection(net_file: str, tl_id: str | None = None) -> Intersection:
+    return Intersection.from_net(net_file, tl_id)
+
+
+def _signals(net_file: str) -> tuple[Intersection, ...]:
+    """Every signal of a net, in the order of a network env's agents (sorted ids)."""
+    return tuple(_intersection(net_file, t) for t in sorted(t.getID() for t in read_net(net_file).getTrafficLights()))
 
 
 def phase_names(intersection: Intersection | None = None) -> list[str]:
@@ -318,40 +348,76 @@ def _bar_colours(signal: str, geometry: _Geometry) -> list[str]:
             for link, _ in geometry.signal_bars]
 
 
-class _Scene:
-    """The artists of one drawing; `update(frame)` moves the vehicles and switches the signals."""
+def _extent(geometry: _Geometry, margin_m: float = 15.0) -> tuple:
+    """The (x, y) limits that hold every lane of the net, with a margin."""
+    points = np.vstack([poly for poly, _, _ in geometry.lanes])
+    (x0, y0), (x1, y1) = points.min(axis=0) - margin_m, points.max(axis=0) + margin_m
+    return (x0, x1), (y0, y1)
 
-    def __init__(self, ax, intersection: Intersection, radius_m: float, queues: bool, legend: bool,
-                 colorbar: bool):
-        self.ax, self.x = ax, intersection
-        self.geometry = g = _geometry(str(intersection.net_file))
+
+def _fitted_size(limits, width: float = 9.0, height: float = 6.5) -> tuple[float, float]:
+    """A figure size in inches whose map has the aspect of `limits` (at most `width` x `height`),
+    with room for the title, the axes' labels, the colour bar and the legend."""
+    (x0, x1), (y0, y1) = limits
+    inches_per_m = min(width / (x1 - x0), height / (y1 - y0))
+    return inches_per_m * (x1 - x0) + 1.6, inches_per_m * (y1 - y0) + 1.5
+
+
+class _Scene:
+    """The artists of one drawing; `update(frame)` moves the vehicles and switches the signals.
+
+    One signal: the view `radius_m` around it, a queue box per approach. A network (`network`):
+    the whole net of `intersections`, axes in metres, every signal labelled with its id and queue.
+    Without `ax`, a new figure of `figsize` (default: the net's aspect).
+    """
+
+    def __init__(self, intersections: Sequence[Intersection], *, network: bool = False, ax=None,
+                 figsize=None, dpi: float | None = None, radius_m: float = 100.0, queues: bool = True,
+                 legend: bool = True, colorbar: bool = True):
+        self.xs, self.network, self.queues = tuple(intersections), network, queues
+        # a network's scale hides bars 1.6 m long: there they fill the junction's mouth, 6 m deep
+        self.geometries = [_geometry(str(x.net_file), x.tl_id, -6.0 if network else 1.6) for x in self.xs]
+        g = self.geometries[0]
+        c = g.centre
+        limits = _extent(g) if network else ((c[0] - radius_m, c[0] + radius_m), (c[1] - radius_m, c[1] + radius_m))
+        if ax is None:
+            ax = Figure(figsize=figsize or _fitted_size(limits), dpi=dpi, layout="constrained").add_subplot()
+        self.ax = ax
         ax.set_facecolor(GRASS)
-        for poly, _, _ in g.lanes:
+        for poly in [p for p, _, _ in g.lanes] + list(g.junctions):
             ax.add_patch(Polygon(poly, closed=True, facecolor=ROAD, edgecolor=ROAD, lw=0.5, zorder=1))
-        for poly in g.junctions:
-            ax.add_patch(Polygon(poly, closed=True, facecolor=ROAD, edgecolor=ROAD, lw=0.5, zorder=1))
+        scale = 0.4 if network else 1.0  # a network's smaller scale: thinner lines, no lane lines
         for _, boundary, leftmost in g.lanes:
-            style = dict(color="#f2c200", lw=1.2) if leftmost else dict(color=MARKING, lw=0.8, ls=(0, (4, 4)))
-            ax.plot(boundary[:, 0], boundary[:, 1], zorder=2, **style)
-        self.bars = PolyCollection([p for _, p in g.signal_bars], zorder=4, edgecolor="black", lw=0.3)
+            if leftmost:  # the centre line
+                ax.plot(boundary[:, 0], boundary[:, 1], zorder=2, color="#f2c200", lw=1.2 * scale)
+            elif not network:
+                ax.plot(boundary[:, 0], boundary[:, 1], zorder=2, color=MARKING, lw=0.8, ls=(0, (4, 4)))
+        self.bars = PolyCollection([p for geometry in self.geometries for _, p in geometry.signal_bars], zorder=4,
+                                   edgecolor="black", lw=0.3 * scale)
         ax.add_collection(self.bars)
         self.norm = Normalize(0.0, MAX_SPEED)
-        self.vehicles = PolyCollection([], cmap=SPEED_CMAP, norm=self.norm, edgecolor="black", lw=0.4,
+        self.vehicles = PolyCollection([], cmap=SPEED_CMAP, norm=self.norm, edgecolor="black", lw=0.4 * scale,
                                        zorder=5)
         ax.add_collection(self.vehicles)
-        self.queue_texts = []
-        if queues:
+        self.texts = []
+        box = dict(ha="center", va="center", fontsize=8, zorder=6, clip_on=True,
+                   bbox=dict(fc="white", ec="none", alpha=0.8))
+        if network:  # each signal's label in the corner between its north and east arms
+            self.texts = [ax.text(*(geometry.centre + 14), "", **{**box, "ha": "left", "va": "bottom"})
+                          for geometry in self.geometries]
+        elif queues:
             for _, (axis, side, reach), _ in g.approaches:
                 position = g.centre + (reach + 0.45 * (radius_m - reach)) * axis + 0.3 * radius_m * side
-                self.queue_texts.append(ax.text(*position, "", ha="center", va="center", fontsize=8,
-                                                zorder=6, clip_on=True,
-                                                bbox=dict(fc="white", ec="none", alpha=0.8)))
-        c = g.centre
-        ax.set_xlim(c[0] - radius_m, c[0] + radius_m)
-        ax.set_ylim(c[1] - radius_m, c[1] + radius_m)
+                self.texts.append(ax.text(*position, "", **box))
+        ax.set_xlim(*limits[0])
+        ax.set_ylim(*limits[1])
         ax.set_aspect("equal")
-        ax.set_xticks([])
-        ax.set_yticks([])
+        if network:
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m)")
+        else:
+            ax.set_xticks([])
+            ax.set_yticks([])
         self.title = ax.set_title("", fontsize=10)
         if colorbar:
             ax.figure.colorbar(self.vehicles, ax=ax, fraction=0.04, pad=0.02, label="speed (m/s)")
@@ -362,18 +428,41 @@ class _Scene:
                                                  ("bus", "bus", 12), ("motorcycle", "motorcycle", 2.2))]
             handles += [Line2D([], [], color=SIGNAL_COLOURS[s], lw=5, label=label)
                         for s, label in (("G", "green"), ("g", "green, yield"), ("y", "yellow"), ("r", "red"))]
-            ax.legend(handles=handles, loc="lower left", fontsize=7, ncol=2, framealpha=0.9)
+            if network:  # below the map, where it hides no road
+                ax.figure.legend(handles=handles, loc="outside lower center", fontsize=7, ncol=8, framealpha=0.9)
+            else:
+                ax.legend(handles=handles, loc="lower left", fontsize=7, ncol=2, framealpha=0.9)
 
     def update(self, frame: Frame, title: str | None = None) -> None:
         self.vehicles.set_verts(_vehicle_polygons(frame))
         self.vehicles.set_array(np.asarray(frame.speed, float))
-        self.bars.set_facecolor(_bar_colours(frame.signal, self.geometry))
-        for text, (label, _, lanes) in zip(self.queue_texts, self.geometry.approaches):
-            text.set_text(f"{label}: {int(frame.queues(lanes).sum())} queued")
+        states = [frame.signals.get(x.tl_id, "") if self.network else frame.signal for x in self.xs]
+        self.bars.set_facecolor([colour for state, geometry in zip(states, self.geometries)
+                                 for colour in _bar_colours(state, geometry)])
+        if self.network:
+            for text, x in zip(self.texts, self.xs):
+                text.set_text(f"{x.tl_id}: {int(frame.queues(x.in_lanes).sum())} queued" if self.queues else x.tl_id)
+        else:
+            for text, (label, _, lanes) in zip(self.texts, self.geometries[0].approaches):
+                text.set_text(f"{label}: {int(frame.queues(lanes).sum())} queued")
         if title is None:
-            title = f"t = {frame.time_s:.0f} s   {describe_signal(frame.signal, self.x)}" if frame.signal \
-                else f"t = {frame.time_s:.0f} s"
+            title = f"t = {frame.time_s:.0f} s   {describe_signal(frame.signal, self.xs[0])}" \
+                if frame.signal and not self.network else f"t = {frame.time_s:.0f} s"
         self.title.set_text(title)
+
+
+def _draw(frame: Frame | None, env, intersections: Sequence[Intersection], title: str | None, **scene) -> Figure:
+    """Draw `frame`; None draws `env`'s episode now if an `env` is given (:func:`capture_frame`), else
+    the live simulation if SUMO is running, else the empty roads (every signal at its first green)."""
+    if frame is None and env is not None:
+        frame = capture_frame(env=env)
+    elif frame is None:
+        x = intersections[0]
+        frame = capture_frame(x.tl_id) if sumo_running() else \
+            empty_frame(signal=x.greens[0], signals={y.tl_id: y.greens[0] for y in intersections})
+    drawing = _Scene(intersections, **scene)
+    drawing.update(frame, title)
+    return drawing.ax.figure
 
 
 def draw_intersection(frame: Frame | None = None, *, env=None, intersection: Intersection | None = None,
@@ -389,23 +478,44 @@ def draw_intersection(frame: Frame | None = None, *, env=None, intersection: Int
     approach. Pass `ax` to draw into an existing axes.
     """
     x = intersection or (env.intersection if env is not None else _intersection(str(NET_FILE)))
-    if frame is None and env is not None:
-        frame = capture_frame(env=env)
-    elif frame is None:
-        frame = capture_frame(x.tl_id) if sumo_running() else empty_frame(signal=x.greens[0])
-    if ax is None:
-        fig = Figure(figsize=figsize, layout="constrained")
-        ax = fig.add_subplot()
-    scene = _Scene(ax, x, radius_m, queues, legend, colorbar)
-    scene.update(frame, title)
-    return ax.figure
+    return _draw(frame, env, (x,), title, ax=ax, figsize=figsize, radius_m=radius_m, queues=queues,
+                 legend=legend, colorbar=colorbar)
+
+
+def _network_signals(env=None, net_file=None) -> tuple[Intersection, ...]:
+    """Every signal of `env`'s net, or of `net_file`."""
+    if env is not None:
+        return tuple(env.network.intersections) if is_network(env) else (env.intersection,)
+    if net_file is None:
+        raise ValueError("which network? Pass env= (a network env) or net_file=, e.g. env.network.net_file or "
+                         "tsc_kit.network.network_file('arterial3').")
+    return _signals(str(net_file))
+
+
+def draw_network(frame: Frame | None = None, *, env=None, net_file=None, ax=None, queues: bool = True,
+                 legend: bool = True, colorbar: bool = True, title: str | None = None, figsize=None) -> Figure:
+    """Draw a whole network of signals top-down and return the matplotlib Figure (notebook 08).
+
+    The net is `env`'s (a :class:`tsc_kit.network.NetworkEnv`) or `net_file`'s. `frame` is a
+    recorded :class:`Frame` (its ``signals`` give every signal's state); None draws `env`'s episode
+    now if an `env` is given, else the live simulation if SUMO is running, else the empty roads.
+    As in :func:`draw_intersection`, every signal's bars at its stop lines show its links' states
+    and vehicles are shaped by type and coloured by speed; each signal is labelled with its id and
+    the halting vehicles on its incoming lanes (``queues=False``: the id only). The axes are in
+    metres; the figure takes the network's aspect unless `figsize` is given.
+    """
+    return _draw(frame, env, _network_signals(env, net_file), title, network=True, ax=ax, figsize=figsize,
+                 queues=queues, legend=legend, colorbar=colorbar)
 
 
 def animate_episode(frames: Sequence[Frame], *, intersection: Intersection | None = None,
-                    every: int = 1, max_frames: int | None = 150, interval_ms: int = 150,
-                    radius_m: float = 100.0, dpi: int = 72, figsize=(5.6, 5.2), html: bool = True):
+                    net_file=None, every: int = 1, max_frames: int | None = 150, interval_ms: int = 150,
+                    radius_m: float = 100.0, dpi: int | None = None, figsize=None, html: bool = True):
     """An animation of recorded frames that plays inside the notebook (notebook 00).
 
+    Draws the view around `intersection` (the kit's by default; figure 5.6 x 5.2 in at 72 dpi), or
+    with `net_file` the whole network, every signal, as :func:`draw_network` does (at 90 dpi; notebook
+    08: ``animate_episode(record_episode(env, "max-pressure"), net_file=env.network.net_file)``).
     Uses every `every`-th frame, at most `max_frames` of them (the first ones), one per
     `interval_ms`. Returns an IPython HTML object with play/pause controls (matplotlib's
     ``to_jshtml``, made to work offline: :func:`offline_player`), or the matplotlib FuncAnimation
@@ -418,10 +528,13 @@ def animate_episode(frames: Sequence[Frame], *, intersection: Intersection | Non
         frames = frames[:max_frames]
     if not frames:
         raise ValueError("no frames to animate; record some with record_episode or FrameRecorder.")
-    x = intersection or _intersection(str(NET_FILE))
-    fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
-    scene = _Scene(fig.add_subplot(), x, radius_m, queues=True, legend=True, colorbar=True)
+    if net_file is not None:
+        scene = _Scene(_network_signals(net_file=net_file), network=True, figsize=figsize, dpi=dpi or 90)
+    else:
+        scene = _Scene((intersection or _intersection(str(NET_FILE)),), figsize=figsize or (5.6, 5.2),
+                       dpi=dpi or 72, radius_m=radius_m)
     scene.update(frames[0])
+    fig = scene.ax.figure
     fig.draw_without_rendering()  # settle the layout once, then freeze it: every frame has the same layout
     fig.set_layout_engine("none")
     animation = FuncAnimation(fig, lambda k: scene.update(frames[k]), frames=len(frames),
