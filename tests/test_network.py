@@ -9,8 +9,11 @@ from pettingzoo.test import parallel_api_test
 
 import tsc_kit
 from tsc_kit import scenario
+from tsc_kit.__main__ import main
 from tsc_kit.episode import as_policy, per_signal
 from tsc_kit.network import NETWORKS, make_network_env, shared_policy_env
+from tsc_kit.network_study import Study, run_study, write_tables
+from tsc_kit.network_study import run_study_task as evaluate_on_task
 from tsc_kit.scenario import NET_FILE, Network, write_demand
 from tsc_kit.sumo import binary
 
@@ -28,7 +31,7 @@ def test_passes_the_pettingzoo_parallel_api_test(net):
 def test_agents_are_the_signals_and_the_episode_ends_for_all(net, agents):
     env = make_network_env(net, seed=4, episode_s=50)
     obs, infos = env.reset()
-    assert env.possible_agents == env.agents == agents and infos["A1" if net == "arterial3" else "G11"]["episode_seed"] == 4
+    assert env.possible_agents == env.agents == agents and infos[agents[0]]["episode_seed"] == 4
     for k in range(10):
         obs, rewards, terms, truncs, infos = env.step({a: k % 2 for a in env.agents})
     assert env.agents == [] and all(truncs.values()) and not any(terms.values())
@@ -195,3 +198,24 @@ def test_metrics_of_a_network_episode_are_plausible():
     table = env.intersection_metrics()
     assert table["halted_veh_s"].sum() == pytest.approx(metrics["queue_length"] * 300)
     env.close()
+
+
+def test_command_line_runs_networks_and_studies(capsys, tmp_path):
+    assert main(["evaluate", "green-wave", "--net", "arterial3", "--seeds", "1000000", "--episode-s", "20"]) == 0
+    assert "network arterial3" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        main(["evaluate", "lqf", "--net", "corridor"])
+    assert "arterial3" in capsys.readouterr().err
+
+
+def test_a_study_runs_on_the_task_path_and_its_tables_come_from_its_csvs(tmp_path):
+    study = Study(traffics=("heterogeneous",), controllers=("lqf", "green-wave"), rewards=("queue",),
+                  algo="ppo", total_timesteps=48, eval_seeds=(1_000_000,), episode_s=20)
+    rows, signals = run_study(study, tmp_path, jobs=2, progress=False)
+    assert list(rows["method"]) == ["ppo-queue", "lqf", "green-wave"] and len(signals) == 3 * 3
+    serial = evaluate_on_task(("lqf", "heterogeneous", None), study)
+    assert serial["rows"].equals(rows[rows["method"] == "lqf"].reset_index(drop=True).astype(serial["rows"].dtypes))
+    written = (tmp_path / "tables.md").read_text()
+    assert "shared PPO (queue)" in written and "backlog" in written and "A3 queue" in written
+    (tmp_path / "tables.md").unlink()
+    assert write_tables(tmp_path).read_text() == written

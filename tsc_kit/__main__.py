@@ -40,6 +40,9 @@ def add_evaluate(subparsers) -> None:
                         "(default: %(default)s; -1: every core)")
     p.add_argument("--episode-s", type=int, default=1000,
                    help="simulated seconds per episode (default: %(default)s, as in the paper)")
+    p.add_argument("--net", default=None, metavar="NETWORK",
+                   help="run on a shipped network of signals (arterial3, grid2x2): a controller per signal, "
+                        "a model shared by all; the metrics are the network's (default: the kit's intersection)")
     p.add_argument("--markdown", action="store_true",
                    help="print the summary as a markdown table, the best per metric in **bold**")
     p.add_argument("--csv", metavar="FILE", help="also write the per-episode rows to FILE (CSV)")
@@ -51,18 +54,23 @@ def run_evaluate(args: argparse.Namespace) -> int:
 
     from .episode import as_policy
     from .evaluate import evaluate
+    from .network import network_file
     from .tables import markdown_table, summary_table
 
     for policy in args.policies:  # every name is checked before any simulation starts
         as_policy(policy)
+    where = {"net": args.net} if args.net else {}
+    if args.net:
+        network_file(args.net)  # an unknown network lists the shipped ones
     results = pd.concat([evaluate(policy, traffic=args.traffic, seeds=args.seeds, jobs=args.jobs,
-                                  episode_s=args.episode_s) for policy in args.policies],
+                                  episode_s=args.episode_s, **where) for policy in args.policies],
                         ignore_index=True)
     with pd.option_context("display.width", 200, "display.max_columns", 20):
         print(results.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
     print()
     table = summary_table(results, bold=args.markdown)  # ** is markdown's bold: plain text without it
-    print(f"{args.traffic} traffic, {len(args.seeds)} seed(s), {args.episode_s} s episodes")
+    print(f"{args.traffic} traffic, {len(args.seeds)} seed(s), {args.episode_s} s episodes"
+          + (f", network {args.net}" if args.net else ""))
     print(markdown_table(table) if args.markdown else table.to_string())
     if args.csv:
         results.to_csv(args.csv, index=False)
