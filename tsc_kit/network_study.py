@@ -34,7 +34,7 @@ class Study:
     rewards: tuple[str, ...] = ("momentum", "queue")
     algo: str = "dqn"
     total_timesteps: int = 30_000  # decisions of all signals: 10,000 per signal on the arterial
-    train_seeds: tuple[int, ...] = (0,)
+    train_seeds: tuple[int, ...] = (0, 1, 2)
     eval_seeds: tuple[int, ...] = EVAL_SEEDS[:5]
     episode_s: int = 1000
 
