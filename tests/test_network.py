@@ -219,3 +219,17 @@ def test_a_study_runs_on_the_task_path_and_its_tables_come_from_its_csvs(tmp_pat
     assert "shared PPO (queue)" in written and "backlog" in written and "A3 queue" in written
     (tmp_path / "tables.md").unlink()
     assert write_tables(tmp_path).read_text() == written
+
+
+def test_a_users_network_from_its_sumocfg_with_its_begin_time(tmp_path):
+    network = Network.from_net(NETWORKS["grid2x2"])
+    write_demand(tmp_path / "city.rou.xml", 5, network, scenario.MIXES["homogeneous"], 300, begin_s=7200)
+    (tmp_path / "city.sumocfg").write_text(f"""<configuration><input>
+        <net-file value="{NETWORKS['grid2x2']}"/><route-files value="city.rou.xml"/></input>
+        <time><begin value="7200"/></time></configuration>""")
+    env = make_network_env(sumocfg=tmp_path / "city.sumocfg", episode_s=300)
+    assert env.begin_s == 7200 and env.traffic == "route file" and env.possible_agents == list(network.tl_ids)
+    rows = tsc_kit.evaluate("max-pressure", sumocfg=tmp_path / "city.sumocfg", seeds=SEEDS[:1], episode_s=300)
+    assert rows["throughput"].iloc[0] > 0 and rows["traffic"].iloc[0] == "route file"
+    with pytest.raises(ValueError, match=r"first departs at 72\d\d s. Pass begin_s="):
+        make_network_env(net_file=NETWORKS["grid2x2"], route_file=tmp_path / "city.rou.xml", episode_s=300)

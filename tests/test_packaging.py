@@ -79,7 +79,9 @@ def test_wheel_carries_assets_and_results_but_not_figures(wheel):
                    "tsc_kit/sumo_assets/vtypes.xml", "tsc_kit/sumo_assets/src/intersection.nod.xml",
                    "tsc_kit/results/paper/homogeneous.csv", "tsc_kit/results/paper/run.json",
                    "tsc_kit/results/paper/series_homogeneous.csv.gz", "tsc_kit/results/paper/tables.md",
-                   "tsc_kit/results/paper/checkpoints/homogeneous/dqn-momentum_seed0.zip"):
+                   "tsc_kit/results/paper/checkpoints/homogeneous/dqn-momentum_seed0.zip",
+                   "tsc_kit/sumo_assets/arterial3/arterial3.net.xml", "tsc_kit/sumo_assets/grid2x2/src/grid2x2.tll.xml",
+                   "tsc_kit/results/networks/arterial3/network.csv", "tsc_kit/results/networks/grid2x2/tables.md"):
         assert needed in names, needed
     shipped = {p.relative_to(ROOT).as_posix() for p in (ROOT / "results" / "paper" / "checkpoints").rglob("*.zip")}
     assert {"tsc_kit/" + p for p in shipped} <= names  # every shipped checkpoint
@@ -122,6 +124,12 @@ def test_unpacked_wheel_runs_an_episode_and_reads_the_shipped_results(unpacked, 
             assert steps < 100
         env.close()
         assert "throughput" in info, sorted(info)
+        network = tsc_kit.make_network_env("arterial3", episode_s=10)
+        network.reset(seed=0)
+        while network.agents:
+            network.step(dict.fromkeys(network.agents, 0))
+        network.close()
+        assert paths.SHIPPED_NETWORKS.is_relative_to(inside)
 
         rows = shipped.load_rows("homogeneous")
         assert len(rows) > 0

@@ -20,3 +20,4 @@ def _installed_or_repository(*parts: str) -> Path:
 ASSETS = _installed_or_repository("sumo_assets")  # nets, vehicle types, programs (their sources too)
 SHIPPED_RESULTS = _installed_or_repository("results", "paper")  # the reproduction the kit ships
 SHIPPED_REGIMES = _installed_or_repository("results", "regimes")  # the demand-regime sweep it ships
+SHIPPED_NETWORKS = _installed_or_repository("results", "networks")  # the network studies it ships
