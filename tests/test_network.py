@@ -210,7 +210,7 @@ def test_command_line_runs_networks_and_studies(capsys, tmp_path):
 
 def test_a_study_runs_on_the_task_path_and_its_tables_come_from_its_csvs(tmp_path):
     study = Study(traffics=("heterogeneous",), controllers=("lqf", "green-wave"), rewards=("queue",),
-                  algo="ppo", total_timesteps=48, eval_seeds=(1_000_000,), episode_s=20)
+                  algo="ppo", total_timesteps=48, train_seeds=(0,), eval_seeds=(1_000_000,), episode_s=20)
     rows, signals = run_study(study, tmp_path, jobs=2, progress=False)
     assert list(rows["method"]) == ["ppo-queue", "lqf", "green-wave"] and len(signals) == 3 * 3
     serial = evaluate_on_task(("lqf", "heterogeneous", None), study)
