@@ -21,7 +21,6 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 
-from . import sumo
 from .scenario import NET_FILE, Intersection
 from .simulation import TRAIN_SEEDS_BELOW, SignalSimulation
 from .state import Snapshot, observe
@@ -90,18 +89,6 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
         if truncated:
             info.update(self._finish())
         return observe(now), reward, False, truncated, info
-
-    def resume(self) -> bool:
-        """Take the simulation back after another one replaced it: this episode again (same seed),
-        its actions replayed to where it was, so snapshots, rewards and metrics are exactly as before
-        (the kit's episodes are deterministic). True if it had to replay, False if nothing was lost."""
-        if sumo.owns(self) or not self.snapshots:
-            return False
-        actions, seed = list(self.actions), self.episode_seed
-        self.reset(seed=seed)
-        for action in actions:
-            self.step(action)
-        return True
 
 
 ENV_KEYWORDS = tuple(inspect.signature(TrafficSignalEnv.__init__).parameters)[1:]  # reward, traffic, seed, ...

@@ -24,7 +24,6 @@ import numpy as np
 import pandas as pd
 from pettingzoo import ParallelEnv
 
-from . import sumo
 from .scenario import NETS, Network, read_net
 from .simulation import SignalSimulation
 from .state import Snapshot, observe
@@ -144,16 +143,6 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
         terminations = dict.fromkeys(observations, False)
         truncations = dict.fromkeys(observations, done)
         return observations, rewards, terminations, truncations, infos
-
-    def resume(self) -> bool:
-        """Take the simulation back after another one replaced it (see TrafficSignalEnv.resume)."""
-        if sumo.owns(self) or not self.actions:
-            return False
-        actions, seed = list(self.actions), self.episode_seed
-        self.reset(seed=seed)
-        for step in actions:
-            self.step(step)
-        return True
 
     def render(self):
         raise NotImplementedError("draw a network with tsc_kit.draw_network(env=env) or animate its frames.")

@@ -180,6 +180,18 @@ class SignalSimulation:
         due = completed + len(running) + len(pending)
         return lost / due if due else 0.0
 
+    def resume(self) -> bool:
+        """Take the simulation back after another one replaced it: this episode again (same seed),
+        its actions replayed to where it was, so snapshots, rewards and metrics are exactly as before
+        (the kit's episodes are deterministic). True if it had to replay, False if nothing was lost."""
+        if sumo.owns(self) or self.episode_seed is None:
+            return False
+        actions, seed = list(self.actions), self.episode_seed
+        self.reset(seed=seed)
+        for action in actions:
+            self.step(action)
+        return True
+
     # ------------------------------------------------------------------ results
     def metrics(self) -> dict[str, float]:
         """The metrics of the episode so far (final once the episode is over)."""
