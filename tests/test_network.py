@@ -1,5 +1,7 @@
 """Networks of signals: the PettingZoo env, its demand, evaluation, the green wave and shared-policy training."""
 
+import json
+import shutil
 import subprocess
 
 import numpy as np
@@ -8,7 +10,7 @@ import pytest
 from pettingzoo.test import parallel_api_test
 
 import tsc_kit
-from tsc_kit import scenario
+from tsc_kit import paths, scenario
 from tsc_kit.__main__ import main
 from tsc_kit.episode import as_policy, per_signal
 from tsc_kit.network import NETWORKS, make_network_env, shared_policy_env
@@ -18,6 +20,7 @@ from tsc_kit.scenario import NET_FILE, Network, write_demand
 from tsc_kit.sumo import binary
 
 SEEDS = [1_000_000, 1_000_001]
+slow = pytest.mark.slow
 
 
 @pytest.mark.parametrize("net", sorted(NETWORKS))
@@ -233,3 +236,41 @@ def test_a_users_network_from_its_sumocfg_with_its_begin_time(tmp_path):
     assert rows["throughput"].iloc[0] > 0 and rows["traffic"].iloc[0] == "route file"
     with pytest.raises(ValueError, match=r"first departs at 72\d\d s. Pass begin_s="):
         make_network_env(net_file=NETWORKS["grid2x2"], route_file=tmp_path / "city.rou.xml", episode_s=300)
+
+
+# ----------------------------------------------------------------------------- the shipped studies
+def shipped_study(net: str) -> tuple[Study, pd.DataFrame]:
+    folder = paths.SHIPPED_NETWORKS / net
+    given = json.loads((folder / "study.json").read_text())
+    return Study(**{k: tuple(v) if isinstance(v, list) else v for k, v in given.items()}), \
+        pd.read_csv(folder / "network.csv")
+
+
+def same_rows(fresh: pd.DataFrame, shipped: pd.DataFrame) -> None:
+    shipped = shipped.reset_index(drop=True)
+    assert list(fresh["eval_seed"]) == list(shipped["eval_seed"])
+    for metric in tsc_kit.METRICS:
+        assert np.array_equal(fresh[metric].to_numpy(float), shipped[metric].to_numpy(float)), metric
+
+
+@pytest.mark.parametrize("net", sorted(NETWORKS))
+def test_shipped_study_tables_are_rebuilt_from_their_csvs(net, tmp_path):
+    folder = paths.SHIPPED_NETWORKS / net
+    for name in ("network.csv", "intersections.csv", "study.json"):
+        shutil.copy(folder / name, tmp_path / name)
+    assert write_tables(tmp_path).read_text() == (folder / "tables.md").read_text()
+
+
+@pytest.mark.parametrize("net", sorted(NETWORKS))
+def test_a_shipped_controller_row_is_regenerated(net):
+    study, rows = shipped_study(net)
+    fresh = evaluate_on_task(("green-wave", "heterogeneous", None), study)["rows"]
+    same_rows(fresh, rows[(rows["method"] == "green-wave") & (rows["traffic"] == "heterogeneous")])
+
+
+@slow
+def test_a_shipped_shared_agent_row_is_regenerated():
+    study, rows = shipped_study("arterial3")
+    fresh = evaluate_on_task(("dqn-momentum", "homogeneous", 1), study)["rows"]
+    same_rows(fresh, rows[(rows["method"] == "dqn-momentum") & (rows["traffic"] == "homogeneous")
+                          & (rows["train_seed"] == 1)])
