@@ -199,3 +199,27 @@ class TestLessons:
         says(capsys, ex.lesson07_own_sweep(tmp_path, rows), False)  # no regimes.csv there
         rows.to_csv(tmp_path / "regimes.csv", index=False)
         says(capsys, ex.lesson07_own_sweep(tmp_path, rows), True)
+
+    def test_lesson08_offset(self, capsys):
+        env = tsc_kit.make_network_env("arterial3")
+        says(capsys, ex.lesson08_offset(None, env), False)
+        says(capsys, ex.lesson08_offset(40, env), False)  # two rounded legs
+        says(capsys, ex.lesson08_offset(43.2, env), False)  # not rounded to the decisions
+        says(capsys, ex.lesson08_offset(45, env), True)
+
+    def test_lesson08_busiest(self, capsys):
+        by_signal = pd.DataFrame({"method": "lqf", "eval_seed": [1, 1, 1, 2, 2, 2],
+                                  "intersection": ["A1", "A2", "A3"] * 2, "queue_length": [3, 2, 1, 3, 5, 1]})
+        says(capsys, ex.lesson08_busiest("max-pressure", by_signal.assign(method="max-pressure"), "A2"), False)
+        says(capsys, ex.lesson08_busiest("actuated", by_signal, "A2"), False)  # the table is another controller's
+        says(capsys, ex.lesson08_busiest("lqf", by_signal, "A1"), False)
+        says(capsys, ex.lesson08_busiest("lqf", by_signal, "A2"), True)
+
+    def test_lesson08_grid_agent(self, capsys):
+        results = pd.DataFrame({"method": ["dqn-momentum", "max-pressure"], "waiting_time_s": [20.0, 13.6]})
+        grid = pd.DataFrame({"intersection": ["G11", "G12", "G21", "G22"]})
+        arterial = pd.DataFrame({"intersection": ["A1", "A2", "A3"]})
+        says(capsys, ex.lesson08_grid_agent("arterial3", results, arterial, None), False)
+        says(capsys, ex.lesson08_grid_agent("grid2x2", results, arterial, False), False)
+        says(capsys, ex.lesson08_grid_agent("grid2x2", results, grid, None), False)
+        says(capsys, ex.lesson08_grid_agent("grid2x2", results, grid, False), True)

@@ -356,5 +356,61 @@ def lesson07_own_sweep(folder, rows) -> bool:
                   "the folder needs the regimes.csv a sweep writes")
 
 
+
+# ----------------------------------------------------------------------------- lesson 08
+@_check
+def lesson08_offset(offset_a3_s, env) -> bool:
+    """08.1: the green-wave offset of A3, computed by hand from the corridor's geometry."""
+    from .controllers import GreenWave
+
+    wave = GreenWave()
+    wave.reset(env.agent_view("A3"))
+    expected = wave.offset_s
+    if offset_a3_s is None:
+        return report(False, "", "divide A3's distance east of A1 (m) by the speed limit (m/s), then round to "
+                                 "whole decisions of 5 s")
+    if not np.isclose(float(offset_a3_s), expected):
+        if 40 <= float(offset_a3_s) < expected and not float(offset_a3_s) % 5:
+            hint = "round the whole travel time from A1, not each leg: 600 m / 13.89 m/s first, then to 5 s"
+        elif abs(float(offset_a3_s) - 600 / 13.89) < 1:
+            hint = "right travel time; a signal changes only at a decision: round it to a multiple of 5 s"
+        else:
+            hint = "A3 stands where['A3'][0] - where['A1'][0] metres east of A1; divide by speed, round to 5 s"
+        return report(False, "", hint)
+    return report(True, f"A3 starts its plan {expected} s after A1 (600 m at 13.89 m/s = 43.2 s)", "")
+
+
+@_check
+def lesson08_busiest(controller, by_signal, busiest) -> bool:
+    """08.2: another controller per intersection, and its busiest signal."""
+    if controller == "max-pressure":
+        return report(False, "", 'pick another controller: "lqf", "actuated", "fixed-time" or "green-wave"')
+    methods = set(by_signal["method"])
+    if methods != {controller}:
+        return report(False, "", f"the table holds {sorted(methods)}: evaluate {controller!r} with "
+                                 "per_intersection=True and run the cell again")
+    queues = by_signal.groupby("intersection")["queue_length"].mean()
+    expected = queues.idxmax()
+    ok = busiest == expected
+    return report(ok, f"{controller}: the longest mean queue is at {expected} ({queues.max():.2f} vehicles)",
+                  "busiest = the intersection with the largest mean queue_length over the seeds")
+
+
+@_check
+def lesson08_grid_agent(net, results, by_signal, beats) -> bool:
+    """08.3: a shared agent trained and evaluated on the 2 x 2 grid, against Max Pressure."""
+    if net != "grid2x2":
+        return report(False, "", 'set grid = "grid2x2" and run the cell again')
+    signals = sorted(set(by_signal["intersection"]))
+    if signals != ["G11", "G12", "G21", "G22"]:
+        return report(False, "", f"the evaluation ran on {signals}: evaluate with net=grid")
+    waiting = results.groupby("method")["waiting_time_s"].mean()
+    agent = next(m for m in waiting.index if m != "max-pressure")
+    expected = bool(waiting[agent] < waiting["max-pressure"])
+    ok = beats is not None and bool(beats) == expected
+    return report(ok, f"on 4 signals: {agent} waits {waiting[agent]:.1f} s, Max Pressure "
+                      f"{waiting['max-pressure']:.1f} s", "beats = True if the agent's mean waiting_time_s "
+                                                          "is below Max Pressure's")
+
 CHECKS = {name: fn for name, fn in globals().items() if name.startswith("lesson")}
 __all__ = ["CHECKS", "report", *CHECKS]
