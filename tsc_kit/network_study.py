@@ -21,7 +21,7 @@ import pandas as pd
 from .env import EVAL_SEEDS
 from .evaluate import evaluate
 from .experiments import run_tasks
-from .tables import label, markdown_table, summary_table
+from .tables import label, markdown_table, paired_difference, summary_table
 
 
 @dataclass(frozen=True)
@@ -110,6 +110,24 @@ def write_tables(out: str | Path) -> Path:
         per = per.apply(lambda c: c / 1000.0 if "CO2" in c.name else c).round(2)
         per.index = pd.Index([label(m, labels) for m in per.index], name="Method")
         lines += [f"## {traffic}: signal by signal (mean over episodes)", "", markdown_table(per), ""]
+    lines += ["## Paired differences", "",
+              "Mean of the first minus the second, paired on the evaluation demands (each agent averaged over its "
+              "training seeds), with the 95 % bootstrap interval (`tsc_kit.tables.paired_difference`); an interval "
+              "that excludes 0 is a difference beyond the demand's own variation.", "",
+              "| traffic | first | second | metric | difference [95 % interval] |", "|---|---|---|---|:---:|"]
+    algo = study["algo"]
+    pairs = [(f"{algo}-momentum", f"{algo}-queue"), (f"{algo}-momentum", "max-pressure"),
+             ("green-wave", "fixed-time")]
+    per_trip = rows.assign(co2_per_trip_g=rows["co2_g"] / rows["throughput"])
+    for traffic, df in per_trip.groupby("traffic", sort=False):
+        for a, b in pairs:
+            if not {a, b} <= set(df["method"]):
+                continue
+            for metric in ("waiting_time_s", "delay_s", "co2_per_trip_g"):
+                d = paired_difference(df, a, b, metric)
+                lines.append(f"| {traffic} | {label(a, labels)} | {label(b, labels)} | {metric} | "
+                             f"{d['difference']:+.2f} [{d['low']:+.2f}, {d['high']:+.2f}] |")
+    lines.append("")
     path = out / "tables.md"
     path.write_text("\n".join(lines))
     return path

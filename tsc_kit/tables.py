@@ -45,6 +45,7 @@ LABELS = {  # method -> row name in the tables (the paper's, where the paper has
     "lqf": "Longest Queue",
     "fixed-time": "Fixed time (Webster)",
     "actuated": "SUMO actuated",
+    "green-wave": "Green wave (fixed time + offsets)",
 }
 STYLES = {  # method -> (colour, line style) in every figure of the kit, in both traffic mixes
     "dqn-waiting": ("#8c564b", "-"),
@@ -59,6 +60,7 @@ STYLES = {  # method -> (colour, line style) in every figure of the kit, in both
     "dqn-co2": ("#e377c2", "-"),
     "ppo-momentum": ("#d62728", ":"),
     "ppo-co2": ("#e377c2", ":"),
+    "green-wave": ("#393b79", ":"),
 }
 WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
 PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
