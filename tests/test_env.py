@@ -232,7 +232,8 @@ def test_bad_input_is_refused_before_sumo_starts(kwargs, message, tmp_path):
     with pytest.raises((ValueError, FileNotFoundError), match=message):
         tsc_kit.make_env(**kwargs)
     assert sumo._owner is owner_before, "no simulation was started or closed"
-    assert set(Path(tempfile.gettempdir()).glob("tsc_kit_*")) == before, "nothing was written"
+    new = set(Path(tempfile.gettempdir()).glob("tsc_kit_*")) - before  # (a collected env may remove its own)
+    assert not new, f"nothing was written, but {new} appeared"
 
 
 @pytest.mark.parametrize("content, message", [
