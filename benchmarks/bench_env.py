@@ -26,15 +26,22 @@ from tsc_kit.scenario import PROTECTED_LEFT
 
 
 def plain_episode(env, route_file: str, signals: list[str] | None = None, seed: int = 0) -> float:
-    """Plain libsumo stepping of env's files; with `signals`, the same signal states replayed second by second."""
+    """Plain libsumo stepping of env's files; with `signals` (one string per second: the states of
+    every signal, joined by spaces, as env.series() holds them), those states replayed as they change.
+    `env` is a single or a network env (bench_network.py uses this too)."""
     import libsumo
 
+    tl_ids = list(getattr(env, "possible_agents", [])) or [env.intersection.tl_id]
     start = time.perf_counter()
-    sumo.start(["-n", str(env.intersection.net_file), "-r", route_file, "--begin", f"{env.begin_s:g}",
+    sumo.start(["-n", str(env.scene.net_file), "-r", route_file, "--begin", f"{env.begin_s:g}",
                 "--seed", str(seed), "--no-step-log", "--no-warnings", "--time-to-teleport", "-1"], owner="benchmark")
+    shown = [None] * len(tl_ids)
     for k in range(env.episode_s):
         if signals is not None:
-            libsumo.trafficlight.setRedYellowGreenState(env.intersection.tl_id, signals[k])
+            for i, state in enumerate(signals[k].split(" ")):
+                if state != shown[i]:
+                    libsumo.trafficlight.setRedYellowGreenState(tl_ids[i], state)
+                    shown[i] = state
         libsumo.simulationStep()
     elapsed = time.perf_counter() - start
     sumo.close()
@@ -42,33 +49,41 @@ def plain_episode(env, route_file: str, signals: list[str] | None = None, seed: 
 
 
 def env_episode(env, seed: int) -> float:
+    """A whole episode of random actions (every agent's, on a network env)."""
     rng = np.random.default_rng(seed)
     start = time.perf_counter()
     env.reset(seed=seed)
-    truncated = False
-    while not truncated:
-        _, _, _, truncated, _ = env.step(int(rng.integers(env.action_space.n)))
+    if hasattr(env, "possible_agents"):
+        while env.agents:
+            env.step({a: int(rng.integers(env.action_space(a).n)) for a in env.agents})
+    else:
+        truncated = False
+        while not truncated:
+            _, _, _, truncated, _ = env.step(int(rng.integers(env.action_space.n)))
     return time.perf_counter() - start
 
 
-def compare(name: str, env, repeats: int) -> None:
+def compare(name: str, env, repeats: int) -> tuple[float, float]:
+    """Print the three medians and the two ratios side by side; returns the ratios."""
     seed = tsc_kit.EVAL_SEEDS[0]
     env_times, plain_times, replay_times = [], [], []
     for _ in range(repeats):  # interleaved, so all three see the same machine load
         env_times.append(env_episode(env, seed))
         route_file = ",".join(map(str, env.route_files)) or str(env._workdir / "demand.rou.xml")  # that episode's
-        signals = list(env.series()["signal"])  # what the signal showed, second by second
+        signals = list(env.series()["signal"])  # what the signals showed, second by second
         plain_times.append(plain_episode(env, route_file, seed=seed))
         replay_times.append(plain_episode(env, route_file, signals, seed=seed))
     env.close()
     env_s, plain_s = statistics.median(env_times), statistics.median(plain_times)
     replay_s = statistics.median(replay_times)
     print(f"{name}")
-    print(f"  plain libsumo stepping, static program : {plain_s:.3f} s (median of {repeats})")
-    print(f"  plain libsumo, the env's signal replayed: {replay_s:.3f} s (same traffic as the env)")
-    print(f"  tsc_kit env, random actions, metrics on: {env_s:.3f} s")
-    print(f"  ratio env / plain static program       : {env_s / plain_s:.2f}x (target <= 1.3x)")
-    print(f"  ratio env / plain with the same signal : {env_s / replay_s:.2f}x (the kit's own overhead)")
+    print(f"  plain libsumo stepping, static program(s): {plain_s:.3f} s (median of {repeats})")
+    print(f"  plain libsumo, the env's signals replayed: {replay_s:.3f} s (same traffic as the env)")
+    print(f"  tsc_kit env, random actions, metrics on  : {env_s:.3f} s")
+    print(f"  ratio env / plain static program(s)      : {env_s / plain_s:.2f}x (target <= 1.3x)")
+    print(f"  ratio env / plain with the same signals  : {env_s / replay_s:.2f}x (the kit's own overhead)",
+          flush=True)
+    return env_s / plain_s, env_s / replay_s
 
 
 def main() -> None:
