@@ -46,6 +46,9 @@ LABELS = {  # method -> row name in the tables (the paper's, where the paper has
     "fixed-time": "Fixed time (Webster)",
     "actuated": "SUMO actuated",
     "green-wave": "Green wave (fixed time + offsets)",
+    "dqn-co2": "DQN-CO2",
+    "ppo-momentum": "PPO-MBRF",
+    "ppo-co2": "PPO-CO2",
 }
 STYLES = {  # method -> (colour, line style) in every figure of the kit, in both traffic mixes
     "dqn-waiting": ("#8c564b", "-"),

@@ -80,7 +80,7 @@ NET_ARCH = (64, 64)  # every algorithm: two hidden layers of 64, ReLU (PPO and A
 EVAL_FREQ = 10_000  # Table I: evaluation every 10,000 steps
 CURVE_SEEDS = EVAL_SEEDS[:3]  # held-out demand seeds of the learning curve
 _SET_BY_TRAIN_DQN = ("self", "policy", "env", "device", "_init_setup_model", "env_options", "algo_options", "algo")
-_NOT_SAVED = ["learning_curve", "training_episodes", "train_seconds"]  # kept out of the .zip files
+_NOT_SAVED = ["learning_curve", "training_episodes", "train_seconds", "untrained_weights"]  # kept out of the .zip files
 
 
 @contextlib.contextmanager
@@ -144,6 +144,15 @@ def _recorder(eval_freq: int, checkpoint_dir: Path | None, name: str):
     return Recorder()
 
 
+def _normalized(env, gamma: float):
+    """`env` (a gymnasium env or an SB3 VecEnv) with its rewards scaled by a running return std."""
+    from stable_baselines3.common.monitor import Monitor
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecNormalize
+
+    venv = env if isinstance(env, VecEnv) else DummyVecEnv([lambda: Monitor(env)])
+    return VecNormalize(venv, norm_obs=False, norm_reward=True, gamma=gamma)
+
+
 def forget_last_observation(model) -> None:
     """Make the model's next ``learn()`` start with ``env.reset()``: its simulation is gone.
 
@@ -171,7 +180,7 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
                 eval_seeds: Sequence[int] = CURVE_SEEDS, checkpoint_dir: str | Path | None = None,
                 save_path: str | Path | None = None, progress_bar: bool = True,
                 torch_threads: int | None = 1, verbose: int = 0, env_options: dict | None = None,
-                **algo_options):
+                normalize_reward: bool = False, **algo_options):
     """Train a stable-baselines3 agent (``"dqn"``, ``"ppo"`` or ``"a2c"``) on the kit's env; the model.
 
     Defaults: :data:`ALGO_DEFAULTS` (DQN: the paper's Table I; PPO and A2C: written down there).
@@ -181,12 +190,19 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
     greedily on `eval_seeds` (held out, >= 1,000,000): ``model.learning_curve`` holds one row per
     (timesteps, eval_seed) with the metric columns, ``model.training_episodes`` one row per training
     episode (its demand seed, return and metrics). ``eval_seeds=()`` skips the evaluation.
+    ``model.untrained_weights`` is the policy's state before the first step (its untrained self).
 
     `checkpoint_dir` keeps a ``.zip`` of the model at every evaluation point, `save_path` the
     final model (pass either to :func:`tsc_kit.evaluate`, which finds the algorithm in the file).
     `env_options` go to :func:`tsc_kit.make_env` for training and evaluation alike (e.g.
     ``{"episode_s": 200}``); other keywords override the defaults or go to the algorithm itself
     (an unknown one is a TypeError naming the closest, before SUMO starts).
+
+    ``normalize_reward=True`` trains on the reward divided by a running estimate of the standard
+    deviation of the discounted return (stable-baselines3's ``VecNormalize``, rewards only: the
+    observations, the policy and the reported returns stay as they are). Not in the paper: rewards
+    of a few hundred per step (``co2``, ``waiting``) otherwise leave DQN's Q-values far from the
+    Huber loss's linear zone, and the agents often never leave one constant action (results/collapse).
     Training starts SUMO in this process, replacing any simulation open here.
     """
     import stable_baselines3
@@ -218,6 +234,8 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
         reward_name = env.reward_name
     method = f"{algo}-{reward_name}"
     options = {**ALGO_DEFAULTS[algo], **algo_options}
+    if normalize_reward:
+        env = _normalized(env, options["gamma"])
     optimizer = {"fused": True} if algo != "a2c" else {}  # Adam's fused kernel; A2C runs RMSprop
     policy_kwargs = {"net_arch": list(NET_ARCH), "activation_fn": torch.nn.ReLU,
                      "optimizer_kwargs": optimizer, **options.pop("policy_kwargs", {})}
@@ -232,6 +250,7 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
         start = time.perf_counter()
         model.learn(int(total_timesteps), callback=recorder, progress_bar=progress_bar)
         model.train_seconds = time.perf_counter() - start
+        model.untrained_weights = recorder.snapshots[0][1]  # its start: "did it learn?" compares with it
         env.close()
         forget_last_observation(model)  # the evaluation below replaces the simulation
 

@@ -1,0 +1,234 @@
+"""The report of a study, written from its CSVs only: tables, "k of n learned", paired comparisons, verdicts.
+
+Every sentence that says a method wins, a claim holds or a difference is separated is produced here
+from the tables, never typed by hand: :func:`write_report` turns a study's folder
+(:mod:`tsc_kit.study`) into ``report.md``, ``pairs.csv`` and, for studies that check the paper,
+``claims.csv``; ``tests/test_report.py`` regenerates the shipped reports and compares them.
+
+The rules, in one place:
+
+* only the agents that learned (:func:`tsc_kit.study.learned`) enter a table or a comparison, and
+  every table says how many of how many that is;
+* intervals include the variation between training seeds and between demands
+  (:func:`tsc_kit.stats.difference_interval`); "separated" means that interval excludes 0;
+* under a backlog, totals and per-trip figures favour a policy that keeps vehicles out of the
+  network: no winner is declared on CO2 or throughput when either method left vehicles waiting to
+  enter (:data:`BACKLOG_VEHICLES`), and the backlog is printed beside it.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import stats
+from .study import KEYS, Study, from_declaration, learned_counts
+from .tables import TABLE_COLUMNS, markdown_table
+
+BACKLOG_VEHICLES = 1.0  # a mean backlog at or above this many vehicles makes totals unlike
+LARGER_BETTER = {"throughput"}
+BACKLOG_BLIND = {"co2_g", "co2_per_trip_g", "throughput"}  # the metrics a backlog flatters
+NAMES = {"waiting_time_s": ("waiting time", "s"), "queue_length": ("queue", "vehicles"),
+         "throughput": ("throughput", "vehicles"), "travel_time_s": ("travel time", "s"),
+         "co2_g": ("CO2", "g"), "co2_per_trip_g": ("CO2 per completed trip", "g"), "delay_s": ("delay", "s"),
+         "backlog": ("backlog", "vehicles")}
+COLUMNS = (*(c for c, *_ in TABLE_COLUMNS), "co2_per_trip_g", "backlog")
+
+
+def with_per_trip(rows: pd.DataFrame) -> pd.DataFrame:
+    """Add ``co2_per_trip_g``: under a backlog the total CO2 favours whoever keeps vehicles out."""
+    return rows.assign(co2_per_trip_g=rows["co2_g"] / rows["throughput"].where(rows["throughput"] > 0))
+
+
+def usable(rows: pd.DataFrame) -> pd.DataFrame:
+    """The rows a table may use: controllers, and the agents that learned."""
+    return rows[rows["learned"].fillna(True).astype(bool)] if "learned" in rows else rows
+
+
+def scenario_name(net: str, traffic: str, level: float) -> str:
+    where = "" if net == "intersection" else f"{net}, "
+    return f"{where}{traffic}" + ("" if level == 1.0 else f", demand x{level:g}")
+
+
+def load(out: str | Path) -> tuple[Study, pd.DataFrame, pd.DataFrame]:
+    """A study folder's declaration, rows (with ``co2_per_trip_g``) and agents."""
+    out = Path(out)
+    study = from_declaration(json.loads((out / "run.json").read_text())["study"])
+    rows = pd.read_csv(out / f"{study.name}.csv", dtype={"net": str})
+    rows = with_per_trip(rows.astype({"train_seed": "Int64", "learned": "boolean"}))
+    agents = pd.read_csv(out / "agents.csv", dtype={"net": str}).astype({"train_seed": "Int64"})
+    return study, rows, agents
+
+
+# ----------------------------------------------------------------------------- tables
+def _decimals(metric: str) -> int:
+    return {c: d for c, _, d, _ in TABLE_COLUMNS}.get(metric, 1)
+
+
+def scenario_table(study: Study, rows: pd.DataFrame, agents: pd.DataFrame) -> pd.DataFrame:
+    """One scenario: a row per method, "mean [95 % interval]" per metric over the learned agents'
+    seeds and the demands (controllers: the demands), with "k of n" agents learned."""
+    counts = learned_counts(agents).set_index("method")
+    table = {}
+    for name in dict.fromkeys(rows["method"]):
+        mine = usable(rows[rows["method"] == name])
+        n = counts.loc[name] if name in counts.index else None
+        cells = {"agents learned": "-" if n is None else f"{int(n['learned'])} of {int(n['agents'])}"}
+        for metric in COLUMNS:
+            if metric not in rows:
+                continue
+            if mine.empty:
+                cells[NAMES[metric][0]] = "-"
+                continue
+            ci = stats.mean_interval(mine, name, metric)
+            d = _decimals(metric)
+            cells[NAMES[metric][0]] = f"{ci['mean']:.{d}f} [{ci['low']:.{d}f}, {ci['high']:.{d}f}]"
+        table[study.label(name)] = cells
+    frame = pd.DataFrame.from_dict(table, orient="index")
+    frame.index.name = "Method"
+    return frame
+
+
+# ----------------------------------------------------------------------------- comparisons
+def compare(rows: pd.DataFrame, a: str, b: str, metric: str) -> dict:
+    """One paired comparison a - b on `metric` in one scenario, over learned agents, with the backlogs."""
+    every, rows = rows, usable(rows)
+    out = {"a": a, "b": b, "metric": metric, "agents_a": _agents(every, a), "agents_b": _agents(every, b), "difference": np.nan, "low": np.nan, "high": np.nan,
+           "separated": False, "bootstrap_low": np.nan, "bootstrap_high": np.nan,
+           "seeds_a": rows.loc[rows["method"] == a, "train_seed"].nunique(),
+           "seeds_b": rows.loc[rows["method"] == b, "train_seed"].nunique(),
+           "backlog_a": rows.loc[rows["method"] == a, "backlog"].mean(),
+           "backlog_b": rows.loc[rows["method"] == b, "backlog"].mean()}
+    present = set(rows["method"])
+    if a in present and b in present:
+        ci = stats.difference_interval(rows, a, b, metric)
+        low, high = stats.two_stage_bootstrap(rows, a, b, metric)
+        out.update(difference=ci["difference"], low=ci["low"], high=ci["high"], separated=bool(ci["separated"]),
+                   bootstrap_low=low, bootstrap_high=high)
+    return out
+
+
+def _agents(rows: pd.DataFrame, name: str) -> int:
+    """How many agents (training seeds) a method has; 0 for a controller."""
+    return int(rows.loc[rows["method"] == name, "train_seed"].nunique())
+
+
+def verdict(p: dict, label=str) -> str:
+    """The sentence of one comparison, from its numbers (the only place such sentences are made)."""
+    a, b, metric = label(p["a"]), label(p["b"]), p["metric"]
+    what, unit = NAMES.get(metric, (metric, ""))
+    if np.isnan(p["difference"]):
+        gone = [x for x, n, k in ((a, p["seeds_a"], p["agents_a"]), (b, p["seeds_b"], p["agents_b"])) if k and not n]
+        return f"{a} vs {b}, {what}: not compared (no agent of {' or '.join(gone)} learned)."
+    d = _decimals(metric) + 1
+    numbers = f"{p['difference']:+.{d}f} {unit} [{p['low']:+.{d}f}, {p['high']:+.{d}f}]"
+    if not p["separated"]:
+        return f"{a} and {b} cannot be told apart on {what}: {a} - {b} = {numbers}."
+    backlog = max(p["backlog_a"], p["backlog_b"])
+    if metric in BACKLOG_BLIND and backlog >= BACKLOG_VEHICLES:
+        return (f"{a} - {b} on {what} = {numbers}, but with a backlog ({a} {p['backlog_a']:.1f}, {b} "
+                f"{p['backlog_b']:.1f} vehicles never entered) that is no like-for-like comparison: no winner.")
+    better = (p["difference"] > 0) == (metric in LARGER_BETTER)
+    winner, loser = (a, b) if better else (b, a)
+    word = "higher" if metric in LARGER_BETTER else "lower"
+    return f"{winner} has {word} {what} than {loser}, separated: {a} - {b} = {numbers}."
+
+
+def pairs_table(study: Study, rows: pd.DataFrame) -> pd.DataFrame:
+    """Every declared pair x metric in every scenario, with its verdict."""
+    out = []
+    for (net, traffic, level), group in rows.groupby(list(KEYS), sort=False):
+        for a, b in study.pairs:
+            for metric in study.pair_metrics:
+                p = compare(group, a, b, metric)
+                out.append({"net": net, "traffic": traffic, "demand_scale": level, **p,
+                            "verdict": verdict(p, study.label)})
+    return pd.DataFrame(out)
+
+
+def claims_table(study: Study, rows: pd.DataFrame) -> pd.DataFrame:
+    """The paper's claims (:mod:`tsc_kit.claims`) in every demand level of the kit's intersection,
+    on the agents that learned."""
+    from .claims import check_claims
+
+    parts = []
+    mine = usable(rows[rows["net"] == "intersection"])
+    for level, group in mine.groupby("demand_scale", sort=True):
+        by_traffic = {t: g.drop(columns=[*KEYS]) for t, g in group.groupby("traffic")}
+        parts.append(check_claims(by_traffic, labels=dict(study.labels)).assign(demand_scale=level))
+    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+
+
+# ----------------------------------------------------------------------------- the report
+def report_lines(out: str | Path) -> list[str]:
+    """``report.md`` of a study folder, as lines (also writes ``pairs.csv`` and ``claims.csv``)."""
+    out = Path(out)
+    study, rows, agents = load(out)
+    run = json.loads((out / "run.json").read_text())
+    trained = [m for m in study.methods if m.trained]
+    options = dict(study.train_options)
+    lines = [f"# Study `{study.name}`", "", study.purpose + ("." if study.purpose and not study.purpose.endswith(".")
+                                                            else ""), "",
+             f"Written by `tsc_kit.report.write_report` from `{study.name}.csv` and `agents.csv`: every number and "
+             "verdict below comes from those files. Intervals are 95 % and include the variation between training "
+             "seeds and between evaluation demands (`tsc_kit.stats`); only agents that learned enter a table.", ""]
+    if trained:
+        lines += [f"Agents: {study.total_timesteps:,} training steps each, training seeds {list(study.train_seeds)}"
+                  + (f", training options {options}" if options else "") + f"; {len(study.eval_seeds)} held-out "
+                  f"evaluation demands per policy; episodes of {study.scenarios[0].episode_s} s.", ""]
+    if run.get("cells_missing"):
+        lines += [f"**Incomplete**: {len(run['cells_missing'])} cells have not run yet.", ""]
+    if trained and len(agents):
+        counts = learned_counts(agents)
+        total = int(counts["learned"].sum()), int(counts["agents"].sum())
+        lines += ["## Did the agents learn?", "",
+                  f"{total[0]} of {total[1]} agents learned. An agent did not learn when its greedy episodes equal, "
+                  "demand by demand, those of a constant action or of its own untrained start "
+                  "(`tsc_kit.study.learned`); `agents.csv` says which and why. Curve change: the median over the "
+                  "seeds of the last change of the learning curve's delay (near 0: it had flattened).", "",
+                  "| scenario | method | learned | not learned: why | curve change |", "|---|---|---|---|---|"]
+        for (net, traffic, level, name), group in agents.groupby([*KEYS, "method"], sort=False):
+            whys = group.loc[~group["learned"], "why_not"].value_counts()
+            why = ", ".join(f"{n} {w}" for w, n in whys.items()) or "-"
+            change = group["curve_last_change"].median()
+            lines.append(f"| {scenario_name(net, traffic, level)} | {study.label(name)} | "
+                         f"{int(group['learned'].sum())} of {len(group)} | {why} | "
+                         f"{'-' if np.isnan(change) else f'{change:+.0%}'} |")
+        lines.append("")
+    for (net, traffic, level), group in rows.groupby(list(KEYS), sort=False):
+        lines += [f"## {scenario_name(net, traffic, level)}", "",
+                  markdown_table(scenario_table(study, group, agents[(agents["net"] == net)
+                                                                     & (agents["traffic"] == traffic)
+                                                                     & np.isclose(agents["demand_scale"], level)])),
+                  ""]
+    if study.pairs:
+        pairs = pairs_table(study, rows)
+        pairs.to_csv(out / "pairs.csv", index=False)
+        lines += ["## Paired comparisons", "",
+                  "a - b on the same evaluation demands, 95 % interval over training seeds and demands; "
+                  f"separated when it excludes 0. Under a backlog (a mean of {BACKLOG_VEHICLES:g} vehicle or more "
+                  "never entered) no winner is declared on CO2 or throughput.", ""]
+        for (net, traffic, level), group in pairs.groupby(list(KEYS), sort=False):
+            lines += [f"**{scenario_name(net, traffic, level)}**", ""]
+            lines += [f"- {v}" for v in group["verdict"]]
+            lines.append("")
+    if study.claims:
+        claims = claims_table(study, rows)
+        claims.to_csv(out / "claims.csv", index=False)
+        mark = {True: "holds", False: "does not hold", None: "-"}
+        lines += ["## The paper's claims", "", "On the agents that learned; `seeds`: for how many training seeds it "
+                  "holds.", "", "| demand | traffic | claim | paper | here | seeds |", "|---|---|---|---|---|---|"]
+        lines += [f"| x{r.demand_scale:g} | {r.traffic} | {r.claim} | {mark[r.paper]} | {mark[r.here]} | {r.seeds} |"
+                  for r in claims.itertuples()]
+        lines.append("")
+    return lines
+
+
+def write_report(out: str | Path) -> Path:
+    """Write ``report.md`` (and ``pairs.csv``, ``claims.csv``) into the study folder `out`."""
+    path = Path(out) / "report.md"
+    path.write_text("\n".join(report_lines(out)))
+    return path
