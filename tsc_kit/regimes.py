@@ -24,7 +24,7 @@ from .env import EVAL_SEEDS
 from .paths import SHIPPED_REGIMES
 from .report import usable, with_per_trip
 from .stats import difference_interval
-from .study import Study, grid, run_study
+from .study import Method, Study, grid, run_study
 from .tables import label, style
 
 CONTROLLERS = ("max-pressure", "lqf", "fixed-time", "actuated")
@@ -58,6 +58,30 @@ SWEEP_PRESETS = {
                          "the shipped results/regimes: heterogeneous traffic at three demand levels, 90 agents "
                          "(5 training seeds x 6 methods x 3 levels) and the four controllers"),
 }
+
+
+EXPLORING = (("exploration_initial_eps", 1.0), ("exploration_final_eps", 0.05), ("exploration_fraction", 0.2))
+
+
+def collapse_study(train_seeds=range(5), steps: int = 20_000, n_eval: int = 10) -> Study:
+    """Why do agents stay on one constant action? DQN on four rewards with Table I as it stands, with the
+    reward normalized (``normalize_reward=True``) and, for co2 and waiting, with more exploration
+    (epsilon 1.0 -> 0.05 over the first 20 %), heterogeneous traffic at the kit's demand."""
+    methods, pairs, labels = [], [], []
+    for reward in ("momentum", "queue", "co2", "waiting"):
+        name = f"dqn-{reward}"
+        methods += [Method(name, "dqn", reward), Method(f"{name}+norm", "dqn", reward, NORMALIZED)]
+        labels += [(name, f"DQN-{reward}, Table I"), (f"{name}+norm", f"DQN-{reward}, normalized reward")]
+        pairs.append((f"{name}+norm", name))
+        if reward in ("co2", "waiting"):
+            methods.append(Method(f"{name}+explore", "dqn", reward, EXPLORING))
+            labels.append((f"{name}+explore", f"DQN-{reward}, more exploration"))
+            pairs.append((f"{name}+explore", name))
+    return Study("collapse", grid(("heterogeneous",)), tuple(methods), train_seeds=tuple(train_seeds),
+                 eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=steps, curve_every=steps // 4, pairs=tuple(pairs),
+                 pair_metrics=("delay_s", "phase_switches"), labels=tuple(labels), preset="collapse",
+                 purpose="reward scale and exploration against collapse to a constant action: DQN, 20,000 steps, "
+                         "heterogeneous traffic at the kit's demand")
 
 
 def sweep(preset: str | Study = "smoke", out: str | Path = "runs/regimes", jobs: int = 1, scheduler=None,

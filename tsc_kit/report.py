@@ -80,7 +80,7 @@ def scenario_table(study: Study, rows: pd.DataFrame, agents: pd.DataFrame) -> pd
         for metric in COLUMNS:
             if metric not in rows:
                 continue
-            if mine.empty:
+            if mine[metric].isna().all():  # no agent learned, or no trip completed
                 cells[NAMES[metric][0]] = "-"
                 continue
             ci = stats.mean_interval(mine, name, metric)
@@ -102,7 +102,7 @@ def compare(rows: pd.DataFrame, a: str, b: str, metric: str) -> dict:
            "seeds_b": rows.loc[rows["method"] == b, "train_seed"].nunique(),
            "backlog_a": rows.loc[rows["method"] == a, "backlog"].mean(),
            "backlog_b": rows.loc[rows["method"] == b, "backlog"].mean()}
-    present = set(rows["method"])
+    present = set(rows.dropna(subset=[metric])["method"])
     if a in present and b in present:
         ci = stats.difference_interval(rows, a, b, metric)
         low, high = stats.two_stage_bootstrap(rows, a, b, metric)
@@ -122,7 +122,8 @@ def verdict(p: dict, label=str) -> str:
     what, unit = NAMES.get(metric, (metric, ""))
     if np.isnan(p["difference"]):
         gone = [x for x, n, k in ((a, p["seeds_a"], p["agents_a"]), (b, p["seeds_b"], p["agents_b"])) if k and not n]
-        return f"{a} vs {b}, {what}: not compared (no agent of {' or '.join(gone)} learned)."
+        why = f"no agent of {' or '.join(gone)} learned" if gone else f"no {what} to compare"
+        return f"{a} vs {b}, {what}: not compared ({why})."
     d = _decimals(metric) + 1
     numbers = f"{p['difference']:+.{d}f} {unit} [{p['low']:+.{d}f}, {p['high']:+.{d}f}]"
     if not p["separated"]:

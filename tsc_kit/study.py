@@ -143,6 +143,7 @@ class Study:
     claims: bool = False  # check the paper's claims (lesson 05) in each scenario
     purpose: str = ""
     labels: tuple[tuple[str, str], ...] = ()  # method -> row name, beside tsc_kit.LABELS
+    preset: str = ""  # the name of its size (smoke, class, full...), if it has one
 
     def __post_init__(self):
         object.__setattr__(self, "methods", tuple(method(m) for m in self.methods))
@@ -479,6 +480,9 @@ def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), w
                    "train_steps_per_s": round(study.total_timesteps / t["train_s"], 1) if t["train_s"] else None}
                   for t in tasks]).astype({"train_seed": "Int64"}).to_csv(out / "tasks.csv", index=False)
     missing = [c.key for c in cells if c not in done]
+    if np.isnan(wall_s) and (out / "run.json").is_file():  # rewritten from the cells: keep the run's own record
+        before = json.loads((out / "run.json").read_text())
+        wall_s, where = before.get("wall_s", wall_s), before.get("ran_on", where)
     (out / "run.json").write_text(json.dumps(run_info(study, wall_s, where, tasks, missing), indent=1) + "\n")
     return rows
 
@@ -522,7 +526,11 @@ def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = ()
     from importlib.metadata import version
 
     packages = ("tsc_kit", "stable-baselines3", "torch", "gymnasium", "eclipse-sumo", "libsumo", "numpy")
-    return {"study": declaration(study), "eval_seeds": list(study.eval_seeds), "curve_seeds": list(study.curve_seeds),
+    preset = {"name": study.preset or study.name, "total_timesteps": study.total_timesteps,
+              "train_seeds": list(study.train_seeds), "n_eval_seeds": len(study.eval_seeds),
+              "n_curve_seeds": len(study.curve_seeds), "eval_freq": study.curve_every,
+              "episode_s": study.scenarios[0].episode_s, "purpose": study.purpose}
+    return {"study": declaration(study), "preset": preset, "wall_s": round(wall_s, 1), "eval_seeds": list(study.eval_seeds), "curve_seeds": list(study.curve_seeds),
             "wall_s_this_run": round(wall_s, 1), "wall_s_cells": round(sum(t["wall_s"] for t in tasks), 1),
             "ran_on": where, "cells_missing": list(missing),
             "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(),

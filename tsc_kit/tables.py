@@ -10,9 +10,9 @@ gives it one colour and line style in every figure.
 * :func:`seed_means`, :func:`seed_stats` / :func:`seed_table`: the paper's averaging, mean +- std
   over training seeds of each seed's mean over its evaluation episodes;
 * :func:`paper_stats` / :func:`paper_table`: the paper's Tables I and II, to compare;
-* :func:`interval` and :func:`paired_difference`: 95 % bootstrap confidence intervals (scipy) of a
-  method's mean and of the difference between two methods on the same evaluation demands;
-  :func:`interval_table` is Tables I/II with intervals;
+* :func:`interval`: a 95 % bootstrap interval (scipy BCa) of the mean of a list of numbers;
+  :func:`paired_difference` and :func:`interval_table`: the seed-aware intervals of :mod:`tsc_kit.stats`
+  (training seeds and demands both vary) of a difference between two methods and of Tables I/II;
 * :func:`markdown_table`: any of them as markdown. Introduced in notebook 03.
 """
 
@@ -181,34 +181,35 @@ def interval(values: Sequence[float], seed: int = 0) -> tuple[float, float]:
     return float(result.confidence_interval.low), float(result.confidence_interval.high)
 
 
-def paired_difference(rows: pd.DataFrame, a: str, b: str, metric: str, seed: int = 0) -> dict:
+def paired_difference(rows: pd.DataFrame, a: str, b: str, metric: str) -> dict:
     """Mean of `a` minus mean of `b` on `metric`, paired on the evaluation demands, with its 95 % interval.
 
-    For every evaluation seed both methods are averaged over their training seeds, and the
-    difference is bootstrapped over the evaluation seeds they share (the paired unit: the same
-    demand for both). It shows whether a difference is there beyond the demand's own variation;
-    the spread over training seeds is in each method's own :func:`interval`.
+    The interval counts the training seed as the unit: it includes the variation between training
+    seeds and between demands (:func:`tsc_kit.stats.difference_interval`). Keys: difference, low,
+    high, demands, seeds_a, seeds_b, separated (the interval excludes 0).
     """
-    per_demand = rows[rows["method"].isin([a, b])].groupby(["method", "eval_seed"])[metric].mean().unstack("method")
-    per_demand = per_demand.dropna()
-    if a not in per_demand or b not in per_demand or per_demand.empty:
-        raise ValueError(f"no evaluation demand has both {a!r} and {b!r}.")
-    low, high = interval((per_demand[a] - per_demand[b]).to_numpy(), seed)
-    return {"difference": float((per_demand[a] - per_demand[b]).mean()), "low": low, "high": high,
-            "demands": len(per_demand)}
+    from .stats import difference_interval
+
+    present = set(rows["method"])
+    if a not in present or b not in present:
+        raise ValueError(f"no evaluation demand has both {a!r} and {b!r} (methods here: {sorted(present)}).")
+    return difference_interval(rows, a, b, metric)
 
 
 def interval_table(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
-    """Tables I/II with 95 % intervals: "mean [low, high]" of each seed's mean (DQN) or episode (controllers)."""
-    means = seed_means(rows)
-    table = pd.DataFrame(index=pd.Index([label(m, labels) for m in dict.fromkeys(means["method"])], name="Method"))
+    """Tables I/II with 95 % intervals: "mean [low, high]" over training seeds and demands
+    (:func:`tsc_kit.stats.mean_interval`; controllers: over the demands)."""
+    from .stats import mean_interval
+
+    methods = list(dict.fromkeys(rows["method"]))
+    table = pd.DataFrame(index=pd.Index([label(m, labels) for m in methods], name="Method"))
     for column, header, decimals, _ in TABLE_COLUMNS:
-        if column not in means:
+        if column not in rows:
             continue
         cells = []
-        for _, group in means.groupby("method", sort=False):
-            low, high = interval(group[column].to_numpy())
-            cells.append(f"{group[column].mean():.{decimals}f} [{low:.{decimals}f}, {high:.{decimals}f}]")
+        for m in methods:
+            ci = mean_interval(rows, m, column)
+            cells.append(f"{ci['mean']:.{decimals}f} [{ci['low']:.{decimals}f}, {ci['high']:.{decimals}f}]")
         table[header] = cells
     return table
 
