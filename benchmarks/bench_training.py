@@ -22,25 +22,31 @@ from dataclasses import replace
 from joblib import Parallel, delayed
 
 import tsc_kit
-from tsc_kit.experiments import PRESETS, Task, grid_tasks, reproduce, run_task
+from tsc_kit.experiments import PRESETS, reproduce
+from tsc_kit.study import Cell, Scenario, method, run_cell
 
 
-def timed_tasks(tasks: list[Task], preset, jobs: int) -> tuple[list[dict], float]:
+def timed_tasks(cells: list[Cell], study, jobs: int) -> tuple[list[dict], float]:
     start = time.perf_counter()
-    results = Parallel(n_jobs=jobs, backend="loky")(delayed(run_task)(t, preset) for t in tasks)
+    results = Parallel(n_jobs=jobs, backend="loky")(delayed(run_cell)(c, study) for c in cells)
     return results, time.perf_counter() - start
+
+
+def agent(seed: int) -> Cell:
+    return Cell(Scenario("homogeneous"), method("dqn-momentum"), seed)
 
 
 def estimate_s(preset, jobs: int, steps_per_s: float, episode_s: float, controller_episode_s: float,
                task_overhead_s: float) -> float:
     """Wall time of a preset: its tasks, longest first, each to the process that frees up first."""
-    curve_points = preset.total_timesteps // preset.eval_freq + 1 + bool(preset.total_timesteps % preset.eval_freq)
-    scale = preset.episode_s / 1000
-    dqn = (preset.total_timesteps / steps_per_s + task_overhead_s
-           + (curve_points * preset.n_curve_seeds + preset.n_eval_seeds) * episode_s * scale)
-    controller = preset.n_eval_seeds * controller_episode_s * scale + task_overhead_s
-    durations = sorted((dqn if t.train_seed is not None else controller for t in grid_tasks(preset)),
-                       reverse=True)
+    every = preset.curve_every
+    curve_points = preset.total_timesteps // every + 1 + bool(preset.total_timesteps % every)
+    scale = preset.scenarios[0].episode_s / 1000
+    n_eval = len(preset.eval_seeds)
+    dqn = (preset.total_timesteps / steps_per_s + task_overhead_s  # + the untrained self's episodes
+           + (curve_points * len(preset.curve_seeds) + 2 * n_eval) * episode_s * scale)
+    controller = n_eval * controller_episode_s * scale + task_overhead_s
+    durations = sorted((dqn if c.train_seed is not None else controller for c in preset.cells()), reverse=True)
     free = [0.0] * jobs
     for d in durations:
         free[free.index(min(free))] += d
@@ -65,17 +71,16 @@ def main() -> None:
     if args.algos_only:
         return
 
-    bench = replace(PRESETS["paper"], name="bench", total_timesteps=args.steps, eval_freq=args.steps // 2,
-                    n_eval_seeds=3, n_curve_seeds=2)
-    episodes = 3 * bench.n_curve_seeds + bench.n_eval_seeds  # 3 curve points, then the final evaluation
-    alone, _ = timed_tasks([Task("homogeneous", "dqn-momentum", 0)], bench, 1)
-    together, _ = timed_tasks([Task("homogeneous", "dqn-momentum", s) for s in range(args.jobs)], bench,
-                              args.jobs)
-    controllers, _ = timed_tasks([Task("homogeneous", "max-pressure")], bench, 1)
+    bench = replace(PRESETS["paper"], name="bench", total_timesteps=args.steps, curve_every=args.steps // 2,
+                    eval_seeds=tsc_kit.EVAL_SEEDS[:3], curve_seeds=tsc_kit.EVAL_SEEDS[:2], series=False)
+    episodes = 3 * len(bench.curve_seeds) + 2 * len(bench.eval_seeds)  # curve points, evaluation, untrained self
+    alone, _ = timed_tasks([agent(0)], bench, 1)
+    together, _ = timed_tasks([agent(s) for s in range(args.jobs)], bench, args.jobs)
+    controllers, _ = timed_tasks([Cell(Scenario("homogeneous"), method("max-pressure"))], bench, 1)
     rate1 = args.steps / alone[0]["train_s"]
     rate = sum(args.steps / r["train_s"] for r in together) / len(together)
     episode = sum(r["wall_s"] - r["train_s"] for r in together) / len(together) / episodes
-    controller_episode = controllers[0]["wall_s"] / bench.n_eval_seeds
+    controller_episode = controllers[0]["wall_s"] / len(bench.eval_seeds)
     print(f"DQN (Table I, train every step), 1000 s episodes, {args.steps:,} steps per run:")
     print(f"  training steps/s, one run alone          : {rate1:6.0f}")
     print(f"  training steps/s, each of {args.jobs} runs at once : {rate:6.0f}")
@@ -86,10 +91,10 @@ def main() -> None:
         start = time.perf_counter()
         reproduce("smoke", f"{tmp}/smoke", jobs=args.jobs, progress=False)
         smoke_s = time.perf_counter() - start
-        print(f"preset smoke : {smoke_s:6.0f} s measured ({len(grid_tasks('smoke'))} tasks, --jobs {args.jobs})")
+        print(f"preset smoke : {smoke_s:6.0f} s measured ({len(PRESETS['smoke'].cells())} cells, --jobs {args.jobs})")
         for name in ("class", "paper"):
             preset = PRESETS[name]
-            runs = sum(t.train_seed is not None for t in grid_tasks(preset))
+            runs = sum(c.train_seed is not None for c in preset.cells())
             if name in args.run:
                 start = time.perf_counter()
                 reproduce(name, f"{tmp}/{name}", jobs=args.jobs, progress=False)

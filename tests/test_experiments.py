@@ -14,8 +14,8 @@ from tsc_kit.experiments import (
     GRID_CONTROLLERS,
     PRESETS,
     checkpoint_path,
+    choose,
     grid_methods,
-    grid_tasks,
     reproduce,
 )
 from tsc_kit.tables import seed_table
@@ -40,14 +40,15 @@ def test_smoke_grid_on_dask_writes_every_output(smoke):
     preset = PRESETS["smoke"]
     for traffic in ("homogeneous", "heterogeneous"):
         rows = pd.read_csv(out / f"{traffic}.csv")
-        assert tuple(rows.columns) == CSV_COLUMNS
+        assert tuple(rows.columns) == (*CSV_COLUMNS, "learned")
         assert list(dict.fromkeys(rows["method"])) == grid_methods(traffic)
         dqn = rows[rows["method"].str.startswith("dqn-")]
-        assert len(dqn) == (len(grid_methods(traffic)) - 4) * len(preset.train_seeds) * preset.n_eval_seeds
+        assert len(dqn) == (len(grid_methods(traffic)) - 4) * len(preset.train_seeds) * len(preset.eval_seeds)
         assert set(dqn["train_seed"]) == set(preset.train_seeds)
         assert rows.loc[rows["method"].isin(GRID_CONTROLLERS), "train_seed"].isna().all()
         assert set(rows["eval_seed"]) == set(preset.eval_seeds)
         pd.testing.assert_frame_equal(rows, tables[traffic].astype({"train_seed": float}), check_dtype=False)
+        assert rows.loc[rows["method"].str.startswith("dqn-"), "learned"].notna().all()
         for method in grid_methods(traffic):
             if method.startswith("dqn-"):
                 for seed in preset.train_seeds:
@@ -61,7 +62,8 @@ def test_smoke_grid_on_dask_writes_every_output(smoke):
     assert "Proposed (MBRF)" in text and "**" in text and "The paper's Table II" in text
     curves = pd.read_csv(out / "learning_curves.csv")
     assert sorted(curves["timesteps"].unique()) == [0, 200, 400, 600]
-    assert len(pd.read_csv(out / "tasks.csv")) == len(grid_tasks("smoke"))
+    assert len(pd.read_csv(out / "tasks.csv")) == len(PRESETS["smoke"].cells())
+    assert (out / "report.md").is_file() and (out / "agents.csv").is_file()
     assert json.loads((out / "run.json").read_text())["preset"]["name"] == "smoke"
     series = pd.read_csv(out / "series_homogeneous.csv.gz")
     assert series["time_s"].max() == preset.episode_s and (series["time_s"] % 10 == 0).all()
@@ -96,9 +98,9 @@ def test_unknown_names_list_the_valid_ones(capsys):
     with pytest.raises(ValueError, match="unknown preset 'huge'.*smoke.*class.*paper"):
         reproduce("huge")
     with pytest.raises(ValueError, match="unknown method 'dqn-pressure'.*dqn-momentum"):
-        grid_tasks("smoke", methods=["dqn-pressure"])
+        choose(PRESETS["smoke"], methods=["dqn-pressure"])
     with pytest.raises(ValueError, match="unknown traffic"):
-        grid_tasks("smoke", traffics=["rush-hour"])
+        choose(PRESETS["smoke"], traffics=["rush-hour"])
     with pytest.raises(SystemExit) as exit_:
         main(["reproduce", "--preset", "huge"])
     assert exit_.value.code == 2 and "invalid choice" in capsys.readouterr().err
@@ -117,16 +119,16 @@ def test_a_folder_with_a_reproduction_is_refused_unless_forced(tmp_path, capsys)
         main(["reproduce", "--preset", "paper", "--out", str(SHIPPED_RESULTS)])
     assert exit_.value.code == 2 and "--force" in capsys.readouterr().err
     assert {p: p.stat().st_mtime for p in SHIPPED_RESULTS.iterdir()} == before  # nothing written
-    (tmp_path / "run.json").write_text("{}")
+    (tmp_path / "run.json").write_text('{"cells_missing": []}')
     with pytest.raises(FileExistsError, match="holds a reproduction"):
         reproduce("smoke", tmp_path, progress=False)
 
 
 def test_grid_has_27_dqn_runs_and_8_controller_runs():
-    tasks = grid_tasks("paper")
-    assert sum(t.train_seed is not None for t in tasks) == (4 + 5) * 3
-    assert sum(t.train_seed is None for t in tasks) == 4 * 2
-    assert tasks[0].train_seed is not None  # the long tasks start first
+    cells = PRESETS["paper"].cells()
+    assert sum(c.train_seed is not None for c in cells) == (4 + 5) * 3
+    assert sum(c.train_seed is None and c.method.name in GRID_CONTROLLERS for c in cells) == 4 * 2
+    assert cells[0].train_seed is not None  # the long cells start first
 
 
 @pytest.mark.skipif(not SHIPPED.is_dir(), reason="results/paper/ is not shipped yet")

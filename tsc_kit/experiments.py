@@ -57,7 +57,8 @@ PRESETS = {
     "smoke": paper_study("smoke", 600, 200, 2, 1, 100, (0, 1),
                          "CI: every code path in under a minute on 2 cores; the numbers mean nothing "
                          "(600 steps, 100 s episodes, 2 training seeds)"),
-    "class": paper_study("class", 12_000, 3_000, 5, 2, purpose="a lecture break: an estimated 10-17 minutes on 2 cores"),
+    "class": paper_study("class", 12_000, 3_000, 5, 2,
+                         purpose="a lecture break: an estimated 10-17 minutes on 2 cores"),
     "paper": paper_study("paper", 50_000, 10_000, 10, 3, purpose="the full grid: 39.4 minutes measured on 2 cores"),
 }
 # Steps: the paper does not say how many. Its reference configuration trains 100,000; here the

@@ -70,7 +70,8 @@ def write_tables(out: str | Path) -> Path:
     lines = [f"# Network study: {net}, signal by signal", "",
              "Written by `tsc_kit.network_study.write_tables` from `network.csv` and `intersections.csv` (agents "
              f"that learned only; `report.md` has the network's tables, intervals and verdicts); "
-             f"{len(study['eval_seeds'])} evaluation episodes of {study['scenarios'][0]['episode_s']} s per policy.", ""]
+             f"{len(study['eval_seeds'])} evaluation episodes of {study['scenarios'][0]['episode_s']} s per policy.",
+             ""]
     for traffic, df in rows.groupby("traffic", sort=False):
         fair = df.groupby("method", sort=False)[["co2_g", "co2_per_trip_g", "throughput", "backlog"]].mean()
         fair["co2_g"] = fair["co2_g"] / 1000.0

@@ -63,17 +63,19 @@ SWEEP_PRESETS = {
 EXPLORING = (("exploration_initial_eps", 1.0), ("exploration_final_eps", 0.05), ("exploration_fraction", 0.2))
 
 
-def collapse_study(train_seeds=range(5), steps: int = 20_000, n_eval: int = 10) -> Study:
-    """Why do agents stay on one constant action? DQN on four rewards with Table I as it stands, with the
-    reward normalized (``normalize_reward=True``) and, for co2 and waiting, with more exploration
-    (epsilon 1.0 -> 0.05 over the first 20 %), heterogeneous traffic at the kit's demand."""
+def collapse_study(train_seeds=range(3), steps: int = 20_000, n_eval: int = 10,
+                   rewards=("co2", "waiting"), explore: bool = False) -> Study:
+    """Why do agents stay on one constant action? DQN on the rewards of a few hundred per step, with
+    Table I as it stands and with the reward normalized (``normalize_reward=True``); with `explore`
+    also with more exploration (epsilon 1.0 -> 0.05 over the first 20 %). Heterogeneous traffic at the
+    kit's demand."""
     methods, pairs, labels = [], [], []
-    for reward in ("momentum", "queue", "co2", "waiting"):
+    for reward in rewards:
         name = f"dqn-{reward}"
         methods += [Method(name, "dqn", reward), Method(f"{name}+norm", "dqn", reward, NORMALIZED)]
         labels += [(name, f"DQN-{reward}, Table I"), (f"{name}+norm", f"DQN-{reward}, normalized reward")]
         pairs.append((f"{name}+norm", name))
-        if reward in ("co2", "waiting"):
+        if explore:
             methods.append(Method(f"{name}+explore", "dqn", reward, EXPLORING))
             labels.append((f"{name}+explore", f"DQN-{reward}, more exploration"))
             pairs.append((f"{name}+explore", name))

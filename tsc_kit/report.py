@@ -96,13 +96,14 @@ def scenario_table(study: Study, rows: pd.DataFrame, agents: pd.DataFrame) -> pd
 def compare(rows: pd.DataFrame, a: str, b: str, metric: str) -> dict:
     """One paired comparison a - b on `metric` in one scenario, over learned agents, with the backlogs."""
     every, rows = rows, usable(rows)
-    out = {"a": a, "b": b, "metric": metric, "agents_a": _agents(every, a), "agents_b": _agents(every, b), "difference": np.nan, "low": np.nan, "high": np.nan,
+    out = {"a": a, "b": b, "metric": metric, "agents_a": _agents(every, a), "agents_b": _agents(every, b),
+           "difference": np.nan, "low": np.nan, "high": np.nan,
            "separated": False, "bootstrap_low": np.nan, "bootstrap_high": np.nan,
            "seeds_a": rows.loc[rows["method"] == a, "train_seed"].nunique(),
            "seeds_b": rows.loc[rows["method"] == b, "train_seed"].nunique(),
            "backlog_a": rows.loc[rows["method"] == a, "backlog"].mean(),
            "backlog_b": rows.loc[rows["method"] == b, "backlog"].mean()}
-    present = set(rows.dropna(subset=[metric])["method"])
+    present = set(rows.dropna(subset=[metric])["method"]) if metric in rows else set()
     if a in present and b in present:
         ci = stats.difference_interval(rows, a, b, metric)
         low, high = stats.two_stage_bootstrap(rows, a, b, metric)
@@ -233,3 +234,51 @@ def write_report(out: str | Path) -> Path:
     path = Path(out) / "report.md"
     path.write_text("\n".join(report_lines(out)))
     return path
+
+
+# ----------------------------------------------------------------------------- the READMEs' findings
+BEGIN = "<!-- findings: written by tsc_kit.report.update_readme; do not edit by hand -->"
+END = "<!-- end of findings -->"
+
+
+def findings(out: str | Path, title: str | None = None) -> list[str]:
+    """The lines a README quotes for one study: how many agents learned (per method), and every
+    comparison of the report that is separated, with its sentence; from the folder's CSVs."""
+    out = Path(out)
+    study, rows, agents = load(out)
+    lines = [f"**{title or study.name}** (`{out.name}/report.md`)", ""]
+    if len(agents):
+        counts = learned_counts(agents).groupby("method", sort=False)[["learned", "agents"]].sum()
+        lines.append("- Agents that learned: " + "; ".join(
+            f"{study.label(m)} {int(r.learned)} of {int(r.agents)}" for m, r in counts.iterrows()) + ".")
+    if study.pairs:
+        pairs = pairs_table(study, rows)
+        told = pairs[pairs["separated"]]
+        lines.append(f"- {len(told)} of {len(pairs)} paired comparisons are separated (interval over training "
+                     "seeds and demands excludes 0):")
+        for (net, traffic, level), group in told.groupby(list(KEYS), sort=False):
+            lines += [f"  - {scenario_name(net, traffic, level)}: {v}" for v in group["verdict"]]
+    if study.claims:
+        claims = claims_table(study, rows)
+        answered = claims[claims["here"].notna()]
+        holding = answered[answered["here"].astype(bool)]
+        lines.append(f"- The paper's claims: {len(holding)} of {len(answered)} hold here"
+                     + (": " + "; ".join(f"{r.traffic}: {r.claim}" for r in holding.itertuples()) if len(holding)
+                        else "") + ".")
+    return lines + [""]
+
+
+def update_readme(readme: str | Path, folders: dict[str, str | Path]) -> str:
+    """Replace the findings block of `readme` (between :data:`BEGIN` and :data:`END`) with the
+    :func:`findings` of each study folder (title -> folder); returns the new text (and writes it)."""
+    readme = Path(readme)
+    text = readme.read_text()
+    if BEGIN not in text or END not in text:
+        raise ValueError(f"{readme} has no findings block: put {BEGIN!r} and {END!r} where it goes.")
+    block = [BEGIN, ""]
+    for title, folder in folders.items():
+        block += findings(folder, title)
+    before, rest = text.split(BEGIN, 1)
+    new = before + "\n".join(block) + rest[rest.index(END):]
+    readme.write_text(new)
+    return new

@@ -237,7 +237,8 @@ def run_cell(cell: Cell, study: Study) -> dict:
             model = train_agent(m.algo, m.reward, sc.traffic, cell.train_seed, study.total_timesteps,
                                 eval_freq=study.curve_every, eval_seeds=study.curve_seeds, save_path=path,
                                 progress_bar=False, env_options=options, **study.training_options(m))
-            out.update(curve=model.learning_curve.assign(method=m.name), episodes=model.training_episodes.assign(method=m.name),
+            out.update(curve=model.learning_curve.assign(method=m.name),
+                       episodes=model.training_episodes.assign(method=m.name),
                        model=path.read_bytes(), train_s=model.train_seconds)
             out["rows"], out["series"], out["signals"] = episodes(path, m.name)  # the saved file, as a user gets it
             model.policy.load_state_dict(model.untrained_weights)
@@ -294,7 +295,8 @@ def run_tasks(fn, tasks: Sequence, context, jobs: int = 1, scheduler=None) -> It
         try:
             from dask.distributed import Client, as_completed
         except ModuleNotFoundError:
-            raise ModuleNotFoundError("a Dask scheduler needs the cluster extra: pip install 'tsc_kit[cluster]'") from None
+            raise ModuleNotFoundError("a Dask scheduler needs the cluster extra: "
+                                      "pip install 'tsc_kit[cluster]'") from None
         client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
         try:
             futures = [client.submit(fn, task, context, pure=False) for task in tasks]
@@ -369,11 +371,11 @@ def refuse_shipped(out: Path, force: bool) -> None:
 
 # ----------------------------------------------------------------------------- did it learn?
 def same_episodes(a: pd.DataFrame, b: pd.DataFrame) -> bool:
-    """True when two policies' episodes agree on every metric on every demand both ran."""
+    """True when policy `a`'s episodes agree with `b`'s on every metric, on every demand `a` ran."""
     a, b = a.set_index("eval_seed")[list(METRICS)], b.set_index("eval_seed")[list(METRICS)]
-    shared = a.index.intersection(b.index)
-    return len(shared) > 0 and np.allclose(a.loc[shared].to_numpy(float), b.loc[shared].to_numpy(float),
-                                           rtol=1e-9, atol=1e-9)
+    if len(a) == 0 or not set(a.index) <= set(b.index):
+        return False
+    return bool(np.allclose(a.to_numpy(float), b.loc[a.index].to_numpy(float), rtol=1e-9, atol=1e-9))
 
 
 def learned(rows: pd.DataFrame, constants: pd.DataFrame, untrained: pd.DataFrame) -> tuple[bool, str]:
@@ -530,7 +532,8 @@ def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = ()
               "train_seeds": list(study.train_seeds), "n_eval_seeds": len(study.eval_seeds),
               "n_curve_seeds": len(study.curve_seeds), "eval_freq": study.curve_every,
               "episode_s": study.scenarios[0].episode_s, "purpose": study.purpose}
-    return {"study": declaration(study), "preset": preset, "wall_s": round(wall_s, 1), "eval_seeds": list(study.eval_seeds), "curve_seeds": list(study.curve_seeds),
+    return {"study": declaration(study), "preset": preset, "wall_s": round(wall_s, 1),
+            "eval_seeds": list(study.eval_seeds), "curve_seeds": list(study.curve_seeds),
             "wall_s_this_run": round(wall_s, 1), "wall_s_cells": round(sum(t["wall_s"] for t in tasks), 1),
             "ran_on": where, "cells_missing": list(missing),
             "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(),
