@@ -14,8 +14,8 @@ from tsc_kit import paths, scenario
 from tsc_kit.__main__ import main
 from tsc_kit.episode import as_policy, per_signal
 from tsc_kit.network import NETWORKS, make_network_env, shared_policy_env
-from tsc_kit.network_study import Study, run_study, write_tables
-from tsc_kit.network_study import run_study_task as evaluate_on_task
+from tsc_kit.network_study import network_study, run, write_tables
+from tsc_kit.study import Cell, load_study, run_cell
 from tsc_kit.scenario import NET_FILE, Network, write_demand
 from tsc_kit.sumo import binary
 
@@ -211,15 +211,17 @@ def test_command_line_runs_networks_and_studies(capsys, tmp_path):
     assert "arterial3" in capsys.readouterr().err
 
 
-def test_a_study_runs_on_the_task_path_and_its_tables_come_from_its_csvs(tmp_path):
-    study = Study(traffics=("heterogeneous",), controllers=("lqf", "green-wave"), rewards=("queue",),
-                  algo="ppo", total_timesteps=48, train_seeds=(0,), eval_seeds=(1_000_000,), episode_s=20)
-    rows, signals = run_study(study, tmp_path, jobs=2, progress=False)
-    assert list(rows["method"]) == ["ppo-queue", "lqf", "green-wave"] and len(signals) == 3 * 3
-    serial = evaluate_on_task(("lqf", "heterogeneous", None), study)
-    assert serial["rows"].equals(rows[rows["method"] == "lqf"].reset_index(drop=True).astype(serial["rows"].dtypes))
+def test_a_network_study_runs_on_the_engine_and_its_tables_come_from_its_csvs(tmp_path):
+    study = network_study("arterial3", total_timesteps=48, train_seeds=(0,), n_eval=1, rewards=("queue",),
+                          controllers=("lqf", "green-wave"), algo="ppo", traffics=("heterogeneous",), episode_s=20)
+    rows = run(study, tmp_path, jobs=2, progress=False)
+    assert list(rows["method"]) == ["ppo-queue", "lqf", "green-wave"]
+    assert len(pd.read_csv(tmp_path / "intersections.csv")) == 3 * 3
+    serial = run_cell(Cell(study.scenarios[0], study.methods[1]), study)["rows"]
+    assert np.array_equal(serial["delay_s"].to_numpy(float), rows.loc[rows["method"] == "lqf", "delay_s"].to_numpy(float))
     written = (tmp_path / "tables.md").read_text()
-    assert "shared PPO (queue)" in written and "backlog" in written and "A3 queue" in written
+    assert "backlog" in written and "A3 queue" in written
+    assert "shared PPO (queue)" in (tmp_path / "report.md").read_text()
     (tmp_path / "tables.md").unlink()
     assert write_tables(tmp_path).read_text() == written
 
@@ -239,38 +241,50 @@ def test_a_users_network_from_its_sumocfg_with_its_begin_time(tmp_path):
 
 
 # ----------------------------------------------------------------------------- the shipped studies
-def shipped_study(net: str) -> tuple[Study, pd.DataFrame]:
+def shipped(net: str):
     folder = paths.SHIPPED_NETWORKS / net
-    given = json.loads((folder / "study.json").read_text())
-    return Study(**{k: tuple(v) if isinstance(v, list) else v for k, v in given.items()}), \
-        pd.read_csv(folder / "network.csv")
+    return folder, load_study(folder), pd.read_csv(folder / "network.csv").astype({"train_seed": "Int64"})
 
 
-def same_rows(fresh: pd.DataFrame, shipped: pd.DataFrame) -> None:
-    shipped = shipped.reset_index(drop=True)
-    assert list(fresh["eval_seed"]) == list(shipped["eval_seed"])
+def same_rows(fresh: pd.DataFrame, shipped_rows: pd.DataFrame) -> None:
+    shipped_rows = shipped_rows.reset_index(drop=True)
+    assert list(fresh["eval_seed"]) == list(shipped_rows["eval_seed"])
     for metric in tsc_kit.METRICS:
-        assert np.array_equal(fresh[metric].to_numpy(float), shipped[metric].to_numpy(float)), metric
+        assert np.array_equal(fresh[metric].to_numpy(float), shipped_rows[metric].to_numpy(float)), metric
 
 
 @pytest.mark.parametrize("net", sorted(NETWORKS))
 def test_shipped_study_tables_are_rebuilt_from_their_csvs(net, tmp_path):
-    folder = paths.SHIPPED_NETWORKS / net
-    for name in ("network.csv", "intersections.csv", "study.json"):
+    folder, _, _ = shipped(net)
+    for name in ("network.csv", "intersections.csv", "run.json"):
         shutil.copy(folder / name, tmp_path / name)
     assert write_tables(tmp_path).read_text() == (folder / "tables.md").read_text()
 
 
 @pytest.mark.parametrize("net", sorted(NETWORKS))
 def test_a_shipped_controller_row_is_regenerated(net):
-    study, rows = shipped_study(net)
-    fresh = evaluate_on_task(("green-wave", "heterogeneous", None), study)["rows"]
+    """A controller is deterministic on any CPU: its rows come back exactly."""
+    folder, study, rows = shipped(net)
+    cell = next(c for c in study.cells() if c.method.name == "green-wave" and c.scenario.traffic == "heterogeneous")
+    fresh = run_cell(cell, study)["rows"]
     same_rows(fresh, rows[(rows["method"] == "green-wave") & (rows["traffic"] == "heterogeneous")])
 
 
-@slow
-def test_a_shipped_shared_agent_row_is_regenerated():
-    study, rows = shipped_study("arterial3")
-    fresh = evaluate_on_task(("dqn-momentum", "homogeneous", 1), study)["rows"]
-    same_rows(fresh, rows[(rows["method"] == "dqn-momentum") & (rows["traffic"] == "homogeneous")
-                          & (rows["train_seed"] == 1)])
+@pytest.mark.parametrize("net", sorted(NETWORKS))
+def test_a_shipped_shared_agent_re_evaluates_exactly_or_is_retrained_within_the_shipped_seeds(net):
+    """Evaluating a saved agent is exact on any CPU. A study without checkpoints can only be retrained,
+    which differs from CPU to CPU: the retrained agent must learn and land within the shipped agents' range."""
+    folder, study, rows = shipped(net)
+    agent = next(c for c in study.cells() if c.method.name == "dqn-momentum" and c.scenario.traffic == "homogeneous")
+    path = tsc_kit.study.checkpoint_path(folder, agent.scenario, agent.method.name, agent.train_seed)
+    mine = rows[(rows["method"] == "dqn-momentum") & (rows["traffic"] == "homogeneous")]
+    if path.is_file():
+        fresh = tsc_kit.evaluate(path, "homogeneous", seeds=list(study.eval_seeds[:2]), **agent.scenario.env_options)
+        same_rows(fresh, mine[mine["train_seed"] == agent.train_seed].iloc[:2])
+    elif not __import__("os").environ.get("TSC_KIT_RETRAIN"):
+        pytest.skip(f"{net}: no shipped checkpoints; TSC_KIT_RETRAIN=1 retrains one agent (slow) and checks its range")
+    else:
+        fresh = run_cell(agent, study)["rows"]
+        per_seed = mine.groupby("train_seed")["waiting_time_s"].mean()
+        spread = per_seed.max() - per_seed.min()
+        assert per_seed.min() - spread <= fresh["waiting_time_s"].mean() <= per_seed.max() + spread

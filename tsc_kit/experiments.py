@@ -152,6 +152,9 @@ def write_paper_tables(out: str | Path) -> None:
     reproduction's folder, from its CSVs only."""
     import json
 
+    from .shipped import load_rows
+    from .tables import label
+
     out = Path(out)
     run = json.loads((out / "run.json").read_text())
     preset = run["preset"]
@@ -165,12 +168,17 @@ def write_paper_tables(out: str | Path) -> None:
     for traffic in TRAFFICS:
         if not (out / f"{traffic}.csv").is_file():
             continue
-        rows = pd.read_csv(out / f"{traffic}.csv").astype({"train_seed": "Int64"})
+        every = load_rows(traffic, out, learned_only=False)
+        rows = load_rows(traffic, out)
         number = "I" if traffic == "homogeneous" else "II"
+        agents = every[every["train_seed"].notna()].groupby("method", sort=False)
+        counts = [f"{label(m)} {int(g.groupby('train_seed')['learned'].first().sum())} of {g['train_seed'].nunique()}"
+                  for m, g in agents] if "learned" in every else []
         notes += [f"## Table {number}: {traffic} traffic", "",
                   "Mean ± std over the training seeds of each seed's mean over the evaluation episodes "
                   "(controllers, which are not trained: over the evaluation episodes). Best per column "
-                  "in bold.", "", markdown_table(seed_table(rows)), "",
+                  "in bold. Only the agents that learned (`agents.csv`): " + ("; ".join(counts) or "all") + ".",
+                  "", markdown_table(seed_table(rows)), "",
                   "The same, mean ± std over all evaluation episodes pooled:", "",
                   markdown_table(summary_table(rows)), "",
                   f"The paper's Table {number}:", "", markdown_table(paper_table(traffic)), ""]
@@ -181,6 +189,7 @@ def write_paper_tables(out: str | Path) -> None:
 
 def write_intervals(out: str | Path) -> Path:
     """``intervals.md``: Tables I and II with 95 % bootstrap intervals, from the CSVs in `out`."""
+    from .shipped import load_rows
     from .tables import interval_table
 
     out = Path(out)
@@ -192,7 +201,7 @@ def write_intervals(out: str | Path) -> Path:
              "column `interval`).", ""]
     for traffic in TRAFFICS:
         if (out / f"{traffic}.csv").is_file():
-            rows = pd.read_csv(out / f"{traffic}.csv").astype({"train_seed": "Int64"})
+            rows = load_rows(traffic, out)  # the agents that learned
             number = "I" if traffic == "homogeneous" else "II"
             notes += [f"## Table {number}: {traffic} traffic", "", markdown_table(interval_table(rows)), ""]
     (out / "intervals.md").write_text("\n".join(notes))
@@ -240,9 +249,10 @@ def redraw_figures(out: str | Path) -> None:
     n_curve_seeds = len(run_info(out)["curve_seeds"])
     for traffic in TRAFFICS:
         if (Path(out) / f"{traffic}.csv").is_file():
-            curves = load_curves(traffic, out)
-            draw_figures(Path(out) / "figures", traffic, load_rows(traffic, out), load_series(traffic, out),
-                         curves, n_curve_seeds)
+            rows, series = load_rows(traffic, out), load_series(traffic, out)  # the agents that learned
+            kept = rows[["method", "train_seed"]].drop_duplicates().astype({"train_seed": "Int64"})
+            series = series.astype({"train_seed": "Int64"}).merge(kept, on=["method", "train_seed"])
+            draw_figures(Path(out) / "figures", traffic, rows, series, load_curves(traffic, out), n_curve_seeds)
 
 
 # ----------------------------------------------------------------------------- command line

@@ -140,11 +140,14 @@ def verdict(p: dict, label=str) -> str:
 
 
 def pairs_table(study: Study, rows: pd.DataFrame) -> pd.DataFrame:
-    """Every declared pair x metric in every scenario, with its verdict."""
+    """Every declared pair x metric in every scenario, with its verdict (a pair one of whose methods
+    does not run in a scenario, or a metric the rows lack, is left out)."""
     out = []
     for (net, traffic, level), group in rows.groupby(list(KEYS), sort=False):
         for a, b in study.pairs:
-            for metric in study.pair_metrics:
+            if not {a, b} <= set(group["method"]):
+                continue
+            for metric in (m for m in study.pair_metrics if m in group):
                 p = compare(group, a, b, metric)
                 out.append({"net": net, "traffic": traffic, "demand_scale": level, **p,
                             "verdict": verdict(p, study.label)})

@@ -47,14 +47,21 @@ def results_dir(path: str | Path | None = None, *, check: bool = True) -> Path:
     return chosen
 
 
-def load_rows(traffic: str = "homogeneous", results: str | Path | None = None) -> pd.DataFrame:
+def load_rows(traffic: str = "homogeneous", results: str | Path | None = None,
+              learned_only: bool = True) -> pd.DataFrame:
     """The per-episode rows of one traffic mix: ``method``, ``train_seed`` (empty for controllers),
-    ``eval_seed`` and the metric columns of :func:`tsc_kit.evaluate`."""
+    ``eval_seed``, the metric columns of :func:`tsc_kit.evaluate` and ``learned`` (False for an agent
+    that plays one constant action or its untrained self; empty for controllers). By default only the
+    controllers and the agents that learned (``learned_only=False``: every agent, as in the CSV)."""
     path = results_dir(results) / f"{traffic}.csv"
     if not path.is_file():
         raise FileNotFoundError(f"{path} does not exist: the reproduction did not run {traffic!r} traffic.")
     rows = pd.read_csv(path)
     rows["train_seed"] = rows["train_seed"].astype("Int64")
+    if "learned" in rows:
+        rows["learned"] = rows["learned"].astype("boolean")
+        if learned_only:
+            rows = rows[rows["learned"].fillna(True).astype(bool)].reset_index(drop=True)
     return rows
 
 

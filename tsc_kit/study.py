@@ -372,7 +372,8 @@ def refuse_shipped(out: Path, force: bool) -> None:
 # ----------------------------------------------------------------------------- did it learn?
 def same_episodes(a: pd.DataFrame, b: pd.DataFrame) -> bool:
     """True when policy `a`'s episodes agree with `b`'s on every metric, on every demand `a` ran."""
-    a, b = a.set_index("eval_seed")[list(METRICS)], b.set_index("eval_seed")[list(METRICS)]
+    metrics = [m for m in METRICS if m in a and m in b]  # a run from before a metric existed lacks it
+    a, b = a.set_index("eval_seed")[metrics], b.set_index("eval_seed")[metrics]
     if len(a) == 0 or not set(a.index) <= set(b.index):
         return False
     return bool(np.allclose(a.to_numpy(float), b.loc[a.index].to_numpy(float), rtol=1e-9, atol=1e-9))
@@ -391,6 +392,8 @@ def learned(rows: pd.DataFrame, constants: pd.DataFrame, untrained: pd.DataFrame
 
 def plateau(curve: pd.DataFrame, metric: str = "delay_s") -> float:
     """The learning curve's last change: (last point - the one before) / the one before, on `metric`."""
+    if metric not in curve:  # a run from before delay_s existed
+        metric = "waiting_time_s"
     points = curve.groupby("timesteps")[metric].mean().sort_index()
     if len(points) < 2 or points.iloc[-2] == 0:
         return float("nan")
