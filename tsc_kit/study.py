@@ -162,6 +162,19 @@ class Study:
         if any(m.trained for m in self.methods) and not self.train_seeds:
             raise ValueError(f"study {self.name!r} trains agents but has no train_seeds.")
 
+    @property
+    def episode_s(self) -> int:
+        return self.scenarios[0].episode_s
+
+    @property
+    def n_eval_seeds(self) -> int:
+        return len(self.eval_seeds)
+
+    @property
+    def episodes(self) -> int:
+        """Training episodes per agent (decisions of 5 s, the env's default step)."""
+        return self.total_timesteps // (self.episode_s // 5)
+
     def cells(self) -> list[Cell]:
         """Every cell: the agents first (the long ones), then the controllers and the constant actions."""
         agents = [Cell(sc, m, s) for sc in self.scenarios for m in self.methods if m.trained and m.applies(sc)
