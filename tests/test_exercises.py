@@ -36,7 +36,7 @@ def rollouts():
 
 def test_every_check_is_tested():
     tested = {name for name in dir(TestLessons) if name.startswith("test_lesson")}
-    assert {f"test_{name}" for name in ex.CHECKS} == tested
+    assert {f"test_{name}" for name in ex.CHECKS} <= tested
 
 
 def test_a_check_never_raises(capsys):
@@ -158,17 +158,44 @@ class TestLessons:
         says(capsys, ex.lesson05_pooled(True, test, "a", "b"), True)
 
     def test_lesson06_low_penetration(self, capsys):
-        low = pd.DataFrame({"method": ["max-pressure"], "waiting_time_s": [9.0]})
-        says(capsys, ex.lesson06_low_penetration(0.2, low), False)
+        low = pd.DataFrame({"method": ["dqn-momentum", "max-pressure"], "waiting_time_s": [30.0, 9.0]})
+        for wrong in (0.2, 0.0, -0.05, 1.5, "0.05", None, True, float("nan")):  # too many, degenerate, types
+            says(capsys, ex.lesson06_low_penetration(wrong, low), False)
+        says(capsys, ex.lesson06_low_penetration(0.01, low), False)  # too few
+        says(capsys, ex.lesson06_low_penetration(0.05, low[:1]), False)  # one controller only
         says(capsys, ex.lesson06_low_penetration(0.05, low), True)
+        assert "np." not in capsys.readouterr().out
+
+    def test_lesson06_low_penetration_hint_does_not_give_the_answer(self, capsys):
+        low = pd.DataFrame({"method": ["dqn-momentum", "max-pressure"], "waiting_time_s": [30.0, 9.0]})
+        ex.lesson06_low_penetration(0.2, low)
+        assert "0.05" not in capsys.readouterr().out
 
     def test_lesson06_heavier_demand(self, capsys):
         from tsc_kit.scenario import DEMAND_RANGES
 
-        table = pd.DataFrame({"sensing": ["whole lane", 50], "waiting_time_s": [9.0, 11.0]})
-        says(capsys, ex.lesson06_heavier_demand(dict(DEMAND_RANGES), table, None), False)
+        differ = pd.DataFrame({"sensing": ["whole lane", 50], "waiting_time_s": [9.0, 11.0]})
+        same = differ.assign(waiting_time_s=[9.0, 9.0])
         heavy = {"s": (500, 700), "l": (100, 200), "r": (100, 200)}
-        says(capsys, ex.lesson06_heavier_demand(heavy, table, True), True)
+        for wrong_demand in (dict(DEMAND_RANGES), {"s": (200, 300), "l": (100, 200), "r": (100, 200)},
+                             {"s": (500, 700)}, {"s": (700, 500), "l": (100, 200), "r": (100, 200)},
+                             {"s": "heavy", "l": (100, 200), "r": (100, 200)}, "heavy", None):
+            says(capsys, ex.lesson06_heavier_demand(wrong_demand, differ, True), False)
+        for wrong_answer in (None, "no", "yes", "True", 1, False):  # a non-empty string is not an answer
+            says(capsys, ex.lesson06_heavier_demand(heavy, differ, wrong_answer), False)
+        says(capsys, ex.lesson06_heavier_demand(heavy, same, True), False)
+        says(capsys, ex.lesson06_heavier_demand(heavy, differ.assign(sensing=["whole lane", 100]), True), False)
+        says(capsys, ex.lesson06_heavier_demand(heavy, differ, True), True)
+        says(capsys, ex.lesson06_heavier_demand(heavy, same, False), True)
+
+    def test_lesson06_heavier_demand_hints_do_not_give_the_answer(self, capsys):
+        from tsc_kit.scenario import DEMAND_RANGES
+
+        table = pd.DataFrame({"sensing": ["whole lane", 50], "waiting_time_s": [9.0, 11.0]})
+        ex.lesson06_heavier_demand(dict(DEMAND_RANGES), table, None)
+        ex.lesson06_heavier_demand({"s": (500, 700), "l": (100, 200), "r": (100, 200)}, table, False)
+        out = capsys.readouterr().out
+        assert "(500, 700)" not in out and "matters = True" not in out
 
     def test_lesson06_own_config(self, capsys, tmp_path):
         from tsc_kit.scenario import PROTECTED_LEFT
@@ -176,6 +203,8 @@ class TestLessons:
         cfg = PROTECTED_LEFT / "protected_left.sumocfg"
         env = tsc_kit.make_env(sumocfg=cfg)
         says(capsys, ex.lesson06_own_config(cfg, env), False)
+        says(capsys, ex.lesson06_own_config(None, env), False)
+        says(capsys, ex.lesson06_own_config(PROTECTED_LEFT / "protected_left.net.xml", env), False)
         mine = tmp_path / "mine.sumocfg"
         mine.write_text(cfg.read_text().replace('value="protected_left.', f'value="{PROTECTED_LEFT}/protected_left.'))
         says(capsys, ex.lesson06_own_config(mine, tsc_kit.make_env(sumocfg=mine)), True)
@@ -193,33 +222,74 @@ class TestLessons:
         assert ex.lesson07_pair("dqn-momentum", "dqn-co2", table) is True
         assert "separated at demand [1.6]" in capsys.readouterr().out
 
-    def test_lesson07_own_sweep(self, capsys, tmp_path):
+    def test_lesson07_own_sweep(self, capsys, tmp_path, monkeypatch):
+        import tsc_kit.paths
+        from tsc_kit.paths import SHIPPED_REGIMES
+
+        root, lessons = tmp_path / "kit", tmp_path / "kit" / "notebooks"
+        lessons.mkdir(parents=True)
+        monkeypatch.setattr(tsc_kit.paths, "PACKAGE", root / "tsc_kit")  # the kit's root: tmp_path/kit
+        monkeypatch.chdir(lessons)  # the kernel runs where the lesson is
+        says(capsys, ex.lesson07_own_sweep(None), False)
+        says(capsys, ex.lesson07_own_sweep(42), False)
+        says(capsys, ex.lesson07_own_sweep(SHIPPED_REGIMES), False)  # the shipped sweep is not one's own
+        assert ex.lesson07_own_sweep("runs/my_sweep") is False  # not there yet
+        assert str(root / "runs" / "my_sweep") in capsys.readouterr().out  # where it looked: the kit's root too
+        sweep = root / "runs" / "my_sweep"
+        sweep.mkdir(parents=True)
+        assert ex.lesson07_own_sweep("runs/my_sweep") is False  # there, but no regimes.csv
+        assert "holds no regimes.csv" in capsys.readouterr().out
+        pd.DataFrame({"demand_scale": [1.0, 1.6]}).to_csv(sweep / "regimes.csv", index=False)
+        says(capsys, ex.lesson07_own_sweep("runs/my_sweep"), True)  # relative to the kit's root, from notebooks/
+        says(capsys, ex.lesson07_own_sweep(sweep), True)
         rows = pd.DataFrame({"demand_scale": [1.0]})
-        says(capsys, ex.lesson07_own_sweep(None, rows), False)
-        says(capsys, ex.lesson07_own_sweep(tmp_path, rows), False)  # no regimes.csv there
-        rows.to_csv(tmp_path / "regimes.csv", index=False)
-        says(capsys, ex.lesson07_own_sweep(tmp_path, rows), True)
+        assert ex.lesson07_own_sweep(str(sweep), rows) is True
+        assert "np." not in capsys.readouterr().out
+
+    def test_lesson07_own_sweep_error_says_where_it_looked(self, capsys, tmp_path, monkeypatch):
+        monkeypatch.chdir(tmp_path)
+        ex.lesson07_own_sweep("runs/nowhere")
+        out = capsys.readouterr().out
+        assert "does not exist" in out and str(tmp_path / "runs" / "nowhere") in out
+        assert "--preset smoke --out runs/my_sweep" not in out  # not the instruction the student just followed
 
     def test_lesson08_offset(self, capsys):
         env = tsc_kit.make_network_env("arterial3")
-        says(capsys, ex.lesson08_offset(None, env), False)
-        says(capsys, ex.lesson08_offset(40, env), False)  # two rounded legs
-        says(capsys, ex.lesson08_offset(43.2, env), False)  # not rounded to the decisions
+        for wrong in (None, 40, 43.2, 0, 20, -45, "45", True, 47):  # legs, unrounded, A1's, A2's, types
+            says(capsys, ex.lesson08_offset(wrong, env), False)
         says(capsys, ex.lesson08_offset(45, env), True)
+        says(capsys, ex.lesson08_offset(np.float64(45.0), env), True)
+        assert "np." not in capsys.readouterr().out
 
     def test_lesson08_busiest(self, capsys):
         by_signal = pd.DataFrame({"method": "lqf", "eval_seed": [1, 1, 1, 2, 2, 2],
                                   "intersection": ["A1", "A2", "A3"] * 2, "queue_length": [3, 2, 1, 3, 5, 1]})
         says(capsys, ex.lesson08_busiest("max-pressure", by_signal.assign(method="max-pressure"), "A2"), False)
+        says(capsys, ex.lesson08_busiest("webster", by_signal, "A2"), False)  # no such controller
         says(capsys, ex.lesson08_busiest("actuated", by_signal, "A2"), False)  # the table is another controller's
         says(capsys, ex.lesson08_busiest("lqf", by_signal, "A1"), False)
+        says(capsys, ex.lesson08_busiest("lqf", by_signal, "A4"), False)
+        says(capsys, ex.lesson08_busiest("lqf", by_signal, None), False)
+        says(capsys, ex.lesson08_busiest("lqf", by_signal, 2), False)
         says(capsys, ex.lesson08_busiest("lqf", by_signal, "A2"), True)
+        says(capsys, ex.lesson08_busiest("LQF", by_signal, "a2"), True)  # ids in any case
+
+    def test_lesson08_busiest_lists_the_choices(self, capsys):
+        by_signal = pd.DataFrame({"method": "lqf", "intersection": ["A1", "A2", "A3"], "queue_length": [3, 2, 1]})
+        ex.lesson08_busiest("lqf", by_signal, "north")
+        assert "['A1', 'A2', 'A3']" in capsys.readouterr().out
+        ex.lesson08_busiest("webster", by_signal, "A1")
+        assert "green-wave" in capsys.readouterr().out
 
     def test_lesson08_grid_agent(self, capsys):
         results = pd.DataFrame({"method": ["dqn-momentum", "max-pressure"], "waiting_time_s": [20.0, 13.6]})
         grid = pd.DataFrame({"intersection": ["G11", "G12", "G21", "G22"]})
         arterial = pd.DataFrame({"intersection": ["A1", "A2", "A3"]})
         says(capsys, ex.lesson08_grid_agent("arterial3", results, arterial, None), False)
+        says(capsys, ex.lesson08_grid_agent("grid", results, grid, False), False)
         says(capsys, ex.lesson08_grid_agent("grid2x2", results, arterial, False), False)
-        says(capsys, ex.lesson08_grid_agent("grid2x2", results, grid, None), False)
+        says(capsys, ex.lesson08_grid_agent("grid2x2", results[:1], grid, False), False)
+        for wrong in (None, True, "no", "False", 0):
+            says(capsys, ex.lesson08_grid_agent("grid2x2", results, grid, wrong), False)
         says(capsys, ex.lesson08_grid_agent("grid2x2", results, grid, False), True)
+        says(capsys, ex.lesson08_grid_agent("GRID2x2", results, grid, np.False_), True)

@@ -40,6 +40,50 @@ def _worse(metric: str, mine: float, other: float) -> bool:
     return mine < other if larger_better else mine > other
 
 
+def _is_number(value) -> bool:
+    """A real number (int, float, numpy scalar), not a bool or a string."""
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
+
+
+def _number(value, name: str, *, low: float | None = None, high: float | None = None,
+            low_open: bool = False) -> str | None:
+    """None if `value` is a number in its range, else the problem, for a hint."""
+    if not _is_number(value):
+        return f"{name} = {value!r}: give a number" + ("" if value is None else f", not a {type(value).__name__}")
+    if not np.isfinite(float(value)):
+        return f"{name} = {value!r}: give a finite number"
+    below = low is not None and (float(value) <= low if low_open else float(value) < low)
+    if below or (high is not None and float(value) > high):
+        bracket = "(" if low_open else "["
+        return f"{name} = {value!r} is outside {bracket}{low if low is not None else '-inf'}, " \
+               f"{high if high is not None else 'inf'}]"
+    return None
+
+
+def _choice(value, choices, name: str) -> tuple[str | None, str | None]:
+    """(the choice `value` names, in any case, None) or (None, the problem listing the choices)."""
+    if isinstance(value, str):
+        for choice in choices:
+            if value.strip().lower() == choice.lower():
+                return choice, None
+    return None, f"{name} = {value!r}: choose one of {list(choices)}"
+
+
+def kit_path(folder) -> Path:
+    """`folder` as the kit's command line sees it: absolute as given; relative first to where the kernel
+    runs, then to the kit's root (where ``python -m tsc_kit ... --out runs/...`` is run from), the first
+    that exists (else the kit's root's)."""
+    from .paths import PACKAGE
+
+    path = Path(folder).expanduser()
+    if path.is_absolute():
+        return path
+    for base in (Path.cwd(), PACKAGE.parent):
+        if (base / path).exists():
+            return (base / path).resolve()
+    return (PACKAGE.parent / path).resolve()
+
+
 # ----------------------------------------------------------------------------- lesson 00
 @_check
 def lesson00_other_traffic(traffic, radius_m, frames) -> bool:
@@ -290,10 +334,20 @@ def lesson05_pooled(changes, test, stats, pooled) -> bool:
 # ----------------------------------------------------------------------------- lesson 06
 @_check
 def lesson06_low_penetration(p_low, low) -> bool:
-    """06.1: one vehicle in twenty reports."""
-    ok = p_low <= 0.05
-    waits = ", ".join(f"{r.method} {r.waiting_time_s:.1f} s" for r in low.itertuples())
-    return report(ok, f"waiting at penetration {p_low}: {waits}", "set p_low = 0.05 (one vehicle in twenty)")
+    """06.1: one vehicle in twenty reports; both controllers evaluated at that penetration rate."""
+    problem = _number(p_low, "p_low", low=0.0, high=1.0, low_open=True)
+    if problem:
+        return report(False, "", problem)
+    methods = set(low["method"]) if "method" in getattr(low, "columns", ()) else set()
+    if methods != {"dqn-momentum", "max-pressure"}:
+        return report(False, "", f"the table holds {sorted(methods)}: run the cell as it is, it evaluates both "
+                                 "'dqn-momentum' and 'max-pressure'")
+    if not np.isclose(float(p_low), 0.05):
+        more = "more" if float(p_low) > 0.05 else "fewer"
+        return report(False, "", f"p_low = {float(p_low):g} lets {more} vehicles report than one in twenty: "
+                                 "p_low is the share of vehicles that report, a number between 0 and 1")
+    waits = ", ".join(f"{r.method} {float(r.waiting_time_s):.1f} s" for r in low.itertuples())
+    return report(True, f"waiting at penetration {float(p_low):g}: {waits}", "")
 
 
 @_check
@@ -301,15 +355,33 @@ def lesson06_heavier_demand(heavy, table, matters) -> bool:
     """06.2: heavier demand than the kit's, and whether a 50 m detector range changes Max Pressure."""
     from .scenario import DEMAND_RANGES
 
-    heavier = all(heavy[d][0] >= lo and heavy[d][1] >= hi for d, (lo, hi) in DEMAND_RANGES.items())
-    if not heavier or heavy == DEMAND_RANGES:
-        return report(False, "", "raise the ranges above the kit's own, "
-                                 "e.g. {'s': (500, 700), 'l': (100, 200), 'r': (100, 200)}")
-    waits = table.groupby("sensing", sort=False)["waiting_time_s"].mean()
-    expected = bool(waits.nunique() > 1)
-    ok = matters is not None and bool(matters) == expected
-    return report(ok, f"waiting {waits.round(2).to_dict()} s: the range {'matters' if expected else 'does not matter'}",
-                  "matters = True if the two rows' waiting times differ")
+    kit = {d: f"{lo:.0f}-{hi:.0f}" for d, (lo, hi) in DEMAND_RANGES.items()}
+    if not isinstance(heavy, dict) or set(heavy) != set(DEMAND_RANGES):
+        return report(False, "", f"heavy must be a dict with the keys {sorted(DEMAND_RANGES)} (through, left, right), "
+                                 f"each a (low, high) range in veh/h; the kit's are {kit}")
+    for d, pair in heavy.items():
+        if not (isinstance(pair, (tuple, list)) and len(pair) == 2 and all(_is_number(v) for v in pair)
+                and 0 <= pair[0] <= pair[1]):
+            return report(False, "", f"heavy[{d!r}] = {pair!r}: give a (low, high) pair of rates in veh/h with "
+                                     "0 <= low <= high")
+    lower = [d for d, (lo, hi) in DEMAND_RANGES.items() if heavy[d][0] < lo or heavy[d][1] < hi]
+    if lower or all(tuple(heavy[d]) == tuple(r) for d, r in DEMAND_RANGES.items()):
+        return report(False, "", f"that is not heavier than the kit's demand {kit}"
+                                 + (f" (lower for {lower})" if lower else " (it is the same)")
+                                 + ": raise the ranges, as the exercise's text suggests")
+    sensing = {str(v) for v in table["sensing"]} if "sensing" in getattr(table, "columns", ()) else set()
+    if sensing != {"whole lane", "50"}:
+        return report(False, "", f"the table's sensing column holds {sorted(sensing)}: run the cell as it is, it "
+                                 "evaluates the whole lane and a 50 m range")
+    if not isinstance(matters, (bool, np.bool_)):
+        return report(False, "", f"matters = {matters!r}: answer True or False (a bool, not a string or None)")
+    waits = table.groupby(table["sensing"].astype(str), sort=False)["waiting_time_s"].mean()
+    expected = not np.isclose(waits["whole lane"], waits["50"], rtol=0, atol=1e-9)
+    if bool(matters) != expected:
+        return report(False, "", "compare the waiting_time_s of the two rows of the table: does the detector "
+                                 "range change it at all?")
+    shown = ", ".join(f"{k if k == 'whole lane' else k + ' m'} {float(v):.2f} s" for k, v in waits.items())
+    return report(True, f"waiting {shown}: the range {'matters' if expected else 'does not matter'}", "")
 
 
 @_check
@@ -317,9 +389,12 @@ def lesson06_own_config(my_config, env) -> bool:
     """06.3: an environment made from a .sumocfg other than the shipped one."""
     from .scenario import PROTECTED_LEFT
 
+    if not isinstance(my_config, (str, Path)) or not str(my_config).endswith(".sumocfg"):
+        return report(False, "", f"my_config = {my_config!r}: give the path of a SUMO configuration (.sumocfg)")
     ok = Path(my_config).resolve() != (PROTECTED_LEFT / "protected_left.sumocfg").resolve()
     return report(ok, f"{Path(my_config).name}: signal {env.intersection.tl_id}, {len(env.intersection.greens)} greens",
-                  "point my_config at a .sumocfg of your own (one signal)")
+                  "that is the kit's own configuration: write a .sumocfg of your own (one signal), "
+                  "e.g. for a junction of your city, and point my_config at it")
 
 
 # ----------------------------------------------------------------------------- lesson 07
@@ -344,17 +419,34 @@ def lesson07_pair(a, b, table) -> bool:
 
 
 @_check
-def lesson07_own_sweep(folder, rows) -> bool:
-    """07.3: a sweep of one's own, read back with load_regimes."""
-    from .paths import SHIPPED_REGIMES
+def lesson07_own_sweep(folder, rows=None) -> bool:
+    """07.3: a sweep of one's own, read back from its folder (relative paths: from where the kernel runs,
+    else from the kit's root, where the sweep command was run). `rows`: its rows, if already read."""
+    from .paths import PACKAGE, SHIPPED_REGIMES
 
-    if folder is None or Path(folder).resolve() == SHIPPED_REGIMES.resolve():
-        return report(False, "", "run python -m tsc_kit sweep --preset smoke --out runs/my_sweep, then set "
-                                 'my_sweep = "runs/my_sweep"')
-    ok = (Path(folder) / "regimes.csv").is_file() and len(rows) > 0
-    return report(ok, f"{len(rows)} episodes, levels {sorted(rows['demand_scale'].unique())}",
-                  "the folder needs the regimes.csv a sweep writes")
+    command = "python -m tsc_kit sweep --preset smoke --out runs/my_sweep"
+    if folder is None:
+        return report(False, "", f"run a sweep of your own ({command}, in a terminal), then give its --out folder")
+    if not isinstance(folder, (str, Path)):
+        return report(False, "", f"my_sweep = {folder!r}: give the sweep's folder as a string or a Path")
+    path = kit_path(folder)
+    if path.resolve() == SHIPPED_REGIMES.resolve():
+        return report(False, "", "that is the sweep the kit ships: give the --out folder of a sweep you ran")
+    if not (path / "regimes.csv").is_file():
+        looked = [str(path)] if Path(folder).expanduser().is_absolute() else \
+            [str((Path.cwd() / folder).resolve()), str((PACKAGE.parent / folder).resolve())]
+        state = "exists but holds no regimes.csv (is the sweep still running, or did it stop?)" if path.is_dir() \
+            else "does not exist"
+        return report(False, "", f"{folder} {state}; looked in {' and '.join(dict.fromkeys(looked))}. Give the "
+                                 "exact --out folder of your sweep, or its absolute path")
+    if rows is None or len(rows) == 0:
+        import pandas as pd
 
+        rows = pd.read_csv(path / "regimes.csv")
+    if len(rows) == 0:
+        return report(False, "", f"{path / 'regimes.csv'} holds no episode yet: let the sweep finish")
+    levels = ", ".join(f"x{float(v):g}" for v in sorted(rows["demand_scale"].unique()))
+    return report(True, f"{len(rows)} episodes in {path}, demand levels {levels}", "")
 
 
 # ----------------------------------------------------------------------------- lesson 08
@@ -366,51 +458,84 @@ def lesson08_offset(offset_a3_s, env) -> bool:
     wave = GreenWave()
     wave.reset(env.agent_view("A3"))
     expected = wave.offset_s
+    cycle = sum(wave.slots())
     if offset_a3_s is None:
         return report(False, "", "divide A3's distance east of A1 (m) by the speed limit (m/s), then round to "
                                  "whole decisions of 5 s")
-    if not np.isclose(float(offset_a3_s), expected):
-        if 40 <= float(offset_a3_s) < expected and not float(offset_a3_s) % 5:
-            hint = "round the whole travel time from A1, not each leg: 600 m / 13.89 m/s first, then to 5 s"
-        elif abs(float(offset_a3_s) - 600 / 13.89) < 1:
+    problem = _number(offset_a3_s, "offset_a3_s", low=0.0, high=600.0)
+    if problem:
+        return report(False, "", problem + " (seconds after A1 starts its plan)")
+    given = float(offset_a3_s)
+    if not np.isclose(given, expected):
+        if given == 0:
+            hint = "0 s is A1's offset, the first signal's; A3 starts later by the travel time from A1"
+        elif 40 <= given < expected and not given % 5:
+            hint = ("round the whole travel time from A1, not each leg: the whole distance / the speed first, "
+                    "then to 5 s")
+        elif abs(given - 600 / 13.89) < 1:
             hint = "right travel time; a signal changes only at a decision: round it to a multiple of 5 s"
+        elif given % 5:
+            hint = "a signal changes only at a decision: the offset is a multiple of 5 s"
         else:
             hint = "A3 stands where['A3'][0] - where['A1'][0] metres east of A1; divide by speed, round to 5 s"
         return report(False, "", hint)
-    return report(True, f"A3 starts its plan {expected} s after A1 (600 m at 13.89 m/s = 43.2 s)", "")
+    return report(True, f"A3 starts its plan {expected:g} s after A1 (600 m at 13.89 m/s = 43.2 s; its plan's "
+                        f"cycle is {cycle:g} s)", "")
 
 
 @_check
 def lesson08_busiest(controller, by_signal, busiest) -> bool:
-    """08.2: another controller per intersection, and its busiest signal."""
-    if controller == "max-pressure":
-        return report(False, "", 'pick another controller: "lqf", "actuated", "fixed-time" or "green-wave"')
+    """08.2: another controller per intersection, and its busiest signal (ids in any case)."""
+    from .controllers import CONTROLLERS
+
+    name, problem = _choice(controller, list(CONTROLLERS), "controller")
+    if problem:
+        return report(False, "", problem)
+    if name == "max-pressure":
+        others = [c for c in CONTROLLERS if c != "max-pressure"]
+        return report(False, "", f"the lesson ran max-pressure already: pick another controller, one of {others}")
     methods = set(by_signal["method"])
-    if methods != {controller}:
-        return report(False, "", f"the table holds {sorted(methods)}: evaluate {controller!r} with "
+    if methods != {name}:
+        return report(False, "", f"the table holds {sorted(methods)}: evaluate {name!r} with "
                                  "per_intersection=True and run the cell again")
+    signals = sorted(set(by_signal["intersection"]))
+    signal, problem = _choice(busiest, signals, "busiest")
+    if problem:
+        return report(False, "", problem)
     queues = by_signal.groupby("intersection")["queue_length"].mean()
     expected = queues.idxmax()
-    ok = busiest == expected
-    return report(ok, f"{controller}: the longest mean queue is at {expected} ({queues.max():.2f} vehicles)",
-                  "busiest = the intersection with the largest mean queue_length over the seeds")
+    if signal != expected:
+        return report(False, "", f"{signal} is not the signal with the longest mean queue_length: average each "
+                                 "signal's rows over the seeds (groupby) and take the largest")
+    return report(True, f"{name}: the longest mean queue is at {expected} ({float(queues.max()):.2f} vehicles)", "")
 
 
 @_check
 def lesson08_grid_agent(net, results, by_signal, beats) -> bool:
     """08.3: a shared agent trained and evaluated on the 2 x 2 grid, against Max Pressure."""
-    if net != "grid2x2":
-        return report(False, "", 'set grid = "grid2x2" and run the cell again')
+    from .network import NETWORKS
+
+    name, problem = _choice(net, sorted(NETWORKS), "grid")
+    if problem:
+        return report(False, "", problem)
+    if name != "grid2x2":
+        return report(False, "", f"{name!r} is the corridor of the lesson: set grid to the 2 x 2 grid's name and "
+                                 "run the cell again")
     signals = sorted(set(by_signal["intersection"]))
     if signals != ["G11", "G12", "G21", "G22"]:
         return report(False, "", f"the evaluation ran on {signals}: evaluate with net=grid")
     waiting = results.groupby("method")["waiting_time_s"].mean()
+    if "max-pressure" not in waiting.index or len(waiting) != 2:
+        return report(False, "", f"the table holds {sorted(waiting.index)}: run the cell as it is, it evaluates "
+                                 "the agent and max-pressure")
+    if not isinstance(beats, (bool, np.bool_)):
+        return report(False, "", f"beats = {beats!r}: answer True or False (a bool, not a string or None)")
     agent = next(m for m in waiting.index if m != "max-pressure")
     expected = bool(waiting[agent] < waiting["max-pressure"])
-    ok = beats is not None and bool(beats) == expected
-    return report(ok, f"on 4 signals: {agent} waits {waiting[agent]:.1f} s, Max Pressure "
-                      f"{waiting['max-pressure']:.1f} s", "beats = True if the agent's mean waiting_time_s "
-                                                          "is below Max Pressure's")
+    if bool(beats) != expected:
+        return report(False, "", "compare the two methods' mean waiting_time_s in the table below the cell")
+    return report(True, f"on 4 signals: {agent} waits {float(waiting[agent]):.1f} s, Max Pressure "
+                        f"{float(waiting['max-pressure']):.1f} s", "")
 
 CHECKS = {name: fn for name, fn in globals().items() if name.startswith("lesson")}
 __all__ = ["CHECKS", "report", *CHECKS]
