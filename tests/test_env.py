@@ -320,6 +320,7 @@ def test_bad_action_is_refused():
     env.close()
 
 
+@pytest.mark.slow  # a fresh interpreter imports torch and SUMO: seconds; CI runs it
 def test_import_has_no_side_effects_and_needs_no_sumo_home():
     code = ("import os, sys; os.environ.pop('SUMO_HOME', None); import tsc_kit; "
             "assert 'libsumo' not in sys.modules and 'SUMO_HOME' not in os.environ; "

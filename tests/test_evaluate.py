@@ -37,6 +37,7 @@ def test_evaluation_is_deterministic_and_seeds_differ():
     assert first.loc[0, "co2_g"] != first.loc[1, "co2_g"]
 
 
+@pytest.mark.slow  # worker processes each import torch and SUMO: seconds; CI runs it
 def test_parallel_jobs_give_exactly_the_serial_results_and_curves():
     seeds = tsc_kit.EVAL_SEEDS[:3]
     serial, serial_curves = evaluate("max-pressure", seeds=seeds, jobs=1, series=True, **SHORT)

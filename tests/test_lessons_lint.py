@@ -1,0 +1,197 @@
+"""Lints over the lessons, so that the defects a class trips over cannot come back.
+
+Static (the inner loop): no unformatted ``{...}`` left in a markdown cell; every method the kit
+styles, and every method of the shipped results, has a label in :data:`tsc_kit.LABELS`.
+
+Executed (marked ``slow``: CI runs it, the inner loop does not): every lesson once more in fast mode
+(``TSC_KIT_FAST=1``) with nbclient, a first hidden cell recording in the kernel every figure made and
+every figure shown, with its titles and legend entries. Then: no numpy repr (``np.float64(...)``) in
+printed text; every figure a cell makes is shown (an image in its outputs); no raw column name
+(``phase_switches``, ``waiting_time_s``) in a figure's titles; no raw method id in a legend where
+the method has a label.
+"""
+
+import json
+import os
+import re
+from pathlib import Path
+
+import nbformat
+import pandas as pd
+import pytest
+
+import tsc_kit
+from tsc_kit import tables
+
+ROOT = Path(__file__).resolve().parent.parent
+LESSONS = sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+SOLUTIONS = sorted((ROOT / "notebooks" / "solutions").glob("*.ipynb"))
+NUMPY_REPR = re.compile(r"np\.(float|int|uint|bool|str|complex)\w*\(|np\.(True|False)_")
+COLUMN = re.compile(r"\b[a-z][a-z0-9]*_(s|g|kg|m|length|switches|rate|scale|share|trip_g|vehicle_g)\b")
+
+
+# ----------------------------------------------------------------------------- static
+def prose(source: str) -> str:
+    """Markdown without what may hold braces: code blocks, code spans, math and HTML comments."""
+    source = re.sub(r"```.*?```", "", source, flags=re.DOTALL)
+    source = re.sub(r"`[^`]*`", "", source)
+    source = re.sub(r"\$\$.*?\$\$|\$[^$\n]*\$", "", source, flags=re.DOTALL)
+    return re.sub(r"<!--.*?-->", "", source, flags=re.DOTALL)
+
+
+def unformatted(source: str) -> list[str]:
+    return re.findall(r"\{[^{}\n]*\}", prose(source))
+
+
+def test_the_lint_finds_a_placeholder():
+    assert unformatted("trains for {6000} decisions") == ["{6000}"]
+    assert unformatted("a mix `{'car': 0.5}` and $\\frac{1}{M}$") == []
+
+
+@pytest.mark.parametrize("path", LESSONS + SOLUTIONS, ids=lambda p: p.name)
+def test_no_unformatted_braces_in_markdown(path):
+    nb = nbformat.read(path, as_version=4)
+    found = {k: unformatted(c.source) for k, c in enumerate(nb.cells) if c.cell_type == "markdown"}
+    found = {k: v for k, v in found.items() if v}
+    assert not found, f"{path.name}: markdown cells with unformatted placeholders {found} (an f-string in prose?)"
+
+
+def test_every_styled_method_has_a_label():
+    assert set(tables.STYLES) <= set(tsc_kit.LABELS), set(tables.STYLES) - set(tsc_kit.LABELS)
+
+
+@pytest.mark.parametrize("csv", sorted(ROOT.glob("results/*/*.csv")) + sorted(ROOT.glob("results/networks/*/*.csv")),
+                         ids=lambda p: str(p.relative_to(ROOT)))
+def test_every_shipped_method_has_a_label(csv):
+    columns = pd.read_csv(csv, nrows=0).columns
+    if "method" not in columns:
+        pytest.skip(f"{csv.name} has no method column")
+    methods = set(pd.read_csv(csv, usecols=["method"])["method"].dropna())
+    assert methods, f"{csv} has no methods"
+    missing = methods - set(tsc_kit.LABELS)
+    assert not missing, f"{csv.name}: methods without a label in tsc_kit.LABELS: {sorted(missing)}"
+
+
+# ----------------------------------------------------------------------------- executed
+RECORDER = r'''
+import json as _json
+import os as _os
+import matplotlib.backend_bases as _bases
+import matplotlib.figure as _figure
+
+_lint = {"cells": [], "made": [], "shown": {}, "saved": set()}
+_figure_init = _figure.Figure.__init__
+_print_figure = _bases.FigureCanvasBase.print_figure
+
+
+def _lint_init(self, *args, **kwargs):
+    _figure_init(self, *args, **kwargs)
+    _lint["made"].append(self)
+
+
+def _lint_print(self, *args, **kwargs):
+    fig = self.figure
+    if args and isinstance(args[0], (str, _os.PathLike)):  # savefig to a file: written, not shown here
+        _lint["saved"].add(id(fig))
+        return _print_figure(self, *args, **kwargs)
+    titles = [ax.get_title(loc) for ax in fig.axes for loc in ("center", "left", "right")]
+    titles += [fig._suptitle.get_text()] if fig._suptitle is not None else []
+    legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+    _lint["shown"][id(fig)] = {"titles": [t for t in titles if t],
+                               "legend": [t.get_text() for legend in legends for t in legend.get_texts()]}
+    return _print_figure(self, *args, **kwargs)
+
+
+def _lint_after(result):
+    made = _lint["made"]
+    unshown = sum(id(f) not in _lint["shown"] and id(f) not in _lint["saved"] for f in made)
+    _lint["cells"].append({"source": result.info.raw_cell, "unshown": unshown,
+                           "figures": [_lint["shown"][id(f)] for f in made if id(f) in _lint["shown"]]})
+    _lint["made"], _lint["shown"], _lint["saved"] = [], {}, set()
+
+
+_figure.Figure.__init__ = _lint_init
+_bases.FigureCanvasBase.print_figure = _lint_print
+get_ipython().events.register("post_run_cell", _lint_after)
+'''
+REPORT = 'print("LINT" + _json.dumps(_lint["cells"][1:]))'  # the recorder's own cell left out; this one is not in yet
+
+
+@pytest.fixture(scope="module", params=LESSONS, ids=lambda p: p.name)
+def executed(request):
+    """(lesson, its cells with outputs, what the kernel recorded for each executed code cell)."""
+    from nbclient import NotebookClient
+
+    path = request.param
+    nb = nbformat.read(path, as_version=4)
+    nb.cells.insert(0, nbformat.v4.new_code_cell(RECORDER))
+    nb.cells.append(nbformat.v4.new_code_cell(REPORT))
+    os.environ["TSC_KIT_FAST"] = "1"  # the kernel inherits it
+    NotebookClient(nb, timeout=900, kernel_name="python3",
+                   resources={"metadata": {"path": str(path.parent)}}).execute()
+    printed = "".join(o.get("text", "") for o in nb.cells[-1].outputs if o.output_type == "stream")
+    records = json.loads(printed.split("LINT", 1)[1])
+    cells = [c for c in nb.cells[1:-1] if c.cell_type == "code" and c.source.strip()]
+    assert [r["source"] for r in records] == [c.source for c in cells], "a cell was not recorded"
+    return path, cells, records
+
+
+def texts(cell) -> str:
+    """What a cell printed or returned as text."""
+    out = []
+    for o in cell.outputs:
+        if o.output_type == "stream":
+            out.append(o.text)
+        elif o.output_type in ("execute_result", "display_data"):
+            out.append(o.get("data", {}).get("text/plain", ""))
+        elif o.output_type == "error":
+            out.append("\n".join(o.get("traceback", [])))
+    return "\n".join(out)
+
+
+def picture(output) -> bool:
+    """An image, or an animation's HTML (its frames are embedded PNGs)."""
+    data = output.get("data", {})
+    return "image/png" in data or "data:image/png" in data.get("text/html", "")
+
+
+def where(path, cells, k) -> str:
+    return f"{path.name}, code cell {k} ({cells[k].source.splitlines()[0][:60]!r})"
+
+
+@pytest.mark.slow
+def test_no_numpy_reprs_in_printed_text(executed):
+    path, cells, _ = executed
+    found = [f"{where(path, cells, k)}: {m.group(0)}" for k, c in enumerate(cells)
+             for m in [NUMPY_REPR.search(texts(c))] if m]
+    assert not found, "numpy reprs in printed text (print float(x), or format with an f-string):\n" + "\n".join(found)
+
+
+@pytest.mark.slow
+def test_every_figure_a_cell_makes_is_shown(executed):
+    path, cells, records = executed
+    unshown = [where(path, cells, k) for k, r in enumerate(records) if r["unshown"]]
+    assert not unshown, "cells that draw a figure and do not show it (make the Figure the cell's last line, or " \
+                        "display(fig)):\n" + "\n".join(unshown)
+    pictures = [where(path, cells, k) for k, (c, r) in enumerate(zip(cells, records))
+                if r["figures"] and not any(picture(o) for o in c.outputs)
+                and "widgets" not in c.source]
+    assert not pictures, "cells whose figures left no picture in their outputs:\n" + "\n".join(pictures)
+
+
+@pytest.mark.slow
+def test_no_raw_column_names_in_figure_titles(executed):
+    path, cells, records = executed
+    found = [f"{where(path, cells, k)}: {title!r}" for k, r in enumerate(records) for f in r["figures"]
+             for title in f["titles"] if COLUMN.search(title)]
+    assert not found, "figure titles with raw column names (give them words):\n" + "\n".join(found)
+
+
+@pytest.mark.slow
+def test_legends_name_methods_by_their_labels(executed):
+    path, cells, records = executed
+    raw = set(tsc_kit.LABELS) - set(tsc_kit.LABELS.values())
+    found = [f"{where(path, cells, k)}: {entry!r}" for k, r in enumerate(records) for f in r["figures"]
+             for entry in f["legend"] if entry in raw]
+    assert not found, "legend entries that are raw method ids (use tsc_kit.LABELS / tables.label):\n" \
+                      + "\n".join(found)
