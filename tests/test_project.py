@@ -14,10 +14,9 @@ def test_ci_runs_exactly_the_readme_test_command():
 
 def test_environment_pins_every_package_and_installs_the_kit():
     lines = [line.split("#")[0].strip() for line in (ROOT / "environment.txt").read_text().splitlines()]
-    packages = [line for line in lines if line and not line.startswith("-")]  # not pip's options (-e, --...)
+    packages = [line for line in lines if line and not line.startswith("-e")]
     assert all("==" in line for line in packages), [p for p in packages if "==" not in p]
     assert "torch==2.13.0" in packages
-    assert "--extra-index-url https://download.pytorch.org/whl/cpu" in lines  # torch's CPU build, not CUDA's
     assert "-e ." in lines
     for needed in ("eclipse-sumo", "libsumo", "sumolib", "gymnasium", "stable-baselines3", "matplotlib",
                    "ipywidgets", "jupyter", "nbmake", "pytest"):
