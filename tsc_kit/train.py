@@ -309,6 +309,7 @@ CURVE_LABELS = {  # metric -> y label of a learning curve, with its unit
     "co2_g": "CO2 per episode (g)",
     "phase_switches": "phase switches per episode",
     "backlog": "backlog (vehicles not yet entered)",
+    "delay_s": "delay per vehicle due (s)",
 }
 
 
@@ -347,16 +348,17 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
             else:
                 by_step = df.groupby("timesteps")[metric]
                 means[method], stds[method] = by_step.mean(), by_step.std(ddof=1).fillna(0.0)
-                over.add(f"{df['eval_seed'].nunique()} evaluation episodes")
+                if df["eval_seed"].nunique() > 1:
+                    over.add(f"{df['eval_seed'].nunique()} evaluation episodes")
         draw_lines(ax, means, stds if band else None, labels, marker=".")
         ax.set_xlabel("training steps")
         ax.set_ylabel(CURVE_LABELS.get(metric, metric))
-        ax.set_title(headers.get(metric, metric), fontsize=10)
+        ax.set_title(headers.get(metric) or CURVE_LABELS.get(metric, metric).split(" (")[0], fontsize=10)
         ax.grid(alpha=0.3)
     for ax in list(axes.flat)[len(metrics):]:
         ax.set_visible(False)
     note = "greedy policy on held-out demand; line: mean"
-    if band:
+    if band and over:
         note += f"\nband: ±1 std over {' or '.join(sorted(over))}, clipped at 0"
     figure_legend(fig, axes.flat, note)
     return fig
