@@ -210,17 +210,31 @@ class TestLessons:
         says(capsys, ex.lesson06_own_config(mine, tsc_kit.make_env(sumocfg=mine)), True)
 
     def test_lesson07_homogeneous_backlog(self, capsys):
-        mine = pd.DataFrame({"demand_scale": [1.0, 1.6], "backlog": [0, 40]})
-        says(capsys, ex.lesson07_homogeneous_backlog("heterogeneous", mine), False)
-        says(capsys, ex.lesson07_homogeneous_backlog("homogeneous", mine), True)
+        mine = pd.DataFrame({"demand_scale": [1.0, 1.3, 1.6, 2.0], "backlog": [0, 0.4, 12, 60]})
+        says(capsys, ex.lesson07_homogeneous_backlog("heterogeneous", mine, 1.6), False)  # the wrong mix
+        says(capsys, ex.lesson07_homogeneous_backlog("homogeneous", mine.iloc[[0, 3]], 2.0), False)  # two levels
+        for wrong in (None, "1.6", True, 1.5, 1.3, 2.0):  # no answer, a string, a bool, not run, too early, too late
+            says(capsys, ex.lesson07_homogeneous_backlog("homogeneous", mine, wrong), False)
+        says(capsys, ex.lesson07_homogeneous_backlog("Homogeneous", mine, 1.6), True)
+        says(capsys, ex.lesson07_homogeneous_backlog("homogeneous", mine, np.float64(1.6)), True)
+        assert "np." not in capsys.readouterr().out
+        quiet = mine.assign(backlog=0.0)
+        says(capsys, ex.lesson07_homogeneous_backlog("homogeneous", quiet, 1.6), False)  # no backlog at all
 
     def test_lesson07_pair(self, capsys):
         table = pd.DataFrame({"demand_scale": [1.0, 1.3, 1.6], "difference": [0, 1, 5], "low": [-1, -1, 2],
                               "high": [1, 3, 8]})
-        says(capsys, ex.lesson07_pair("dqn-queue", "max-pressure", table), False)
+        methods = ["dqn-momentum", "dqn-co2", "dqn-queue", "max-pressure"]
+        says(capsys, ex.lesson07_pair("dqn-queue", "max-pressure", table, methods), False)  # the example
+        says(capsys, ex.lesson07_pair("dqn-co2", "dqn-co2", table, methods), False)  # the same method twice
+        says(capsys, ex.lesson07_pair("MBRF", "dqn-co2", table, methods), False)  # a label, not an id
+        ex.lesson07_pair("MBRF", "dqn-co2", table, methods)
+        assert "choose from ['dqn-co2', 'dqn-momentum', 'dqn-queue', 'max-pressure']" in capsys.readouterr().out
+        says(capsys, ex.lesson07_pair(3, "dqn-co2", table, methods), False)  # not a string
+        says(capsys, ex.lesson07_pair("dqn-momentum", "dqn-co2", table.iloc[:1], methods), False)  # one level
         capsys.readouterr()
-        assert ex.lesson07_pair("dqn-momentum", "dqn-co2", table) is True
-        assert "separated at demand [1.6]" in capsys.readouterr().out
+        assert ex.lesson07_pair("DQN-Momentum", "dqn-co2", table, methods) is True  # ids in any case
+        assert "separated at x1.6" in capsys.readouterr().out
 
     def test_lesson07_own_sweep(self, capsys, tmp_path, monkeypatch):
         import tsc_kit.paths

@@ -399,23 +399,54 @@ def lesson06_own_config(my_config, env) -> bool:
 
 # ----------------------------------------------------------------------------- lesson 07
 @_check
-def lesson07_homogeneous_backlog(traffic, mine) -> bool:
-    """07.1: the live comparison in cars-only traffic, and where the backlog starts."""
-    if traffic != "homogeneous":
-        return report(False, "", 'set traffic = "homogeneous" and run the cell again')
+def lesson07_homogeneous_backlog(traffic, mine, first_level=None) -> bool:
+    """07.1: the live comparison in cars-only traffic, and the first demand level with a backlog."""
+    if not isinstance(traffic, str) or traffic.lower() != "homogeneous":
+        return report(False, "", 'set traffic = "homogeneous" (cars only) and run the cell again')
     backlog = mine.groupby("demand_scale")["backlog"].mean()
-    return report(True, f"backlog by demand scale: {backlog.round(1).to_dict()}", "")
+    if len(backlog) < 3:
+        return report(False, "", "run at least three demand levels (the cell's list of scales), or the start "
+                                 "of the backlog cannot be seen")
+    levels = [float(v) for v in backlog.index]
+    if isinstance(first_level, bool) or not isinstance(first_level, (int, float, np.floating, np.integer)):
+        return report(False, "", f"first_level = {first_level!r}: give one of the levels you ran, {levels}")
+    if float(first_level) not in levels:
+        return report(False, "", f"{float(first_level):g} is not a level you ran: choose from {levels}")
+    over = [v for v, b in zip(levels, backlog) if b >= 1.0]
+    if not over:
+        return report(False, "", f"no level you ran leaves a vehicle outside: add a higher one than x{max(levels):g}")
+    shown = {f"x{v:g}": round(float(b), 1) for v, b in zip(levels, backlog)}
+    ok = float(first_level) == over[0]
+    return report(ok, f"the backlog starts at x{over[0]:g} (mean backlog by level: {shown})",
+                  "look at the backlog column: the first level where at least one vehicle on average is still "
+                  "waiting to enter")
 
 
 @_check
-def lesson07_pair(a, b, table) -> bool:
-    """07.2: a paired difference of two methods of one's own choice, at every demand level."""
-    if (a, b) == ("dqn-queue", "max-pressure"):
-        return report(False, "", "pick two methods of your own, e.g. a, b = 'dqn-momentum', 'dqn-co2'")
-    ok = {"difference", "low", "high"} <= set(table.columns) and len(table) >= 3
-    separated = table[(table["low"] > 0) | (table["high"] < 0)]["demand_scale"].tolist()
-    return report(ok, f"{a} - {b}: separated at demand {separated or 'no level'}",
-                  "compute tables.paired_difference(group, a, b, 'throughput') for every demand level")
+def lesson07_pair(a, b, table, methods=None) -> bool:
+    """07.2: a paired difference of two methods of one's own choice, at every demand level. `methods`:
+    the methods of the study (the valid names)."""
+    valid = sorted(methods) if methods is not None else None
+    names = []
+    for x in (a, b):
+        if not isinstance(x, str):
+            return report(False, "", f"{x!r}: give a method's id as a string" + (f", one of {valid}" if valid else ""))
+        names.append(x.strip().lower())
+    if valid is not None:
+        unknown = [x for x in names if x not in valid]
+        if unknown:
+            return report(False, "", f"{unknown[0]!r} is not a method of the study; choose from {valid} "
+                                     "(ids, not the labels of the tables)")
+    if names[0] == names[1]:
+        return report(False, "", "a method against itself differs by nothing: pick two different methods")
+    if tuple(names) == ("dqn-queue", "max-pressure"):
+        return report(False, "", "that is the cell's example: pick two methods of your own")
+    ok = {"difference", "low", "high", "demand_scale"} <= set(table.columns) and len(table) >= 3
+    if not ok:
+        return report(False, "", "compute tables.paired_difference(group, a, b, 'throughput') for every demand "
+                                 "level (the cell's loop), so the table has a row per level")
+    separated = [f"x{float(v):g}" for v in table.loc[(table["low"] > 0) | (table["high"] < 0), "demand_scale"]]
+    return report(True, f"{names[0]} - {names[1]}: separated at {', '.join(separated) or 'no level'}", "")
 
 
 @_check
