@@ -80,7 +80,7 @@ def test_names_are_checked_before_any_work(capsys, no_work, argv, named):
     ("evaluate", ["(default: 1;", "(default: 1000", "arterial3", "grid2x2", "max-pressure", "{heterogeneous,"]),
     ("reproduce", ["(default: smoke)", "(default: 1"]),
     ("sweep", ["(default: smoke)"]),
-    ("network", ["default arterial3", "(default: 1)"]),
+    ("network", ["(default: arterial3)", "{arterial3,grid2x2}", "(default: 1)", "(default: 5)"]),
     ("lab", ["--allow-root", "--dry-run", "notebooks"]),
 ])
 def test_every_command_help_shows_defaults_and_choices(capsys, command, shown):

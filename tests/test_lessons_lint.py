@@ -63,12 +63,17 @@ def test_every_styled_method_has_a_label():
 @pytest.mark.parametrize("csv", sorted(ROOT.glob("results/*/*.csv")) + sorted(ROOT.glob("results/networks/*/*.csv")),
                          ids=lambda p: str(p.relative_to(ROOT)))
 def test_every_shipped_method_has_a_label(csv):
+    """Every method of a results table has a row name: in tsc_kit.LABELS, or in its study's own labels."""
+    import json
+
     columns = pd.read_csv(csv, nrows=0).columns
-    if "method" not in columns:
-        pytest.skip(f"{csv.name} has no method column")
+    if "method" not in columns or csv.name in ("checks.csv", "tasks.csv"):  # the checks' and the cells' logs
+        pytest.skip(f"{csv.name} is not a table of methods")
     methods = set(pd.read_csv(csv, usecols=["method"])["method"].dropna())
     assert methods, f"{csv} has no methods"
-    missing = methods - set(tsc_kit.LABELS)
+    run = csv.parent / "run.json"
+    own = dict(map(tuple, json.loads(run.read_text()).get("study", {}).get("labels", []))) if run.is_file() else {}
+    missing = methods - set(tsc_kit.LABELS) - set(own)
     assert not missing, f"{csv.name}: methods without a label in tsc_kit.LABELS: {sorted(missing)}"
 
 

@@ -12,7 +12,7 @@ from tsc_kit.__main__ import main
 from tsc_kit.regimes import SWEEP_PRESETS, collapse_study, load_regimes, sweep
 
 SHIPPED = tsc_kit.paths.SHIPPED_REGIMES
-COLLAPSE = tsc_kit.paths.PACKAGE.parent / "results" / "collapse"
+COLLAPSE = tsc_kit.paths.SHIPPED_COLLAPSE
 
 
 def test_the_full_preset_is_the_issues_study():

@@ -21,3 +21,4 @@ ASSETS = _installed_or_repository("sumo_assets")  # nets, vehicle types, program
 SHIPPED_RESULTS = _installed_or_repository("results", "paper")  # the reproduction the kit ships
 SHIPPED_REGIMES = _installed_or_repository("results", "regimes")  # the demand-regime sweep it ships
 SHIPPED_NETWORKS = _installed_or_repository("results", "networks")  # the network studies it ships
+SHIPPED_COLLAPSE = _installed_or_repository("results", "collapse")  # why agents collapse (lesson 07)
