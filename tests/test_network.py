@@ -1,6 +1,5 @@
 """Networks of signals: the PettingZoo env, its demand, evaluation, the green wave and shared-policy training."""
 
-import json
 import shutil
 import subprocess
 
@@ -12,11 +11,12 @@ from pettingzoo.test import parallel_api_test
 import tsc_kit
 from tsc_kit import paths, scenario
 from tsc_kit.__main__ import main
+from tsc_kit.engine import run_cell
 from tsc_kit.episode import as_policy, per_signal
 from tsc_kit.network import NETWORKS, make_network_env, shared_policy_env
 from tsc_kit.network_study import network_study, run, write_tables
-from tsc_kit.study import Cell, load_study, run_cell
 from tsc_kit.scenario import NET_FILE, Network, write_demand
+from tsc_kit.study import Cell, load_study
 from tsc_kit.sumo import binary
 
 SEEDS = [1_000_000, 1_000_001]
@@ -218,7 +218,8 @@ def test_a_network_study_runs_on_the_engine_and_its_tables_come_from_its_csvs(tm
     assert list(rows["method"]) == ["ppo-queue", "lqf", "green-wave"]
     assert len(pd.read_csv(tmp_path / "intersections.csv")) == 3 * 3
     serial = run_cell(Cell(study.scenarios[0], study.methods[1]), study)["rows"]
-    assert np.array_equal(serial["delay_s"].to_numpy(float), rows.loc[rows["method"] == "lqf", "delay_s"].to_numpy(float))
+    lqf = rows.loc[rows["method"] == "lqf", "delay_s"]
+    assert np.array_equal(serial["delay_s"].to_numpy(float), lqf.to_numpy(float))
     written = (tmp_path / "tables.md").read_text()
     assert "backlog" in written and "A3 queue" in written
     assert "shared PPO (queue)" in (tmp_path / "report.md").read_text()

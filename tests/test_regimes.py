@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 
 import tsc_kit
+import tsc_kit.study
 from tsc_kit import regimes, tables
 from tsc_kit.__main__ import main
 from tsc_kit.regimes import SWEEP_PRESETS, collapse_study, load_regimes, sweep

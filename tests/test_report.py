@@ -91,7 +91,7 @@ def test_every_separated_pair_stays_separated_under_a_two_stage_bootstrap(name):
 
 @pytest.mark.parametrize("name", sorted(SHIPPED))
 def test_no_agent_that_plays_a_constant_or_its_start_is_marked_learned(name):
-    """Independently of tsc_kit.study.learned: match every agent's rows against the checks by merging."""
+    """Independently of tsc_kit.engine.learned: match every agent's rows against the checks by merging."""
     folder = SHIPPED[name]
     study, rows, agents = report.load(folder)
     checks = pd.read_csv(folder / "checks.csv", dtype={"net": str}).astype({"train_seed": "Int64"})

@@ -7,9 +7,11 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import study as engine
+from tsc_kit import engine
+from tsc_kit import study as declared
+from tsc_kit.engine import learned, run_study
 from tsc_kit.metrics import METRICS
-from tsc_kit.study import ConstantAction, Method, Scenario, Study, grid, learned, run_study
+from tsc_kit.study import ConstantAction, Method, Scenario, Study, grid
 
 SEEDS = tsc_kit.EVAL_SEEDS[:2]
 
@@ -34,7 +36,7 @@ def test_a_declaration_turns_into_cells_agents_first():
     assert keys == ["homogeneous__dqn-momentum_seed0", "heterogeneous__dqn-speed_seed0",
                     "heterogeneous__dqn-momentum_seed0", "homogeneous__lqf", "heterogeneous__lqf",
                     "homogeneous__constant", "heterogeneous__constant"]  # speed only where masses differ
-    assert engine.from_declaration(json.loads(json.dumps(engine.declaration(s)))) == s
+    assert declared.from_declaration(json.loads(json.dumps(declared.declaration(s)))) == s
 
 
 def test_bad_declarations_name_the_problem():
@@ -138,4 +140,4 @@ def test_an_agent_flagged_as_learned_does_not_play_one_action(ran):
 def test_a_constant_action_is_a_policy_of_its_own():
     rows = tsc_kit.evaluate(ConstantAction(1), "homogeneous", seeds=SEEDS[:1], episode_s=40)
     assert rows["method"].iloc[0] == "constant-1"
-    assert Method("constant") == engine.CONSTANT
+    assert Method("constant") == declared.CONSTANT

@@ -26,10 +26,11 @@ from pathlib import Path
 
 import pandas as pd
 
+from .engine import run_study
 from .env import EVAL_SEEDS
 from .metrics import METRICS
 from .paths import SHIPPED_RESULTS
-from .study import TRAFFICS, Scenario, Study, grid, run_study
+from .study import TRAFFICS, Scenario, Study, grid
 from .tables import markdown_table, paper_table, seed_table, summary_table
 
 GRID_REWARDS = {
@@ -136,9 +137,9 @@ def reproduce(preset: str | Study = "smoke", out: str | Path | None = None, jobs
 
 def checkpoint_path(out: str | Path, traffic: str, reward: str, seed: int) -> Path:
     """Where a reproduction keeps a trained model: ``out/checkpoints/<traffic>/dqn-<reward>_seed<seed>.zip``."""
-    from .study import checkpoint_path as study_path
+    from .study import checkpoint_path as in_study
 
-    return study_path(out, Scenario(traffic), f"dqn-{reward}", seed)
+    return in_study(out, Scenario(traffic), f"dqn-{reward}", seed)
 
 
 def _ordered(df: pd.DataFrame, traffic: str, keys: Iterable[str]) -> pd.DataFrame:

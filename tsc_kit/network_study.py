@@ -18,9 +18,10 @@ from pathlib import Path
 
 import pandas as pd
 
+from .engine import run_study
 from .env import EVAL_SEEDS
 from .report import usable, with_per_trip
-from .study import Study, grid, run_study
+from .study import Study, grid
 from .tables import label, markdown_table
 
 CONTROLLERS = ("max-pressure", "lqf", "fixed-time", "green-wave", "actuated")

@@ -20,11 +20,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .engine import run_study
 from .env import EVAL_SEEDS
 from .paths import SHIPPED_REGIMES
 from .report import usable, with_per_trip
 from .stats import difference_interval
-from .study import Method, Study, grid, run_study
+from .study import Method, Study, grid
 from .tables import label, style
 
 CONTROLLERS = ("max-pressure", "lqf", "fixed-time", "actuated")

@@ -7,7 +7,7 @@ from the tables, never typed by hand: :func:`write_report` turns a study's folde
 
 The rules, in one place:
 
-* only the agents that learned (:func:`tsc_kit.study.learned`) enter a table or a comparison, and
+* only the agents that learned (:func:`tsc_kit.engine.learned`) enter a table or a comparison, and
   every table says how many of how many that is;
 * intervals include the variation between training seeds and between demands
   (:func:`tsc_kit.stats.difference_interval`); "separated" means that interval excludes 0;
@@ -192,7 +192,7 @@ def report_lines(out: str | Path) -> list[str]:
         lines += ["## Did the agents learn?", "",
                   f"{total[0]} of {total[1]} agents learned. An agent did not learn when its greedy episodes equal, "
                   "demand by demand, those of a constant action or of its own untrained start "
-                  "(`tsc_kit.study.learned`); `agents.csv` says which and why. Curve change: the median over the "
+                  "(`tsc_kit.engine.learned`); `agents.csv` says which and why. Curve change: the median over the "
                   "seeds of the last change of the learning curve's delay (near 0: it had flattened).", "",
                   "| scenario | method | learned | not learned: why | curve change |", "|---|---|---|---|---|"]
         for (net, traffic, level, name), group in agents.groupby([*KEYS, "method"], sort=False):

@@ -24,8 +24,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from .experiments import checkpoint_path
 from .paths import SHIPPED_RESULTS
+from .study import Scenario, checkpoint_path
 
 ENV_VAR = "TSC_KIT_RESULTS"  # set it to read another reproduction's folder instead
 
@@ -92,7 +92,7 @@ def run_info(results: str | Path | None = None) -> dict:
 
 def checkpoint(traffic: str, reward: str, seed: int, results: str | Path | None = None) -> Path:
     """The trained model of one DQN run, ``checkpoints/<traffic>/dqn-<reward>_seed<seed>.zip``."""
-    path = checkpoint_path(results_dir(results), traffic, reward, seed)
+    path = checkpoint_path(results_dir(results), Scenario(traffic), f"dqn-{reward}", seed)
     if not path.is_file():
         raise FileNotFoundError(f"no checkpoint {path}: the reproduction did not train dqn-{reward} "
                                 f"with seed {seed} in {traffic} traffic.")

@@ -1,14 +1,19 @@
+# ruff: noqa: B023, E501  (a one-off script, kept as the provenance of the results it converted)
 """One-off: bring a shipped network study (3 training seeds, 5 demands, made before the study engine) into
 the engine's layout as cells, with the checks behind `learned` (constant actions shared by every signal;
 each agent's untrained self, rebuilt from its seed). No agent is retrained; every row stays as shipped.
 The shipped study kept no checkpoints, so its cells have none."""
-import json, sys
+import json
+import sys
 from pathlib import Path
+
 import pandas as pd
-from tsc_kit.network_study import network_study
-from tsc_kit.study import CONSTANT, ConstantAction, _actions, save_cell
+
+from tsc_kit.engine import _actions, save_cell
 from tsc_kit.evaluate import evaluate
-from tsc_kit.train import train_agent, _torch_threads
+from tsc_kit.network_study import network_study
+from tsc_kit.study import CONSTANT, ConstantAction
+from tsc_kit.train import _torch_threads, train_agent
 
 src, out = Path(sys.argv[1]), Path(sys.argv[2])
 given = json.loads((src / "study.json").read_text())

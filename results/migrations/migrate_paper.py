@@ -1,14 +1,18 @@
+# ruff: noqa: B023, E501  (a one-off script, kept as the provenance of the results it converted)
 """One-off: bring the shipped results/paper (made by the grid runner before the study engine) into the
 engine's layout as cells, and add the checks behind `learned` (constant actions; each agent's untrained
 self, rebuilt from its seed: the same initial weights). No agent is retrained; every row stays as shipped."""
-import json, shutil, sys
+import json
+import sys
 from pathlib import Path
+
 import pandas as pd
-from tsc_kit.experiments import PRESETS
-from tsc_kit.study import CONSTANT, ConstantAction, _actions, save_cell
+
+from tsc_kit.engine import _actions, save_cell
 from tsc_kit.evaluate import evaluate
-from tsc_kit.train import train_agent, _torch_threads
-from tsc_kit.episode import load_model
+from tsc_kit.experiments import PRESETS
+from tsc_kit.study import CONSTANT, ConstantAction
+from tsc_kit.train import _torch_threads, train_agent
 
 src, out = Path(sys.argv[1]), Path(sys.argv[2])
 study = PRESETS["paper"]
