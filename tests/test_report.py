@@ -72,7 +72,7 @@ def test_a_shipped_report_is_regenerated_from_its_csvs(name, tmp_path):
     study, _, _ = report.load(folder)
     for file in ("run.json", "agents.csv", f"{study.name}.csv"):
         shutil.copy(folder / file, tmp_path / file)
-    assert report.write_report(tmp_path).read_text() == (folder / "report.md").read_text()
+    assert report.write_report(tmp_path, figures=False).read_text() == (folder / "report.md").read_text()
     for file in ("pairs.csv", "claims.csv"):
         if (folder / file).is_file():
             pd.testing.assert_frame_equal(pd.read_csv(tmp_path / file), pd.read_csv(folder / file))

@@ -194,6 +194,7 @@ def report_lines(out: str | Path) -> list[str]:
                   "demand by demand, those of a constant action or of its own untrained start "
                   "(`tsc_kit.engine.learned`); `agents.csv` says which and why. Curve change: the median over the "
                   "seeds of the last change of the learning curve's delay (near 0: it had flattened).", "",
+                  "The learning curves of the agents that learned: `figures/learning_curves_<scenario>.png`.", "",
                   "| scenario | method | learned | not learned: why | curve change |", "|---|---|---|---|---|"]
         for (net, traffic, level, name), group in agents.groupby([*KEYS, "method"], sort=False):
             whys = group.loc[~group["learned"], "why_not"].value_counts()
@@ -232,10 +233,45 @@ def report_lines(out: str | Path) -> list[str]:
     return lines
 
 
-def write_report(out: str | Path) -> Path:
-    """Write ``report.md`` (and ``pairs.csv``, ``claims.csv``) into the study folder `out`."""
+def draw_learning_curves(out: str | Path) -> list[Path]:
+    """``figures/learning_curves_<scenario>.png``: each trained method's learning curve (delay,
+    changes of green, backlog), one line per method, a band over the training seeds that learned."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    from .train import plot_learning_curves
+
+    out = Path(out)
+    if not (out / "learning_curves.csv").is_file():
+        return []
+    study, rows, _ = load(out)
+    curves = pd.read_csv(out / "learning_curves.csv", dtype={"net": str}).astype({"train_seed": "Int64"})
+    kept = usable(rows)[["method", "train_seed", *KEYS]].drop_duplicates()
+    curves = curves.merge(kept, on=["method", "train_seed", *KEYS])  # the agents that learned
+    drawn = []
+    for (net, traffic, level), group in curves.groupby(list(KEYS), sort=False):
+        metrics = [m for m in ("delay_s", "waiting_time_s", "phase_switches", "backlog") if m in group][:3]
+        fig = plot_learning_curves(group, metrics=metrics, labels=dict(study.labels))
+        fig.suptitle(f"{scenario_name(net, traffic, level)}: learning curves of the agents that learned", fontsize=10)
+        key = next(s.key for s in study.scenarios if s.columns == {"net": net, "traffic": traffic,
+                                                                   "demand_scale": level})
+        path = out / "figures" / f"learning_curves_{key}.png"
+        path.parent.mkdir(exist_ok=True)
+        fig.savefig(path, dpi=100, bbox_inches="tight")
+        plt.close(fig)
+        drawn.append(path)
+    return drawn
+
+
+def write_report(out: str | Path, figures: bool = True) -> Path:
+    """Write ``report.md`` (and ``pairs.csv``, ``claims.csv``) into the study folder `out`; with
+    `figures`, the learning curves too (:func:`draw_learning_curves`)."""
     path = Path(out) / "report.md"
     path.write_text("\n".join(report_lines(out)))
+    if figures:
+        draw_learning_curves(out)
     return path
 
 
