@@ -117,13 +117,8 @@ def test_the_results_readme_findings_are_regenerated(tmp_path):
         pytest.fail("results/README.md has no findings block")
     copy = tmp_path / "README.md"
     shutil.copy(readme, copy)
-    assert report.update_readme(copy, README_STUDIES) == readme.read_text()
-
-
-README_STUDIES = {"The paper's grid (Table I settings)": STUDIES["paper"],
-                  "Demand regimes (normalized rewards)": STUDIES["regimes"],
-                  "Why agents collapse": STUDIES["collapse"],
-                  "Network: arterial3": STUDIES["arterial3"], "Network: grid2x2": STUDIES["grid2x2"]}
+    folders = {title: ROOT / "results" / sub for title, sub in report.SHIPPED_STUDIES.items()}
+    assert report.update_readme(copy, folders) == readme.read_text()
 
 
 def test_the_interval_a_report_prints_is_the_stats_module_s():

@@ -307,10 +307,21 @@ def findings(out: str | Path, title: str | None = None) -> list[str]:
     return lines + [""]
 
 
-def update_readme(readme: str | Path, folders: dict[str, str | Path]) -> str:
+SHIPPED_STUDIES = {  # the findings of results/README.md: title -> folder under results/
+    "The paper's grid (Table I settings)": "paper",
+    "Demand regimes (normalized rewards)": "regimes",
+    "Why agents collapse": "collapse",
+    "Network: arterial3": "networks/arterial3",
+    "Network: grid2x2": "networks/grid2x2",
+}
+
+
+def update_readme(readme: str | Path, folders: dict[str, str | Path] | None = None) -> str:
     """Replace the findings block of `readme` (between :data:`BEGIN` and :data:`END`) with the
-    :func:`findings` of each study folder (title -> folder); returns the new text (and writes it)."""
+    :func:`findings` of each study folder (title -> folder; default :data:`SHIPPED_STUDIES`, beside
+    `readme`); returns the new text (and writes it)."""
     readme = Path(readme)
+    folders = folders or {title: readme.parent / sub for title, sub in SHIPPED_STUDIES.items()}
     text = readme.read_text()
     if BEGIN not in text or END not in text:
         raise ValueError(f"{readme} has no findings block: put {BEGIN!r} and {END!r} where it goes.")
