@@ -203,7 +203,9 @@ def test_paired_differences_to_a_reference():
                          "train_seed": [None, None, 0, 0, 1, 1], "co2_g": [100.0, 200.0, 99.0, 198.0, 101.0, 196.0]})
     d = paired_differences(rows, metrics=["co2_g"], relative=False).set_index("method").loc["dqn-momentum"]
     assert d["mean"] == pytest.approx(-1.5) and d["seeds"] == 2  # per seed: 100 - 100, 197 - 200
-    assert (d["low"], d["high"]) == pytest.approx((-3.0, 0.0))  # the interval of the paired differences 0, -3
+    # the seed-aware interval: the seeds agree (148.5 each), the 2 demands' differences 0 and -3 give
+    # a standard error of 1.5 with 1 degree of freedom, so the t quantile is 12.706
+    assert (d["low"], d["high"]) == pytest.approx((-1.5 - 12.7062 * 1.5, -1.5 + 12.7062 * 1.5), rel=1e-4)
     relative = paired_differences(rows, metrics=["co2_g"]).set_index("method").loc["dqn-momentum", "mean"]
     assert relative == pytest.approx(-1.5 / 150 * 100)
     fig = plot_differences(rows, metrics=["co2_g"])

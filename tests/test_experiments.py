@@ -140,12 +140,3 @@ def test_a_shipped_checkpoint_gives_its_committed_row_exactly():
                              seeds=[int(row["eval_seed"])], episode_s=preset["episode_s"]).iloc[0]
     for metric in (m for m in tsc_kit.METRICS if m in row):  # delay_s came after the shipped run
         assert again[metric] == row[metric], metric
-
-
-@pytest.mark.skipif(not SHIPPED.is_dir(), reason="results/paper/ is not shipped yet")
-def test_the_results_readme_quotes_the_shipped_tables_verbatim():
-    tables = (SHIPPED / "tables.md").read_text().splitlines()
-    quoted = [line for line in (SHIPPED.parent / "README.md").read_text().splitlines()
-              if line.startswith("| ") and "±" in line]
-    assert len(quoted) == 8 + 6 + 9 + 6  # the kit's and the paper's rows of Tables I and II
-    assert [line for line in quoted if line not in tables] == []

@@ -189,7 +189,7 @@ def write_paper_tables(out: str | Path) -> None:
 
 
 def write_intervals(out: str | Path) -> Path:
-    """``intervals.md``: Tables I and II with 95 % bootstrap intervals, from the CSVs in `out`."""
+    """``intervals.md``: Tables I and II with 95 % intervals over training seeds and demands, from the CSVs."""
     from .shipped import load_rows
     from .tables import interval_table
 

@@ -132,7 +132,8 @@ def paired_differences(rows: pd.DataFrame, reference: str = "max-pressure",
 
     `rows` are per-episode results (``evaluate()`` rows, a reproduction's CSV). The pairing and the
     interval are :func:`tsc_kit.tables.paired_difference`'s (a trained method averaged over its
-    training seeds per demand seed, bootstrapped over the shared demand seeds). ``relative``: in % of
+    training seeds per demand seed; the interval counts the variation between training seeds and between the
+    shared demand seeds, :mod:`tsc_kit.stats`). ``relative``: in % of
     the reference's mean. One row per (method, metric): ``mean``, ``low``, ``high`` and ``seeds``.
     """
     metrics = [c for c, *_ in TABLE_COLUMNS if c in rows] if metrics is None else list(metrics)
@@ -179,5 +180,5 @@ def plot_differences(rows: pd.DataFrame, reference: str = "max-pressure", metric
     unit = f"% of {method_label(reference, labels)}'s mean" if relative else "metric's unit"
     n = int(diffs["seeds"].max())
     fig.supxlabel(f"difference to {method_label(reference, labels)} on the same {n} demand seeds ({unit}); "
-                  "dot: mean, bar: 95 % bootstrap interval", fontsize=9)
+                  "dot: mean, bar: 95 % interval over training seeds and demands", fontsize=9)
     return fig
