@@ -49,8 +49,11 @@ def test_a_separated_difference_names_the_winner_in_the_metrics_direction():
 def test_no_winner_on_co2_under_a_backlog_and_none_within_noise():
     rows = rows_of({"a": {0: [10, 11, 12], 1: [10.5, 11.5, 12.5]}, "b": {None: [20, 21, 22]}}, {"a": 30.0})
     p = report.compare(rows, "a", "b", "co2_g")
-    assert p["separated"] and "no like-for-like comparison: no winner" in report.verdict(p)
-    assert "backlog (a 30.0, b 0.0" in report.verdict(p)
+    assert p["separated"] and "no like-for-like comparison, no winner" in report.verdict(p)
+    assert "a left more vehicles outside (a 30.0, b 0.0" in report.verdict(p)
+    fair = report.compare(rows_of({"a": {0: [10, 11, 12], 1: [10.5, 11.5, 12.5]}, "b": {None: [20, 21, 22]}},
+                                  {"b": 30.0}), "a", "b", "co2_g")
+    assert report.verdict(fair).startswith("a has lower CO2 than b, separated, and left fewer vehicles outside")
     assert "has lower delay" in report.verdict(report.compare(rows, "a", "b", "delay_s"))  # delay counts them
     noisy = rows_of({"a": {0: [10, 30, 12], 1: [25, 11, 12.5]}, "b": {None: [20, 12, 22]}})
     assert "cannot be told apart" in report.verdict(report.compare(noisy, "a", "b", "delay_s"))

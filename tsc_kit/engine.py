@@ -317,7 +317,7 @@ def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), w
     missing = [c.key for c in cells if c not in done]
     if np.isnan(wall_s) and (out / "run.json").is_file():  # rewritten from the cells: keep the run's own record
         before = json.loads((out / "run.json").read_text())
-        wall_s, where = before.get("wall_s", wall_s), before.get("ran_on", where)
+        wall_s, where = before.get("wall_s", before.get("wall_s_this_run", wall_s)), before.get("ran_on", where)
     (out / "run.json").write_text(json.dumps(run_info(study, wall_s, where, tasks, missing), indent=1) + "\n")
     return rows
 

@@ -12,8 +12,8 @@ The rules, in one place:
 * intervals include the variation between training seeds and between demands
   (:func:`tsc_kit.stats.difference_interval`); "separated" means that interval excludes 0;
 * under a backlog, totals and per-trip figures favour a policy that keeps vehicles out of the
-  network: no winner is declared on CO2 or throughput when either method left vehicles waiting to
-  enter (:data:`BACKLOG_VEHICLES`), and the backlog is printed beside it.
+  network: when either method left vehicles waiting to enter (:data:`BACKLOG_VEHICLES`), a winner on
+  CO2 or throughput is declared only if it also left fewer outside, and the backlog is printed beside it.
 """
 
 from __future__ import annotations
@@ -129,13 +129,17 @@ def verdict(p: dict, label=str) -> str:
     numbers = f"{p['difference']:+.{d}f} {unit} [{p['low']:+.{d}f}, {p['high']:+.{d}f}]"
     if not p["separated"]:
         return f"{a} and {b} cannot be told apart on {what}: {a} - {b} = {numbers}."
-    backlog = max(p["backlog_a"], p["backlog_b"])
-    if metric in BACKLOG_BLIND and backlog >= BACKLOG_VEHICLES:
-        return (f"{a} - {b} on {what} = {numbers}, but with a backlog ({a} {p['backlog_a']:.1f}, {b} "
-                f"{p['backlog_b']:.1f} vehicles never entered) that is no like-for-like comparison: no winner.")
     better = (p["difference"] > 0) == (metric in LARGER_BETTER)
     winner, loser = (a, b) if better else (b, a)
+    kept_out = {a: p["backlog_a"], b: p["backlog_b"]}
     word = "higher" if metric in LARGER_BETTER else "lower"
+    if metric in BACKLOG_BLIND and max(kept_out.values()) >= BACKLOG_VEHICLES:
+        if kept_out[winner] > kept_out[loser]:  # the backlog may be what makes it look better
+            return (f"{a} - {b} on {what} = {numbers}, but {winner} left more vehicles outside ({a} "
+                    f"{p['backlog_a']:.1f}, {b} {p['backlog_b']:.1f} never entered): no like-for-like "
+                    "comparison, no winner.")
+        return (f"{winner} has {word} {what} than {loser}, separated, and left fewer vehicles outside ({a} "
+                f"{p['backlog_a']:.1f}, {b} {p['backlog_b']:.1f} never entered): {a} - {b} = {numbers}.")
     return f"{winner} has {word} {what} than {loser}, separated: {a} - {b} = {numbers}."
 
 
@@ -216,7 +220,8 @@ def report_lines(out: str | Path) -> list[str]:
         lines += ["## Paired comparisons", "",
                   "a - b on the same evaluation demands, 95 % interval over training seeds and demands; "
                   f"separated when it excludes 0. Under a backlog (a mean of {BACKLOG_VEHICLES:g} vehicle or more "
-                  "never entered) no winner is declared on CO2 or throughput.", ""]
+                  "never entered) a winner on CO2 or throughput is declared only if it also left fewer vehicles "
+                  "outside.", ""]
         for (net, traffic, level), group in pairs.groupby(list(KEYS), sort=False):
             lines += [f"**{scenario_name(net, traffic, level)}**", ""]
             lines += [f"- {v}" for v in group["verdict"]]
