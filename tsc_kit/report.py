@@ -299,14 +299,16 @@ def findings(out: str | Path, title: str | None = None) -> list[str]:
         pairs = pairs_table(study, rows)
         told = pairs[pairs["separated"]]
         lines.append(f"- {len(told)} of {len(pairs)} paired comparisons are separated (interval over training "
-                     "seeds and demands excludes 0):")
+                     "seeds and demands excludes 0)" + (":" if len(told) else "."))
         for (net, traffic, level), group in told.groupby(list(KEYS), sort=False):
             lines += [f"  - {scenario_name(net, traffic, level)}: {v}" for v in group["verdict"]]
     if study.claims:
         claims = claims_table(study, rows)
         answered = claims[claims["here"].notna()]
         holding = answered[answered["here"].astype(bool)]
-        lines.append(f"- The paper's claims: {len(holding)} of {len(answered)} hold here"
+        lines.append(f"- The paper's claims, on the ranking of the means of the agents that learned (the claims that "
+                     f"one method beats another have paired intervals in `claims.csv`): {len(holding)} of "
+                     f"{len(answered)} hold here"
                      + (": " + "; ".join(f"{r.traffic}: {r.claim}" for r in holding.itertuples()) if len(holding)
                         else "") + ".")
     return lines + [""]
