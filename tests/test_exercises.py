@@ -220,20 +220,26 @@ class TestLessons:
         assert "np." not in capsys.readouterr().out
         quiet = mine.assign(backlog=0.0)
         says(capsys, ex.lesson07_homogeneous_backlog("homogeneous", quiet, 1.6), False)  # no backlog at all
+        mixed = mine.assign(traffic="heterogeneous")  # the data of the other mix, the string changed only
+        says(capsys, ex.lesson07_homogeneous_backlog("homogeneous", mixed, 1.6), False)
+        says(capsys, ex.lesson07_homogeneous_backlog(" Homogeneous ", mine.assign(traffic="homogeneous"), 1.6), True)
 
     def test_lesson07_pair(self, capsys):
-        table = pd.DataFrame({"demand_scale": [1.0, 1.3, 1.6], "difference": [0, 1, 5], "low": [-1, -1, 2],
-                              "high": [1, 3, 8]})
-        methods = ["dqn-momentum", "dqn-co2", "dqn-queue", "max-pressure"]
-        says(capsys, ex.lesson07_pair("dqn-queue", "max-pressure", table, methods), False)  # the example
-        says(capsys, ex.lesson07_pair("dqn-co2", "dqn-co2", table, methods), False)  # the same method twice
-        says(capsys, ex.lesson07_pair("MBRF", "dqn-co2", table, methods), False)  # a label, not an id
-        ex.lesson07_pair("MBRF", "dqn-co2", table, methods)
-        assert "choose from ['dqn-co2', 'dqn-momentum', 'dqn-queue', 'max-pressure']" in capsys.readouterr().out
-        says(capsys, ex.lesson07_pair(3, "dqn-co2", table, methods), False)  # not a string
-        says(capsys, ex.lesson07_pair("dqn-momentum", "dqn-co2", table.iloc[:1], methods), False)  # one level
+        rows = pd.concat([pd.DataFrame({"method": m, "train_seed": pd.array([s] * 3, dtype="Int64"), "learned": True,
+                                        "demand_scale": level, "eval_seed": [1, 2, 3],
+                                        "throughput": [base + s + d for d in (0.0, 0.3, 0.1)]})
+                          for m, base in (("dqn-momentum", 100.0), ("dqn-co2", 100.0), ("dqn-queue", 90.0))
+                          for s in (0, 1) for level in (1.0, 1.6)], ignore_index=True)
+        rows.loc[(rows["method"] == "dqn-co2") & (rows["demand_scale"] == 1.6), "throughput"] -= 20
+        says(capsys, ex.lesson07_pair("dqn-queue", "max-pressure", rows, []), False)  # not in these rows
+        says(capsys, ex.lesson07_pair("dqn-co2", "dqn-co2", rows, []), False)  # the same method twice
+        ex.lesson07_pair("MBRF", "dqn-co2", rows, [1.6])  # a label, not an id
+        assert "choose from ['dqn-co2', 'dqn-momentum', 'dqn-queue']" in capsys.readouterr().out
+        says(capsys, ex.lesson07_pair(3, "dqn-co2", rows, [1.6]), False)  # not a string
+        for wrong in (None, "x1.6", True, [1.0], [], [1.0, 1.6]):  # no answer, a string, a bool, wrong levels
+            says(capsys, ex.lesson07_pair("dqn-momentum", "dqn-co2", rows, wrong), False)
         capsys.readouterr()
-        assert ex.lesson07_pair("DQN-Momentum", "dqn-co2", table, methods) is True  # ids in any case
+        assert ex.lesson07_pair("DQN-Momentum", "dqn-co2", rows, [1.6]) is True  # ids in any case
         assert "separated at x1.6" in capsys.readouterr().out
 
     def test_lesson07_own_sweep(self, capsys, tmp_path, monkeypatch):

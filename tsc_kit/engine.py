@@ -176,7 +176,8 @@ def run_study(study: Study, out: str | Path, jobs: int = 1, scheduler=None, prog
     (out / "cells").mkdir(parents=True, exist_ok=True)
     where = f"the Dask cluster at {scheduler}" if scheduler is not None else f"{jobs} local process(es)"
     start, log = time.perf_counter(), []
-    bar = tqdm(total=len(todo), desc=f"study {study.name}: {len(cells) - len(todo)} of {len(cells)} cells kept",
+    bar = tqdm(total=len(todo), desc=f"study {study.name}: {len(todo)} cells to run ({len(cells) - len(todo)} kept "
+               "from before)",
                disable=not progress, unit="cell")
     for result in run_tasks(run_cell, todo, study, jobs, scheduler):
         save_cell(result, out)

@@ -401,8 +401,11 @@ def lesson06_own_config(my_config, env) -> bool:
 @_check
 def lesson07_homogeneous_backlog(traffic, mine, first_level=None) -> bool:
     """07.1: the live comparison in cars-only traffic, and the first demand level with a backlog."""
-    if not isinstance(traffic, str) or traffic.lower() != "homogeneous":
+    if not isinstance(traffic, str) or traffic.strip().lower() != "homogeneous":
         return report(False, "", 'set traffic = "homogeneous" (cars only) and run the cell again')
+    if "traffic" in mine and not mine["traffic"].eq("homogeneous").all():
+        return report(False, "", "the table holds other traffic than cars only: run the cell again after "
+                                 'setting traffic = "homogeneous"')
     backlog = mine.groupby("demand_scale")["backlog"].mean()
     if len(backlog) < 3:
         return report(False, "", "run at least three demand levels (the cell's list of scales), or the start "
@@ -423,30 +426,43 @@ def lesson07_homogeneous_backlog(traffic, mine, first_level=None) -> bool:
 
 
 @_check
-def lesson07_pair(a, b, table, methods=None) -> bool:
-    """07.2: a paired difference of two methods of one's own choice, at every demand level. `methods`:
-    the methods of the study (the valid names)."""
-    valid = sorted(methods) if methods is not None else None
+def lesson07_pair(a, b, rows, separated_at=None) -> bool:
+    """07.2: a paired difference of two methods of one's own choice at every demand level, and the
+    levels where it is separated. `rows`: the study's rows (the check computes the answer from them)."""
+    from .report import usable
+    from .tables import paired_difference
+
+    valid = sorted(rows["method"].unique())
     names = []
     for x in (a, b):
         if not isinstance(x, str):
-            return report(False, "", f"{x!r}: give a method's id as a string" + (f", one of {valid}" if valid else ""))
+            return report(False, "", f"{x!r}: give a method's id as a string, one of {valid}")
         names.append(x.strip().lower())
-    if valid is not None:
-        unknown = [x for x in names if x not in valid]
-        if unknown:
-            return report(False, "", f"{unknown[0]!r} is not a method of the study; choose from {valid} "
-                                     "(ids, not the labels of the tables)")
+    unknown = [x for x in names if x not in valid]
+    if unknown:
+        return report(False, "", f"{unknown[0]!r} is not a method of the study; choose from {valid} "
+                                 "(ids, not the labels of the tables)")
     if names[0] == names[1]:
         return report(False, "", "a method against itself differs by nothing: pick two different methods")
-    if tuple(names) == ("dqn-queue", "max-pressure"):
+    if set(names) == {"dqn-queue", "max-pressure"}:
         return report(False, "", "that is the cell's example: pick two methods of your own")
-    ok = {"difference", "low", "high", "demand_scale"} <= set(table.columns) and len(table) >= 3
-    if not ok:
-        return report(False, "", "compute tables.paired_difference(group, a, b, 'throughput') for every demand "
-                                 "level (the cell's loop), so the table has a row per level")
-    separated = [f"x{float(v):g}" for v in table.loc[(table["low"] > 0) | (table["high"] < 0), "demand_scale"]]
-    return report(True, f"{names[0]} - {names[1]}: separated at {', '.join(separated) or 'no level'}", "")
+    truth = []
+    for level, group in usable(rows).groupby("demand_scale"):
+        gap = paired_difference(group, names[0], names[1], "throughput")
+        if gap["separated"]:
+            truth.append(float(level))
+    if separated_at is None or isinstance(separated_at, (str, bool)):
+        return report(False, "", "set separated_at to the list of demand levels where the interval excludes 0 "
+                                 "(the rows of your table whose low and high have the same sign; [] if none)")
+    try:
+        given = sorted(float(v) for v in separated_at)
+    except TypeError:
+        return report(False, "", f"separated_at = {separated_at!r}: give a list of demand levels, e.g. [1.3]")
+    if given != truth:
+        return report(False, "", "compare low and high of each level in your table: separated means both on "
+                                 "the same side of 0")
+    shown = ", ".join(f"x{v:g}" for v in truth) or "no level"
+    return report(True, f"{names[0]} - {names[1]} on throughput: separated at {shown}", "")
 
 
 @_check

@@ -132,7 +132,7 @@ def regime_map(rows: pd.DataFrame) -> pd.DataFrame:
             out.append({"traffic": traffic, "demand_scale": level, "metric": metric, "best": best["method"],
                         "mean": best["mean"], "runner_up": second["method"], "runner_up_mean": second["mean"],
                         "separated": bool(second["separated"]),
-                        "backlog": float(with_per_trip(group).query("method == @best.method")["backlog"].mean())})
+                        "backlog": float(usable(group).query("method == @best.method")["backlog"].mean())})
     return pd.DataFrame(out)
 
 
