@@ -32,7 +32,7 @@ def episode(run):
 
 def shipped_rows(traffic, method, train_seed, eval_seeds):
     """The shipped rows of one method (and training seed), one per evaluation seed, in seed order."""
-    rows = shipped.load_rows(traffic)
+    rows = shipped.load_rows(traffic, learned_only=False)  # every agent re-evaluates, learned or not
     trained = rows["train_seed"].isna() if train_seed is None else rows["train_seed"] == train_seed
     mine = rows[(rows["method"] == method) & trained & rows["eval_seed"].isin(eval_seeds)]
     mine = mine.sort_values("eval_seed").reset_index(drop=True)

@@ -105,7 +105,12 @@ def test_plot_learning_curves_draws_one_line_per_policy():
     fig = tsc_kit.plot_learning_curves(curve, metrics=["throughput", "co2_g"])
     assert len(fig.axes) == 2 and len(fig.axes[0].lines) == 1
     assert [ax.get_ylabel() for ax in fig.axes] == ["throughput (vehicles per episode)", "CO2 per episode (g)"]
-    assert len(fig.legends) == 1 and "band: ±1 std over 1 evaluation episodes" in fig.legends[0].get_title().get_text()
+    note = fig.legends[0].get_title().get_text()
+    assert len(fig.legends) == 1 and "band" not in note  # one seed, one episode: no spread to draw, none claimed
+    assert [ax.get_title() for ax in fig.axes] == ["Throughput", "CO2 (g)"]
+    two = tiny(0, steps=40, eval_freq=20, eval_seeds=tsc_kit.EVAL_SEEDS[:2]).learning_curve
+    note = tsc_kit.plot_learning_curves(two, metrics=["phase_switches"]).legends[0].get_title().get_text()
+    assert "band: ±1 std over 2 evaluation episodes" in note
     with pytest.raises(ValueError, match="unknown metrics"):
         tsc_kit.plot_learning_curves(curve, metrics=["speed"])
 

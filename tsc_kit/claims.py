@@ -121,6 +121,9 @@ class Test:
                 method = self.methods[0]
                 values = {m: _mean(stats, m, metric) for m in self.candidates(stats) if m != method}
                 pick = max if (self.kind == "best") == _LARGER_BETTER.get(metric, False) else min
+                if not values:  # e.g. no agent of the other methods learned
+                    parts.append(f"{head}: {method} {_fmt(metric, _mean(stats, method, metric))}; no other method")
+                    continue
                 other = pick(values, key=values.get)
                 word = "best" if self.kind == "best" else "worst"
                 parts.append(f"{head}: {method} {_fmt(metric, _mean(stats, method, metric))}; "

@@ -38,7 +38,7 @@ def results_dir(path: str | Path | None = None, *, check: bool = True) -> Path:
     """
     chosen = Path(path) if path is not None else Path(os.environ.get(ENV_VAR) or SHIPPED_RESULTS)
     chosen = chosen.expanduser().resolve()
-    if check and not (chosen / "homogeneous.csv").is_file():
+    if check and not any((chosen / f"{t}.csv").is_file() for t in ("homogeneous", "heterogeneous")):
         raise FileNotFoundError(
             f"{chosen} holds no reproduction (no homogeneous.csv). The kit's own ships in its wheel "
             "(tsc_kit/results/paper) and in the repository's results/paper. Make one with "
