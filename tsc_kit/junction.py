@@ -31,6 +31,7 @@ class Junction:
         self.penetration_rate, self.sensing_range_m = penetration_rate, sensing_range_m
         self.clock = SignalClock(intersection.greens, timing, intersection.yellows)
         self.tl_id = intersection.tl_id
+        self._lane_index = {lane: k for k, lane in enumerate(intersection.in_lanes)}
 
     def reset(self, raw, episode_seed: int) -> None:
         """A new episode: the clock at its first green (or SUMO's program in charge)."""
@@ -60,12 +61,14 @@ class Junction:
         self._show(signal)
         return signal
 
-    def after_second(self) -> int:
-        """After SUMO's step: the CO2 on the incoming lanes added up; returns their halting vehicles."""
-        raw, co2 = self._raw, self._lane_co2_mg
-        for k, lane in enumerate(self.intersection.in_lanes):
-            co2[k] += raw.lane_getCO2Emission(lane)  # mg/s over this second
-        return sum(map(raw.lane_getLastStepHaltingNumber, self.intersection.in_lanes))
+    def after_second(self, occupied: set[str]) -> int:
+        """After SUMO's step: the CO2 on the incoming lanes added up; returns their halting vehicles.
+        Only the lanes in `occupied` (those with a vehicle) are read: the others add nothing."""
+        raw, co2, halting = self._raw, self._lane_co2_mg, 0
+        for lane in occupied.intersection(self._lane_index):
+            co2[self._lane_index[lane]] += raw.lane_getCO2Emission(lane)  # mg/s over this second
+            halting += raw.lane_getLastStepHaltingNumber(lane)
+        return halting
 
     def _show(self, state: str) -> None:
         if state != self._shown:

@@ -131,6 +131,8 @@ class SignalSimulation:
         self._step = sumo.libsumo().simulationStep  # (it also runs the StepHooks' listeners)
         self._raw = raw = sumo.fast()
         self._edges = list(raw.edge_getIDList())  # internal edges included
+        self._edge_of = {lane: k for k, edge in enumerate(self._edges)  # lane -> its edge's index
+                         for lane in (f"{edge}_{i}" for i in range(raw.edge_getLaneNumber(edge)))}
         self._depart: dict[str, float] = {}
         self.recorder = EpisodeRecorder()
         for junction in self.junctions:
@@ -150,12 +152,17 @@ class SignalSimulation:
             self._depart[vid] = raw.vehicle_getDeparture(vid)
         arrived = raw.simulation_getArrivedIDList()
         travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
-        queues = [junction.after_second() for junction in self.junctions]
+        # Only lanes and edges with a vehicle on them are read: an empty one adds 0 (exactly), and on
+        # big maps most are empty. A vehicle is on the lane of its front, as SUMO's lane sums count it.
+        occupied = set(map(raw.vehicle_getLaneID, raw.vehicle_getIDList()))
+        occupied.discard("")  # (a vehicle off the road, e.g. parked, is on no lane's count either)
+        edges = [self._edges[k] for k in sorted({self._edge_of[lane] for lane in occupied})]  # in SUMO's order
+        queues = [junction.after_second(occupied) for junction in self.junctions]
         self.recorder.second(
             self._time - self.begin_s,
             sum(queues),
-            sum(map(raw.edge_getLastStepHaltingNumber, self._edges)),
-            sum(map(raw.edge_getCO2Emission, self._edges)),
+            sum(map(raw.edge_getLastStepHaltingNumber, edges)),
+            sum(map(raw.edge_getCO2Emission, edges)),
             raw.simulation_getDepartedNumber(),
             len(arrived), travel, signals[0] if len(signals) == 1 else " ".join(signals),
             queues,
