@@ -69,7 +69,8 @@ def _snapshots_digest(snapshots) -> str:
         parts += [np.asarray(getattr(now, f)) if isinstance(getattr(now, f), np.ndarray) else getattr(now, f)
                   for f in now.__dataclass_fields__]
         parts.append(observe(now))
-        parts += [float(fn(now, before)) for name, fn in REWARDS.items() if before is not None or name != "diff-waiting"]
+        parts += [float(fn(now, before)) for name, fn in REWARDS.items()
+                  if before is not None or name != "diff-waiting"]
     return _digest(*parts)
 
 
@@ -81,7 +82,7 @@ def fingerprint(policy, traffic, options: dict) -> dict:
     with policy_env(pol, traffic=traffic, **options) as env:
         info = run_episode(env, pol, seed=SEED)
         series = env.series()
-        snapshots = env.snapshots if isinstance(env.snapshots, list) else env.snapshots
+        snapshots = env.snapshots
         if isinstance(snapshots, dict):
             snap = {a: _snapshots_digest(s) for a, s in snapshots.items()}
             by_signal = env.intersection_metrics().to_dict("list")

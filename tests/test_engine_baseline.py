@@ -2,9 +2,8 @@
 
 import json
 
-import pytest
-
 import engine_baseline as baseline
+import pytest
 
 STORED = json.loads(baseline.BASELINE.read_text())
 FAST = ("max-pressure/heterogeneous", "flicker/timing", "max-pressure/sensing", "flicker/grid2x2")

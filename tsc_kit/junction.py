@@ -29,6 +29,7 @@ class Junction:
                  penetration_rate: float = 1.0, sensing_range_m: float | None = None):
         self.intersection, self.tls_program = intersection, tls_program
         self.penetration_rate, self.sensing_range_m = penetration_rate, sensing_range_m
+        self._full_sensing = penetration_rate >= 1.0 and sensing_range_m is None  # sees every vehicle
         self.clock = SignalClock(intersection.greens, timing, intersection.yellows)
         self.tl_id = intersection.tl_id
         self._lane_index = {lane: k for k, lane in enumerate(intersection.in_lanes)}
@@ -44,6 +45,7 @@ class Junction:
         else:
             self._show(self.clock.state)
         self._equipped: dict[str, bool] = {}
+        self._type_mass: dict[str, tuple[str, float]] = {}  # a vehicle's type and mass, read once
         self._lane_co2_mg = [0.0] * len(self.intersection.in_lanes)  # during the current step
 
     def request(self, action: int) -> bool:
@@ -93,6 +95,10 @@ class Junction:
             out = [self._seen(raw.lane_getLastStepVehicleIDs(o), o, from_end=False) for o in x.out_lanes]
             out_vehicles = np.array([len(v) for v in out])
             out_halting = np.array([sum(raw.vehicle_getSpeed(i) < HALTING_SPEED for i in v) for v in out])
+        type_mass = self._type_mass
+        for vid in ids:
+            if vid not in type_mass:
+                type_mass[vid] = raw.vehicle_getTypeID(vid), raw.vehicle_getMass(vid)
         return Snapshot(
             time_s=float(time_s),
             green=self.clock.next_green,
@@ -104,9 +110,9 @@ class Junction:
             out_halting=out_halting,
             veh_lane=np.array(lanes, dtype=int),
             speed=np.array([raw.vehicle_getSpeed(i) for i in ids], dtype=float),
-            mass=np.array([raw.vehicle_getMass(i) for i in ids], dtype=float),
+            mass=np.array([type_mass[i][1] for i in ids], dtype=float),
             waiting=np.array([raw.vehicle_getAccumulatedWaitingTime(i) for i in ids], dtype=float),
-            veh_type=tuple(raw.vehicle_getTypeID(i) for i in ids),
+            veh_type=tuple(type_mass[i][0] for i in ids),
             veh_id=tuple(ids),
             out_capacity=self._capacity(x.out_capacity),
             lane_co2_g=self._step_co2_g(),
@@ -118,10 +124,6 @@ class Junction:
         return co2
 
     # ------------------------------------------------------------------ what the signal can sense
-    @property
-    def _full_sensing(self) -> bool:
-        return self.penetration_rate >= 1.0 and self.sensing_range_m is None
-
     def _capacity(self, capacity: np.ndarray) -> np.ndarray:
         """Vehicles that fit on the stretch of each lane the detectors cover."""
         if self.sensing_range_m is None:

@@ -79,11 +79,13 @@ def observe(snapshot: Snapshot) -> np.ndarray:
     density = vehicles / capacity and queue = halting vehicles / capacity, where the capacity of a
     lane is its length over a car's length plus gap (7.5 m); both are clipped to [0, 1].
     """
-    phase = np.zeros(snapshot.n_green)
-    phase[snapshot.green] = 1.0
-    density = np.clip(snapshot.lane_vehicles / snapshot.lane_capacity, 0.0, 1.0)
-    queue = np.clip(snapshot.lane_halting / snapshot.lane_capacity, 0.0, 1.0)
-    return np.concatenate([phase, [float(snapshot.min_green_ok)], density, queue]).astype(np.float32)
+    n_green, n_lanes = snapshot.n_green, snapshot.n_lanes
+    obs = np.zeros(n_green + 1 + 2 * n_lanes, np.float32)
+    obs[snapshot.green] = 1.0
+    obs[n_green] = float(snapshot.min_green_ok)
+    obs[n_green + 1:n_green + 1 + n_lanes] = np.minimum(snapshot.lane_vehicles / snapshot.lane_capacity, 1.0)
+    obs[n_green + 1 + n_lanes:] = np.minimum(snapshot.lane_halting / snapshot.lane_capacity, 1.0)  # (both >= 0)
+    return obs
 
 
 def empty_snapshot(n_lanes: int = 8, n_out: int = 8, n_green: int = 2, **fields) -> Snapshot:

@@ -69,6 +69,7 @@ class SignalClock:
             raise ValueError(f"a signal needs at least two green phases, got {len(greens)}.")
         self.greens, self.timing = tuple(greens), timing
         self.yellows = dict(yellows or {})  # (green, next green) -> the program's own yellow, where it has one
+        self._shown_yellows: dict[tuple[int, int], str] = {}  # the yellow each pair shows (own or worked out)
         self.reset()
 
     def reset(self, green: int = 0) -> None:
@@ -98,8 +99,11 @@ class SignalClock:
     def state(self) -> str:
         """The signal state shown now: a green, or the yellow that ends it."""
         if self.yellow_left:
-            own = self.yellows.get((self.green, self.target))
-            return own or yellow_between(self.greens[self.green], self.greens[self.target])
+            pair = (self.green, self.target)
+            if pair not in self._shown_yellows:  # worked out once per pair of greens
+                own = self.yellows.get(pair)
+                self._shown_yellows[pair] = own or yellow_between(self.greens[pair[0]], self.greens[pair[1]])
+            return self._shown_yellows[pair]
         return self.greens[self.green]
 
     # ------------------------------------------------------------------ the rules
