@@ -13,14 +13,12 @@ and SUMO side by side, one second at a time, and the metrics see every second. A
 
 from __future__ import annotations
 
-import difflib
-import inspect
-from collections.abc import Callable, Iterable, Mapping, Sequence
-from pathlib import Path
+from collections.abc import Callable
 
 import gymnasium as gym
 import numpy as np
 
+from .options import OPTION_KEYWORDS, SimOptions, check_keywords, sim_options
 from .scenario import NET_FILE, Intersection
 from .simulation import TRAIN_SEEDS_BELOW, SignalSimulation
 from .state import Snapshot, observe
@@ -43,16 +41,9 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
     metadata = {"render_modes": []}
 
     def __init__(self, reward: str | Callable = "momentum", traffic: str | dict | None = None,
-                 seed: int | None = None, net_file: str | Path | None = None,
-                 route_file: str | Path | Sequence[str | Path] | None = None, sumocfg: str | Path | None = None,
-                 begin_s: float | None = None, delta_t: int = 5, yellow_s: int = 2, min_green_s: int = 5,
-                 max_green_s: int = 50, episode_s: int = 1000, demand_ranges: dict | None = None,
-                 tls_program: str | None = None, penetration_rate: float = 1.0,
-                 sensing_range_m: float | None = None, demand_scale: float = 1.0, sumo_args: tuple[str, ...] = ()):
-        self._configure(reward, traffic, seed, net_file, route_file, sumocfg, begin_s, delta_t, yellow_s,
-                        min_green_s, max_green_s, episode_s, demand_ranges, tls_program, penetration_rate,
-                        sensing_range_m, demand_scale, sumo_args,
-                        read_scene=lambda path: Intersection.from_net(path or NET_FILE))
+                 seed: int | None = None, *, options: SimOptions | None = None, **keywords):
+        options = sim_options("TrafficSignalEnv()", options, keywords, (*ENV_KEYWORDS, "options"))
+        super().__init__(reward, traffic, seed, options, lambda path: Intersection.from_net(path or NET_FILE))
         self.junction = self.junctions[0]
         self.intersection, self.clock = self.scene, self.junction.clock
         n_green, n_lanes = len(self.intersection.greens), len(self.intersection.in_lanes)
@@ -91,33 +82,9 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
         return observe(now), reward, False, truncated, info
 
 
-ENV_KEYWORDS = tuple(inspect.signature(TrafficSignalEnv.__init__).parameters)[1:]  # reward, traffic, seed, ...
-EPISODE_KEYWORDS = ENV_KEYWORDS[3:]  # what evaluate(), train_dqn(env_options=) and the runners pass on
-NETWORK_KEYWORDS = ("shared_spaces",)  # what only a network env takes (tsc_kit.NetworkEnv)
-
-
-def check_keywords(where: str, given: Iterable[str], valid: Sequence[str],
-                   elsewhere: Mapping[str, str] | None = None) -> None:
-    """A TypeError for keywords of `given` not in `valid`: the closest valid one and the list of all.
-
-    `elsewhere` maps keywords that belong to another place to a hint where they go.
-    """
-    elsewhere = dict(elsewhere or {})
-    unknown = [k for k in given if k not in valid]
-    if not unknown:
-        return
-    notes = []
-    for k in unknown:
-        close = difflib.get_close_matches(k, [*valid, *elsewhere], n=1, cutoff=0.6)
-        if k in elsewhere:
-            notes.append(f"{k!r} ({elsewhere[k]})")
-        elif close:
-            where_it_goes = f" {elsewhere[close[0]]}" if close[0] in elsewhere else ""
-            notes.append(f"{k!r} (did you mean {close[0]!r}?{where_it_goes})")
-        else:
-            notes.append(repr(k))
-    raise TypeError(f"{where} got an unexpected keyword {', '.join(notes)}; "
-                    f"its keywords are {', '.join(valid)}.")
+EPISODE_KEYWORDS = OPTION_KEYWORDS  # SimOptions' fields: what evaluate(), train_dqn(env_options=) and runners pass on
+ENV_KEYWORDS = ("reward", "traffic", "seed", *EPISODE_KEYWORDS)  # make_env's keywords
+NETWORK_KEYWORDS = ("shared_spaces",)  # what only a network env takes besides them (tsc_kit.NetworkEnv)
 
 
 def make_env(reward: str | Callable = "momentum", traffic: str | dict | None = None,
@@ -127,4 +94,4 @@ def make_env(reward: str | Callable = "momentum", traffic: str | dict | None = N
     An unknown keyword (``delta_time=5``) is a TypeError that names the closest one (``delta_t``).
     """
     check_keywords("make_env()", options, ENV_KEYWORDS)
-    return TrafficSignalEnv(reward=reward, traffic=traffic, seed=seed, **options)
+    return TrafficSignalEnv(reward=reward, traffic=traffic, seed=seed, options=SimOptions(**options))

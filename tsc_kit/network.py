@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import difflib
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -24,6 +25,8 @@ import numpy as np
 import pandas as pd
 from pettingzoo import ParallelEnv
 
+from .env import ENV_KEYWORDS, NETWORK_KEYWORDS
+from .options import SimOptions, check_keywords, sim_options
 from .scenario import NETS, Network, read_net
 from .simulation import SignalSimulation
 from .state import Snapshot, observe
@@ -64,22 +67,17 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
     metadata = {"name": "tsc_kit_network_v0", "render_modes": []}
 
     def __init__(self, net: str | None = None, reward: str | Callable = "momentum",
-                 traffic: str | dict | None = None, seed: int | None = None, net_file: str | Path | None = None,
-                 route_file: str | Path | Sequence[str | Path] | None = None, sumocfg: str | Path | None = None,
-                 begin_s: float | None = None, delta_t: int = 5, yellow_s: int = 2, min_green_s: int = 5,
-                 max_green_s: int = 50, episode_s: int = 1000, demand_ranges: dict | None = None,
-                 tls_program: str | None = None, penetration_rate: float = 1.0,
-                 sensing_range_m: float | None = None, demand_scale: float = 1.0, sumo_args: tuple[str, ...] = (),
-                 shared_spaces: bool = False):
-        if net is not None and (net_file is not None or sumocfg is not None):
+                 traffic: str | dict | None = None, seed: int | None = None, *, options: SimOptions | None = None,
+                 shared_spaces: bool = False, **keywords):
+        options = sim_options("NetworkEnv()", options, keywords, ("net", *ENV_KEYWORDS, *NETWORK_KEYWORDS, "options"))
+        if net is not None and (options.net_file is not None or options.sumocfg is not None):
             raise ValueError("give net= (a shipped network) or net_file=/sumocfg= (your own), not both.")
-        if net is None and net_file is None and sumocfg is None:
+        if net is None and options.net_file is None and options.sumocfg is None:
             raise ValueError(f"which network? Pass net= (one of {sorted(NETWORKS)}) or net_file=/sumocfg=.")
         self.net = net
-        self._configure(reward, traffic, seed, network_file(net) if net else net_file, route_file, sumocfg,
-                        begin_s, delta_t, yellow_s, min_green_s, max_green_s, episode_s, demand_ranges,
-                        tls_program, penetration_rate, sensing_range_m, demand_scale, sumo_args,
-                        read_scene=Network.from_net)
+        if net:
+            options = replace(options, net_file=network_file(net))
+        super().__init__(reward, traffic, seed, options, read_scene=Network.from_net)
         self.network: Network = self.scene
         self.possible_agents = list(self.network.tl_ids)
         self.agents: list[str] = []
@@ -306,7 +304,6 @@ def make_network_env(net: str | None = None, reward: str | Callable = "momentum"
     ``make_network_env(net_file="city.net.xml", route_file="city.rou.xml")``. The keywords are the
     single env's (:func:`tsc_kit.make_env`); an unknown one names the closest.
     """
-    from .env import ENV_KEYWORDS, NETWORK_KEYWORDS, check_keywords
-
     check_keywords("make_network_env()", options, (*ENV_KEYWORDS, *NETWORK_KEYWORDS))
-    return NetworkEnv(net, reward=reward, traffic=traffic, seed=seed, **options)
+    shared = {k: options.pop(k) for k in NETWORK_KEYWORDS if k in options}
+    return NetworkEnv(net, reward=reward, traffic=traffic, seed=seed, options=SimOptions(**options), **shared)

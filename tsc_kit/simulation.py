@@ -19,10 +19,10 @@ from . import sumo
 from .controllers import actuated_program
 from .junction import Junction
 from .metrics import EpisodeRecorder
+from .options import SimOptions, checked_begin_s
 from .rewards import get_reward, reward_key
 from .routes import check_route_files, read_sumocfg
 from .scenario import DEMAND_RANGES, read_net, resolve_mix, write_demand
-from .timing import Timing
 
 TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)
 
@@ -30,27 +30,25 @@ TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed fr
 class SignalSimulation:
     """Options, SUMO and the per-second loop for one or several signals (``self.junctions``)."""
 
-    def _configure(self, reward, traffic, seed, net_file, route_file, sumocfg, begin_s, delta_t, yellow_s,
-                   min_green_s, max_green_s, episode_s, demand_ranges, tls_program, penetration_rate,
-                   sensing_range_m, demand_scale, sumo_args, read_scene: Callable) -> None:
-        """Check every keyword (a ValueError names the problem and the fix); nothing starts yet.
+    def __init__(self, reward, traffic, seed, options: SimOptions, read_scene: Callable) -> None:
+        """Resolve the scenario's files and check what needs them (a ValueError names the problem and
+        the fix); nothing starts yet. `options` checked itself when it was made.
 
         `read_scene(net_file)` returns the scene: an Intersection (one signal) or a Network.
         """
-        self.timing = Timing(delta_t, yellow_s, min_green_s, max_green_s, episode_s)
+        self.options = options
         self.reward_name = reward_key(reward) if isinstance(reward, str) else getattr(reward, "__name__", "custom")
         self.reward_fn = get_reward(reward)
-        config = read_sumocfg(sumocfg) if sumocfg is not None else {}
-        self.scene = read_scene(net_file or config.get("net_file"))
+        config = read_sumocfg(options.sumocfg) if options.sumocfg is not None else {}
+        self.scene = read_scene(options.net_file or config.get("net_file"))
+        route_file = options.route_file
         if route_file is not None:
             route_files = [route_file] if isinstance(route_file, (str, Path)) else list(route_file)
         else:
             route_files = config.get("route_files", [])
         self.route_files = tuple(Path(f) for f in route_files)
         self.additional_files = tuple(config.get("additional_files", ()))
-        self.begin_s = float(config.get("begin_s", 0.0) if begin_s is None else begin_s)
-        if not (self.begin_s >= 0 and self.begin_s.is_integer()):
-            raise ValueError(f"begin_s={begin_s!r}: the episode starts at a whole second >= 0 of simulation time.")
+        self.begin_s = options.begin_s if options.begin_s is not None else checked_begin_s(config.get("begin_s", 0.0))
         if self.route_files and traffic is not None:
             raise ValueError("traffic= sets the mix of the kit's own generated demand; a route file brings its own "
                              "vehicles and types. Leave traffic out, or change the vTypes in the route file.")
@@ -60,29 +58,12 @@ class SignalSimulation:
         if self.route_files:
             edges = {e.getID() for e in read_net(self.scene.net_file).getEdges()}
             check_route_files(self.route_files, edges, self.begin_s, self.timing.episode_s)
-        self.demand_ranges = dict(demand_ranges or DEMAND_RANGES)
+        self.demand_ranges = dict(options.demand_ranges or DEMAND_RANGES)
         missing = {d for _, _, d in self.scene.routes} - set(self.demand_ranges)
         if missing and not self.route_files:
             raise ValueError(f"demand_ranges lacks the directions {sorted(missing)}.")
-        if tls_program not in (None, "actuated", "static"):
-            raise ValueError(f"tls_program={tls_program!r}: use None (the agent controls the signal), 'actuated' "
-                             "(SUMO's gap-based actuated logic on the net's greens) or 'static' (the net's own "
-                             "fixed program); with either of the last two, actions are ignored.")
-        self.tls_program = tls_program
-        if not 0.0 <= penetration_rate <= 1.0:
-            raise ValueError(f"penetration_rate={penetration_rate!r}: the share of vehicles that report to the "
-                             "signal is between 0 and 1 (default 1: every vehicle).")
-        if sensing_range_m is not None and not sensing_range_m > 0:
-            raise ValueError(f"sensing_range_m={sensing_range_m!r}: give the detectors' reach from the stop line "
-                             "in metres (> 0), or None for the whole lane.")
-        self.penetration_rate, self.sensing_range_m = float(penetration_rate), sensing_range_m
-        if isinstance(demand_scale, bool) or not isinstance(demand_scale, (int, float)) or not demand_scale > 0:
-            raise ValueError(f"demand_scale={demand_scale!r}: every movement's rate is multiplied by it; give a "
-                             "number > 0 (1: the kit's demand, 1.6: 60 % more).")
-        self.demand_scale = float(demand_scale)
-        self.sumo_args = tuple(sumo_args)
         self._first_seed = seed
-        self.junctions = [Junction(x, self.timing, tls_program, self.penetration_rate, sensing_range_m)
+        self.junctions = [Junction(x, self.timing, self.tls_program, self.penetration_rate, self.sensing_range_m)
                           for x in self.scene.intersections]
         self._workdir = Path(tempfile.mkdtemp(prefix="tsc_kit_"))
         weakref.finalize(self, shutil.rmtree, self._workdir, True)  # removed with the env
@@ -90,7 +71,13 @@ class SignalSimulation:
         self.episode_seed: int | None = None
         self.recorder: EpisodeRecorder | None = None
 
-    # the timing rules, read from self.timing
+    # the options, read from self.options (the one source); the timing rules from its Timing
+    timing = property(lambda self: self.options.timing)
+    tls_program = property(lambda self: self.options.tls_program)
+    penetration_rate = property(lambda self: self.options.penetration_rate)
+    sensing_range_m = property(lambda self: self.options.sensing_range_m)
+    demand_scale = property(lambda self: self.options.demand_scale)
+    sumo_args = property(lambda self: self.options.sumo_args)
     delta_t = property(lambda self: self.timing.delta_t)
     yellow_s = property(lambda self: self.timing.yellow_s)
     min_green_s = property(lambda self: self.timing.min_green_s)
