@@ -12,6 +12,7 @@ from .evaluate import evaluate
 from .experiments import PRESETS, reproduce
 from .metrics import METRICS
 from .network import NETWORKS, NetworkEnv, make_network_env
+from .options import SimOptions
 from .plots import plot_all_series, plot_differences, plot_series
 from .render import FrameRecorder, animate_episode, draw_intersection, draw_network, record_episode
 from .resco_maps import resco_scenario
@@ -22,8 +23,8 @@ from .tables import LABELS, markdown_table, paper_table, seed_table, summary_sta
 from .timing import SignalClock, Timing
 from .train import ALGO_DEFAULTS, TABLE_I, plot_learning_curves, train_agent, train_dqn, train_network
 
-__all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "Snapshot", "Timing",
-           "TrafficSignalEnv", "combine", "make_env", "observe", "score", "score_table"]
+__all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "SimOptions", "Snapshot",
+           "Timing", "TrafficSignalEnv", "combine", "make_env", "observe", "score", "score_table"]
 __all__ += ["CONTROLLERS", "Controller", "as_policy", "evaluate", "make_controller", "run_episode"]
 __all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_differences", "plot_series",
             "seed_table", "summary_stats", "summary_table"]

@@ -34,7 +34,9 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
     run for the next ``delta_t`` seconds. Reward: a name of :data:`tsc_kit.REWARDS` or a callable.
     After each step ``env.snapshots`` holds the episode's Snapshots (the reset one first) and, at
     the end, ``info`` holds the episode metrics; ``env.series()`` gives per-second curves.
-    The options, SUMO's start and the per-second loop are :class:`tsc_kit.simulation.SignalSimulation`'s,
+    The scenario's options are keywords (``delta_t=10``) or one :class:`tsc_kit.SimOptions`
+    (``options=SimOptions(delta_t=10)``; keywords given too replace its fields), kept as ``env.options``.
+    SUMO's start and the per-second loop are :class:`tsc_kit.simulation.SignalSimulation`'s,
     shared with the network env; the signal itself is a :class:`tsc_kit.junction.Junction`.
     """
 

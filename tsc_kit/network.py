@@ -62,6 +62,9 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
     with different lanes and greens (RESCO's Cologne and Ingolstadt maps): the observation is zero-
     padded to the longest and ends with a one-hot of the signal; the actions go up to the most
     greens of any signal, and one past a signal's own greens keeps its current green.
+
+    The scenario's options are the single env's: keywords or ``options=SimOptions(...)``, kept as
+    ``env.options`` (with ``net=``, its ``net_file`` is the shipped network's).
     """
 
     metadata = {"name": "tsc_kit_network_v0", "render_modes": []}
