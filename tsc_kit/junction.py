@@ -63,14 +63,19 @@ class Junction:
         self._show(signal)
         return signal
 
-    def after_second(self, occupied: set[str]) -> int:
-        """After SUMO's step: the CO2 on the incoming lanes added up; returns their halting vehicles.
-        Only the lanes in `occupied` (those with a vehicle) are read: the others add nothing."""
-        raw, co2, halting = self._raw, self._lane_co2_mg, 0
-        for lane in occupied.intersection(self._lane_index):
-            co2[self._lane_index[lane]] += raw.lane_getCO2Emission(lane)  # mg/s over this second
-            halting += raw.lane_getLastStepHaltingNumber(lane)
-        return halting
+    def after_second(self, occupied: set[str] | None = None) -> int:
+        """After SUMO's step: this second's CO2 and halting vehicles on each incoming lane (``co2_now``,
+        ``halting_now``), the CO2 added to the step's; returns the halting vehicles. With `occupied`
+        (the lanes that have a vehicle), only those are read: the others hold nothing."""
+        raw, index, step_co2 = self._raw, self._lane_index, self._lane_co2_mg
+        n = len(index)
+        self.co2_now, self.halting_now = co2_now, halting_now = [0.0] * n, [0] * n
+        for lane in index if occupied is None else occupied.intersection(index):
+            k = index[lane]
+            co2_now[k] = raw.lane_getCO2Emission(lane)  # mg/s over this second
+            halting_now[k] = raw.lane_getLastStepHaltingNumber(lane)
+            step_co2[k] += co2_now[k]
+        return sum(halting_now)
 
     def _show(self, state: str) -> None:
         if state != self._shown:

@@ -118,8 +118,13 @@ class SignalSimulation:
         self._step = sumo.libsumo().simulationStep  # (it also runs the StepHooks' listeners)
         self._raw = raw = sumo.fast()
         self._edges = list(raw.edge_getIDList())  # internal edges included
-        self._edge_of = {lane: k for k, edge in enumerate(self._edges)  # lane -> its edge's index
-                         for lane in (f"{edge}_{i}" for i in range(raw.edge_getLaneNumber(edge)))}
+        lanes = [[f"{edge}_{i}" for i in range(raw.edge_getLaneNumber(edge))] for edge in self._edges]
+        self._edge_of = {lane: k for k, edge_lanes in enumerate(lanes) for lane in edge_lanes}  # lane -> edge
+        signal_lane = {lane: (j, k) for j, junction in enumerate(self.junctions)
+                       for k, lane in enumerate(junction.intersection.in_lanes)}
+        # an edge whose lanes all lead to signals is the sum of those lanes, which the junctions read anyway
+        self._edge_lanes = {k: [signal_lane[lane] for lane in edge_lanes] for k, edge_lanes in enumerate(lanes)
+                            if all(lane in signal_lane for lane in edge_lanes)}
         self._depart: dict[str, float] = {}
         self.recorder = EpisodeRecorder()
         for junction in self.junctions:
@@ -139,21 +144,48 @@ class SignalSimulation:
             self._depart[vid] = raw.vehicle_getDeparture(vid)
         arrived = raw.simulation_getArrivedIDList()
         travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
-        # Only lanes and edges with a vehicle on them are read: an empty one adds 0 (exactly), and on
-        # big maps most are empty. A vehicle is on the lane of its front, as SUMO's lane sums count it.
-        occupied = set(map(raw.vehicle_getLaneID, raw.vehicle_getIDList()))
-        occupied.discard("")  # (a vehicle off the road, e.g. parked, is on no lane's count either)
-        edges = [self._edges[k] for k in sorted({self._edge_of[lane] for lane in occupied})]  # in SUMO's order
+        occupied = self._occupied_lanes()
         queues = [junction.after_second(occupied) for junction in self.junctions]
+        halting, co2 = self._network_sums(occupied)
         self.recorder.second(
             self._time - self.begin_s,
             sum(queues),
-            sum(map(raw.edge_getLastStepHaltingNumber, edges)),
-            sum(map(raw.edge_getCO2Emission, edges)),
+            halting,
+            co2,
             raw.simulation_getDepartedNumber(),
             len(arrived), travel, signals[0] if len(signals) == 1 else " ".join(signals),
             queues,
         )
+
+    def _occupied_lanes(self) -> set[str] | None:
+        """The lanes with a vehicle on them when vehicles are fewer than edges (RESCO's maps: most lanes
+        are empty, and an empty one adds exactly 0), else None: read them all. A vehicle is on the lane
+        of its front, as SUMO's lane and edge sums count it."""
+        if self._raw.vehicle_getIDCount() >= len(self._edges):
+            return None
+        occupied = set(map(self._raw.vehicle_getLaneID, self._raw.vehicle_getIDList()))
+        occupied.discard("")  # (a vehicle off the road, e.g. parked, is on no lane's count either)
+        return occupied
+
+    def _network_sums(self, occupied: set[str] | None) -> tuple[int, float]:
+        """Halting vehicles and CO2 (mg/s) on every edge, internal ones included, summed in SUMO's edge
+        order, exactly as reading each edge would give; an edge of signal lanes from the junctions' reads."""
+        raw, edges, from_lanes = self._raw, self._edges, self._edge_lanes
+        indices = range(len(edges)) if occupied is None else sorted({self._edge_of[lane] for lane in occupied})
+        halting, co2 = 0, []
+        for k in indices:
+            lanes = from_lanes.get(k)
+            if lanes is None:
+                halting += raw.edge_getLastStepHaltingNumber(edges[k])
+                co2.append(raw.edge_getCO2Emission(edges[k]))
+            else:
+                edge_co2 = 0.0  # as SUMO adds its lanes up
+                for j, lane in lanes:
+                    junction = self.junctions[j]
+                    edge_co2 += junction.co2_now[lane]
+                    halting += junction.halting_now[lane]
+                co2.append(edge_co2)
+        return halting, sum(co2)
 
     def _finish(self) -> dict[str, float]:
         """The episode is over: its metrics."""
