@@ -1,35 +1,39 @@
-"""Speed of the network environment against plain libsumo stepping of the same files, in one run.
+"""Speed of the kit's envs against plain libsumo stepping and against sumo-rl, side by side in one run.
 
-    python benchmarks/bench_network.py [--repeats 5] [--nets arterial3 grid2x2 grid4x4]
+    python benchmarks/bench_network.py [--repeats 5] [--rows intersection arterial3 grid2x2 netgrid4x4 grid4x4]
 
-For the shipped arterial3 (3 signals) and grid2x2 (4 signals) and a 16-signal 4x4 grid that SUMO's
-netgenerate builds at run time in a temp folder (300 m blocks, 2 lanes a direction, every crossing
-a traffic light), prints the median wall time of a 1000 s episode, SUMO's start included, (a)
-stepped by plain libsumo with SUMO's static signal programs and nothing read, (a') stepped by plain
-libsumo replaying the signal states the env showed (the same traffic, so the same work inside
-SUMO), and (b) run by the kit's network env (reset: demand file and SUMO start, then 200 steps of
-random actions for every agent) with every metric on. Target: (b) within 1.3x of (a); a peer
-multi-agent env runs a 16-signal grid in about 2.5x plain stepping. (b) / (a') is the kit's own
-overhead. The variants are interleaved, so all three see the same machine load; the machine is
-shared and noisy: compare the ratio, not seconds.
+For each scenario, the median wall time of a 1000 s episode, SUMO's start included, of (a) plain libsumo
+stepping of the same files with SUMO's static signal programs and nothing read, (b) the kit's env with
+random actions and every metric on (the single env on the kit's intersection, the network env elsewhere),
+and (c) sumo-rl's multi-agent env (``SumoEnvironment(single_agent=False)``: same files, same decision
+step, yellow, minimum and maximum green) with random actions, if sumo-rl is installed. The rows: the kit's
+intersection, the shipped arterial3 (3 signals) and grid2x2 (4), a 16-signal 4x4 grid that SUMO's
+netgenerate builds at run time (300 m blocks, few vehicles) and RESCO's grid4x4 (16 signals, its settings:
+a decision every 10 s, 3 s yellow). Targets: the single env within 1.3x of (a); the network env on
+grid4x4 at or below sumo-rl and within 2x of (a). The variants are interleaved, so they see the same
+machine load; the machine is shared and noisy: compare the ratios, not the seconds.
 """
 
 from __future__ import annotations
 
 import argparse
+import statistics
 import subprocess
 import tempfile
 from pathlib import Path
 
-from bench_env import compare  # the same three timings and ratios
+from bench_env import env_episode, plain_episode
+from peer import available, sumo_rl_episode
 
+import tsc_kit
 from tsc_kit import sumo
-from tsc_kit.network import make_network_env
+
+ROWS = ("intersection", "arterial3", "grid2x2", "netgrid4x4", "grid4x4")
 
 
-def grid4x4(folder: Path) -> Path:
+def netgrid4x4(folder: Path) -> Path:
     """A 4x4 grid of signalised crossings (16 signals, two green phases each), written by netgenerate."""
-    net_file = folder / "grid4x4.net.xml"
+    net_file = folder / "netgrid4x4.net.xml"
     subprocess.run([str(sumo.binary("netgenerate")), "--grid", "--grid.number", "4", "--grid.length", "300",
                     "--grid.attach-length", "300",  # an approach from outside on every side: 4 arms everywhere
                     "--default.lanenumber", "2", "--tls.guess", "true", "--no-turnarounds",
@@ -37,21 +41,52 @@ def grid4x4(folder: Path) -> Path:
     return net_file
 
 
+def make(row: str, folder: Path):
+    """The kit's env of a row and its description."""
+    if row == "intersection":
+        return tsc_kit.make_env(traffic="homogeneous", reward="queue"), "the kit's intersection (1 signal)"
+    if row == "netgrid4x4":
+        env = tsc_kit.make_network_env(net_file=netgrid4x4(folder), reward="queue")
+        return env, "netgenerate 4x4 grid (16 signals, the kit's demand)"
+    if row == "grid4x4":
+        env = tsc_kit.make_network_env(**{**tsc_kit.resco_scenario("grid4x4"), "episode_s": 1000}, reward="queue")
+        return env, "RESCO grid4x4 (16 signals, RESCO's settings)"
+    env = tsc_kit.make_network_env(row, reward="queue")
+    return env, f"{row} ({len(env.possible_agents)} signals)"
+
+
+def run_row(row: str, repeats: int, folder: Path, peer: bool) -> dict:
+    env, name = make(row, folder)
+    seed = tsc_kit.EVAL_SEEDS[0]
+    times = {"plain": [], "kit": [], "sumo-rl": []}
+    for _ in range(repeats):  # interleaved
+        times["kit"].append(env_episode(env, seed))
+        routes = [str(f) for f in env.route_files] or [str(env._workdir / "demand.rou.xml")]  # that episode's
+        times["plain"].append(plain_episode(env, ",".join(routes), seed=seed))
+        if peer:
+            times["sumo-rl"].append(sumo_rl_episode(env.scene.net_file, routes, env.begin_s, env.episode_s,
+                                                    env.delta_t, env.yellow_s, env.min_green_s, env.max_green_s,
+                                                    seed))
+    env.close()
+    return {"name": name, **{k: statistics.median(v) if v else float("nan") for k, v in times.items()}}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5, help="episodes per variant (median reported)")
-    parser.add_argument("--nets", nargs="+", default=["arterial3", "grid2x2", "grid4x4"],
-                        choices=["arterial3", "grid2x2", "grid4x4"])
+    parser.add_argument("--rows", nargs="+", default=list(ROWS), choices=ROWS)
     args = parser.parse_args()
+    peer = available()
+    print(f"median of {args.repeats} episodes of 1000 s, random actions; "
+          f"{'sumo-rl ' + __import__('importlib.metadata').metadata.version('sumo-rl') if peer else 'no sumo-rl'}")
+    print(f"{'scenario':55s} {'plain':>7s} {'tsc_kit':>16s} {'sumo-rl':>16s} {'kit/peer':>8s}")
     with tempfile.TemporaryDirectory(prefix="bench_network_") as folder:
-        for net in args.nets:
-            if net == "grid4x4":
-                env = make_network_env(net_file=grid4x4(Path(folder)))
-                name = "grid4x4 (netgenerate, 16 signals, 2 greens and 8 incoming lanes each)"
-            else:
-                env = make_network_env(net)
-                name = f"{net} ({len(env.possible_agents)} signals)"
-            compare(name, env, args.repeats)
+        for row in args.rows:
+            r = run_row(row, args.repeats, Path(folder), peer)
+            kit, rl, plain = r["kit"], r["sumo-rl"], r["plain"]
+            print(f"{r['name']:55s} {plain:6.2f}s {kit:6.2f}s ({kit / plain:4.2f}x) {rl:6.2f}s ({rl / plain:4.2f}x) "
+                  f"{kit / rl:7.2f}x", flush=True)
+    print("targets: intersection <= 1.3x plain; RESCO grid4x4 <= sumo-rl and <= 2x plain")
 
 
 if __name__ == "__main__":

@@ -39,6 +39,7 @@ class Junction:
         self._raw, self.episode_seed = raw, episode_seed
         self.clock.reset()
         self._shown = None  # the state last sent to SUMO
+        self._occupied: set[str] | None = None  # the lanes with a vehicle now, if known (None: read all)
         if self.tls_program:
             program = self.intersection.program_id if self.tls_program == "static" else "actuated"
             raw.trafficlight_setProgram(self.tl_id, program)
@@ -63,19 +64,18 @@ class Junction:
         self._show(signal)
         return signal
 
-    def after_second(self, occupied: set[str] | None = None) -> int:
-        """After SUMO's step: this second's CO2 and halting vehicles on each incoming lane (``co2_now``,
-        ``halting_now``), the CO2 added to the step's; returns the halting vehicles. With `occupied`
-        (the lanes that have a vehicle), only those are read: the others hold nothing."""
-        raw, index, step_co2 = self._raw, self._lane_index, self._lane_co2_mg
-        n = len(index)
-        self.co2_now, self.halting_now = co2_now, halting_now = [0.0] * n, [0] * n
-        for lane in index if occupied is None else occupied.intersection(index):
-            k = index[lane]
-            co2_now[k] = raw.lane_getCO2Emission(lane)  # mg/s over this second
-            halting_now[k] = raw.lane_getLastStepHaltingNumber(lane)
-            step_co2[k] += co2_now[k]
-        return sum(halting_now)
+    def after_second(self, now: dict[str, tuple[float, int]], occupied: set[str] | None) -> int:
+        """After SUMO's step: `now` (this second's CO2 and halting vehicles of the signals' incoming lanes
+        that hold a vehicle) added to the step's CO2; returns the halting vehicles on this signal's lanes.
+        `occupied` (the lanes holding a vehicle, None if unknown) lets the snapshot skip empty lanes."""
+        step_co2, halting = self._lane_co2_mg, 0
+        self._occupied = occupied
+        for lane, k in self._lane_index.items():
+            if lane in now:
+                co2, halted = now[lane]
+                step_co2[k] += co2  # mg/s over this second
+                halting += halted
+        return halting
 
     def _show(self, state: str) -> None:
         if state != self._shown:
@@ -85,19 +85,22 @@ class Junction:
     # ------------------------------------------------------------------ at a decision
     def snapshot(self, time_s: float) -> Snapshot:
         """What the signal senses now (episode time `time_s`); the step's CO2 count starts again."""
-        raw, x = self._raw, self.intersection
+        raw, x, occupied = self._raw, self.intersection, self._occupied
+        vehicles = raw.lane_getLastStepVehicleIDs if occupied is None else \
+            lambda lane: raw.lane_getLastStepVehicleIDs(lane) if lane in occupied else ()  # (an empty lane: none)
         ids, lanes = [], []
         for k, lane in enumerate(x.in_lanes):
-            on_lane = self._seen(raw.lane_getLastStepVehicleIDs(lane), lane, from_end=True)
+            on_lane = self._seen(vehicles(lane), lane, from_end=True)
             for before, offset in x.approaches[k] if x.approaches else ():  # a short lane's approach
-                on_lane += self._seen(raw.lane_getLastStepVehicleIDs(before), before, True, offset)
+                on_lane += self._seen(vehicles(before), before, True, offset)
             ids.extend(on_lane)
             lanes.extend([k] * len(on_lane))
         if self._full_sensing:
-            out_vehicles = np.array([raw.lane_getLastStepVehicleNumber(o) for o in x.out_lanes])
-            out_halting = np.array([raw.lane_getLastStepHaltingNumber(o) for o in x.out_lanes])
+            seen = x.out_lanes if occupied is None else [o for o in x.out_lanes if o in occupied]
+            out_vehicles = np.array([raw.lane_getLastStepVehicleNumber(o) if o in seen else 0 for o in x.out_lanes])
+            out_halting = np.array([raw.lane_getLastStepHaltingNumber(o) if o in seen else 0 for o in x.out_lanes])
         else:
-            out = [self._seen(raw.lane_getLastStepVehicleIDs(o), o, from_end=False) for o in x.out_lanes]
+            out = [self._seen(vehicles(o), o, from_end=False) for o in x.out_lanes]
             out_vehicles = np.array([len(v) for v in out])
             out_halting = np.array([sum(raw.vehicle_getSpeed(i) < HALTING_SPEED for i in v) for v in out])
         type_mass = self._type_mass

@@ -120,11 +120,10 @@ class SignalSimulation:
         self._edges = list(raw.edge_getIDList())  # internal edges included
         lanes = [[f"{edge}_{i}" for i in range(raw.edge_getLaneNumber(edge))] for edge in self._edges]
         self._edge_of = {lane: k for k, edge_lanes in enumerate(lanes) for lane in edge_lanes}  # lane -> edge
-        signal_lane = {lane: (j, k) for j, junction in enumerate(self.junctions)
-                       for k, lane in enumerate(junction.intersection.in_lanes)}
-        # an edge whose lanes all lead to signals is the sum of those lanes, which the junctions read anyway
-        self._edge_lanes = {k: [signal_lane[lane] for lane in edge_lanes] for k, edge_lanes in enumerate(lanes)
-                            if all(lane in signal_lane for lane in edge_lanes)}
+        self._signal_lanes = {lane for junction in self.junctions for lane in junction.intersection.in_lanes}
+        # an edge whose lanes all lead to signals is the sum of those lanes, which are read anyway
+        self._edge_lanes = {k: edge_lanes for k, edge_lanes in enumerate(lanes)
+                            if all(lane in self._signal_lanes for lane in edge_lanes)}
         self._depart: dict[str, float] = {}
         self.recorder = EpisodeRecorder()
         for junction in self.junctions:
@@ -145,8 +144,10 @@ class SignalSimulation:
         arrived = raw.simulation_getArrivedIDList()
         travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
         occupied = self._occupied_lanes()
-        queues = [junction.after_second(occupied) for junction in self.junctions]
-        halting, co2 = self._network_sums(occupied)
+        lanes = self._signal_lanes if occupied is None else occupied.intersection(self._signal_lanes)
+        now = {lane: (raw.lane_getCO2Emission(lane), raw.lane_getLastStepHaltingNumber(lane)) for lane in lanes}
+        queues = [junction.after_second(now, occupied) for junction in self.junctions]
+        halting, co2 = self._network_sums(occupied, now)
         self.recorder.second(
             self._time - self.begin_s,
             sum(queues),
@@ -167,9 +168,9 @@ class SignalSimulation:
         occupied.discard("")  # (a vehicle off the road, e.g. parked, is on no lane's count either)
         return occupied
 
-    def _network_sums(self, occupied: set[str] | None) -> tuple[int, float]:
+    def _network_sums(self, occupied: set[str] | None, now: dict[str, tuple[float, int]]) -> tuple[int, float]:
         """Halting vehicles and CO2 (mg/s) on every edge, internal ones included, summed in SUMO's edge
-        order, exactly as reading each edge would give; an edge of signal lanes from the junctions' reads."""
+        order, exactly as reading each edge would give; an edge of signal lanes from their reads, `now`."""
         raw, edges, from_lanes = self._raw, self._edges, self._edge_lanes
         indices = range(len(edges)) if occupied is None else sorted({self._edge_of[lane] for lane in occupied})
         halting, co2 = 0, []
@@ -180,10 +181,10 @@ class SignalSimulation:
                 co2.append(raw.edge_getCO2Emission(edges[k]))
             else:
                 edge_co2 = 0.0  # as SUMO adds its lanes up
-                for j, lane in lanes:
-                    junction = self.junctions[j]
-                    edge_co2 += junction.co2_now[lane]
-                    halting += junction.halting_now[lane]
+                for lane in lanes:
+                    if lane in now:  # (an empty lane adds nothing)
+                        edge_co2 += now[lane][0]
+                        halting += now[lane][1]
                 co2.append(edge_co2)
         return halting, sum(co2)
 
