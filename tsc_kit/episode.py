@@ -7,7 +7,9 @@ what it is made for:
   :class:`~tsc_kit.controllers.Controller`: ``act(snapshot)``;
 * a plain function: ``f(snapshot) -> green phase``, like the controllers (it sees the
   :class:`~tsc_kit.state.Snapshot`; ``tsc_kit.observe(snapshot)`` is what an agent sees);
-* a stable-baselines3 model, or the path of a saved one: ``predict(observation)``, greedily.
+* a stable-baselines3 model, or the path of a saved one: ``predict(observation)``, greedily;
+* on a network, one model per signal (a dict signal -> model, :class:`tsc_kit.independent.IndependentModels`
+  or the folder it saves): each signal's own ``predict``, on its own observation.
 
 :func:`run_episode` is the kit's one episode runner: evaluation, CO2 per vehicle, recorded frames
 and the learning curves all go through it. `hooks` are :class:`tsc_kit.sumo.StepHook` recorders
@@ -22,7 +24,7 @@ import contextlib
 import itertools
 import json
 import zipfile
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -60,7 +62,13 @@ class Policy:
 
     def reset(self, env) -> None:
         """Called at the start of every episode: controllers read the env, models are checked."""
+        from .independent import IndependentModels
+
         impl = self.load()._impl
+        if isinstance(impl, IndependentModels):  # per_signal() splits them on a network
+            raise ValueError(f"{self.name!r} holds one model per signal of a network; this environment has one "
+                             "signal. Run it on its network (net=... or the network's files), or one of its models "
+                             "here: models[agent].")
         if self.kind == "controller":
             impl.reset(env)
         elif self.kind == "model" and hasattr(impl, "observation_space"):
@@ -82,9 +90,17 @@ class Policy:
 
 
 def load_model(path: str | Path, model_class=None):
-    """A saved stable-baselines3 model, on the CPU; its algorithm (DQN, PPO, A2C...) is read from the file."""
+    """A saved stable-baselines3 model, on the CPU; its algorithm (DQN, PPO, A2C...) is read from the file.
+
+    A folder written by :meth:`tsc_kit.independent.IndependentModels.save` (one model per signal) loads
+    as those models.
+    """
     import stable_baselines3
 
+    from .independent import IndependentModels, is_models_folder
+
+    if is_models_folder(path):
+        return IndependentModels.load(path)
     if model_class is None:  # the algorithm's own settings in the file's "data" tell which one it is
         try:
             with zipfile.ZipFile(path) as archive:
@@ -105,8 +121,15 @@ def as_policy(policy, name: str | None = None) -> Policy:
 
     An unknown name is a ValueError that lists the controller names, before SUMO starts.
     """
+    from .independent import PER_SIGNAL, IndependentModels, is_models_folder
+
     if isinstance(policy, Policy):
         return policy
+    if isinstance(policy, Mapping) and policy and all(hasattr(m, "predict") for m in policy.values()):
+        models = policy if isinstance(policy, IndependentModels) else IndependentModels(policy)
+        return Policy(name or models.name, models, "model", dict(PER_SIGNAL), _impl=models)
+    if isinstance(policy, (str, Path)) and is_models_folder(policy):  # one saved model per signal
+        return Policy(name or Path(policy).name, str(Path(policy).resolve()), "model", dict(PER_SIGNAL))
     if isinstance(policy, str) and policy in CONTROLLERS:
         return Policy(name or policy, policy, "controller", dict(CONTROLLERS[policy].env_options))
     if isinstance(policy, (str, Path)):
@@ -116,7 +139,8 @@ def as_policy(policy, name: str | None = None) -> Policy:
         if path.is_file():
             return Policy(name or path.stem, str(path.resolve()), "model")
         raise ValueError(f"unknown policy {str(policy)!r}: not a controller name (choose one of "
-                         f"{sorted(CONTROLLERS)}) nor the path of a saved model.")
+                         f"{sorted(CONTROLLERS)}) nor the path of a saved model (or of a folder of per-signal "
+                         "models).")
     if isinstance(policy, Controller):
         return Policy(name or policy.name, policy, "controller", dict(policy.env_options))
     if hasattr(policy, "predict"):
@@ -125,14 +149,19 @@ def as_policy(policy, name: str | None = None) -> Policy:
         return Policy(name or getattr(policy, "__name__", "custom"), policy, "function")
     raise TypeError(f"cannot run a {type(policy).__name__} as a policy: pass a controller name "
                     f"{sorted(CONTROLLERS)}, a Controller, a function snapshot -> green phase, a "
-                    "stable-baselines3 model or the path of a saved model.")
+                    "stable-baselines3 model, a dict signal -> model, or the path of a saved model.")
 
 
 def per_signal(policy: Policy, agents) -> dict[str, Policy]:
     """The policy of every signal of a network: a controller of its own for each (they keep state),
-    one shared function or model for all (parameter sharing)."""
+    its own model for each of per-signal models (:class:`tsc_kit.independent.IndependentModels`), one
+    shared function or model for all (parameter sharing)."""
     import copy
 
+    from .independent import IndependentModels
+
+    if isinstance(policy.load()._impl, IndependentModels):
+        return policy._impl.policies(list(agents))
     if policy.kind != "controller":
         return dict.fromkeys(agents, policy)
     return {a: Policy(policy.name, policy.source if isinstance(policy.source, str) else copy.deepcopy(policy.source),

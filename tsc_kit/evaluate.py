@@ -19,7 +19,7 @@ from pathlib import Path
 import pandas as pd
 
 from .env import EPISODE_KEYWORDS, EVAL_SEEDS, NETWORK_KEYWORDS, check_keywords
-from .episode import Policy, as_policy, policy_env, run_episode, scenario_env
+from .episode import Policy, as_policy, is_network, policy_env, run_episode, scenario_env
 from .metrics import METRICS
 
 SERIES_COLUMNS = ("time_s", "queue_length", "waiting_time_s", "throughput", "travel_time_s", "co2_g")
@@ -63,6 +63,9 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
     check_keywords("evaluate()", env_options, ("net", *EPISODE_KEYWORDS, *NETWORK_KEYWORDS),
                    {"seed": "evaluate() takes seeds=[...], one episode each"})
     pol = as_policy(policy, name)
+    if pol.env_options.get("shared_spaces") is False and not is_network(env_options):
+        raise ValueError(f"{pol.name!r} holds one model per signal of a network; this scenario has one signal. "
+                         "Pass the network (net=... or its net_file/sumocfg), or evaluate one of its models.")
     seeds = [int(s) for s in (EVAL_SEEDS if seeds is None else seeds)]
     if not seeds:
         raise ValueError("seeds is empty; give at least one evaluation seed.")
@@ -103,9 +106,10 @@ def _run_parallel(pol: Policy, seeds, traffic, series, env_options, jobs, per_in
     chunks = [seeds[k::jobs] for k in range(jobs)]
     with tempfile.TemporaryDirectory(prefix="tsc_kit_eval_") as tmp:
         if pol.kind == "model" and not isinstance(pol.source, (str, Path)):
-            path = Path(tmp) / "model.zip"  # workers load the weights, not the live model
+            per_signal = pol.env_options.get("shared_spaces") is False  # a folder of one model per signal
+            path = Path(tmp) / ("models" if per_signal else "model.zip")  # workers load the weights, not the model
             pol.source.save(path)
-            pol = Policy(pol.name, str(path), "model", model_class=type(pol.source))
+            pol = Policy(pol.name, str(path), "model", pol.env_options, model_class=type(pol.source))
         else:
             pol = Policy(pol.name, pol.source, pol.kind, pol.env_options, model_class=pol.model_class)
         done = Parallel(n_jobs=jobs, backend="loky")(

@@ -1,0 +1,370 @@
+"""Independent DQN per signal (RESCO's IDQN): one stable-baselines3 DQN per traffic light, one simulation.
+
+:func:`train_independent` trains one DQN per signal of a network (:func:`tsc_kit.make_network_env` with
+each signal's own spaces: its own observation size and its own number of greens) and returns an
+:class:`IndependentModels`, a mapping signal -> model. :func:`tsc_kit.evaluate` runs it (every signal acts
+greedily with its own model); ``save(folder)`` writes one SB3 ``.zip`` per signal and ``signals.json``,
+and ``tsc_kit.load_model(folder)`` or ``evaluate(folder, ...)`` read it back. In a study the method
+is ``"idqn-<reward>"`` (e.g. ``"idqn-waiting"``), beside ``"dqn-<reward>"``, the policy shared by every signal.
+
+What it is: RESCO's IDQN (Ault and Sharon 2021), independent learners that share neither weights nor
+experience, each with the kit's Table I DQN (:data:`tsc_kit.TABLE_I`, two layers of 64), the kit's
+observation (:func:`tsc_kit.observe`) and a reward of :data:`tsc_kit.REWARDS`. What differs from
+RESCO's ``pfrl_dqn.py``: the observation and reward (RESCO's ``drq_norm`` state through a 2x2
+convolution, reward ``wait_norm``); exploration (Table I: 0.05 -> 0.01 over the first 10 % of the
+steps; RESCO 1.0 -> 0.0 linearly), the replay buffer (every step; RESCO 10,000), learning from the
+first step (RESCO after 32); PyTorch's Adam at 1e-3, gamma 0.99, batch 32 and a target copy every
+500 of its own steps are as in RESCO.
+
+**The lockstep loop.** libsumo runs one simulation per process, so the models cannot each run
+``learn()``. At every decision each model picks its action epsilon-greedily (SB3's ``_sample_action``),
+the network steps once with all of them, and each model stores its own transition
+(``_store_transition``, through a facade VecEnv of its signal: the truncated last step bootstraps as
+in SB3), advances its schedules (``_update_current_progress_remaining``, ``_on_step``: exploration and
+target copy) and trains every ``train_freq`` of its steps (``train``): ``learn()``'s loop, step for
+step (tests/test_independent.py checks that on one signal it gives ``learn()``'s weights).
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import re
+import time
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .train import (EVAL_FREQ, NET_ARCH, TABLE_I, CURVE_SEEDS, _normalized, _NOT_SAVED, _SET_BY_TRAIN_DQN,
+                    _tidy, _torch_threads, forget_last_observation)
+
+IDQN = "idqn"  # the algorithm's name in a study's methods: "idqn-waiting"
+ALGOS = ("dqn",)  # what each signal can learn with (off-policy, stepped by the lockstep loop)
+PER_SIGNAL = {"shared_spaces": False}  # what these models need of the network env: each signal's own spaces
+MANIFEST = "signals.json"
+
+
+class IndependentModels(Mapping):
+    """One stable-baselines3 model per signal: ``models[agent]``; a policy of :func:`tsc_kit.evaluate`.
+
+    After :func:`train_independent` it also holds ``learning_curve``, ``training_episodes``,
+    ``train_seconds`` and ``untrained_weights`` (each signal's policy before the first step).
+    """
+
+    def __init__(self, models: Mapping, name: str = IDQN):
+        if not models:
+            raise ValueError("IndependentModels needs one model per signal; got none.")
+        bad = [a for a, m in models.items() if not hasattr(m, "predict")]
+        if bad:
+            raise TypeError(f"the models of signals {bad} are not stable-baselines3 models (no predict()).")
+        self.models, self.name = dict(models), name
+
+    def __getitem__(self, agent):
+        return self.models[agent]
+
+    def __iter__(self):
+        return iter(self.models)
+
+    def __len__(self):
+        return len(self.models)
+
+    def __repr__(self):
+        return f"IndependentModels({self.name!r}, {len(self)} signals: {list(self)})"
+
+    @property
+    def num_timesteps(self) -> int:
+        """Decisions of all signals, as :func:`tsc_kit.train_network` counts them."""
+        return sum(int(m.num_timesteps) for m in self.models.values())
+
+    def act(self, observations: Mapping) -> dict:
+        """Every signal's greedy green for a network env's observations (a dict by agent)."""
+        return {a: int(np.asarray(self.models[a].predict(o, deterministic=True)[0]).reshape(-1)[0])
+                for a, o in observations.items()}
+
+    def weights(self) -> dict:
+        """A copy of every signal's policy weights, by agent."""
+        return {a: {k: v.detach().clone() for k, v in m.policy.state_dict().items()} for a, m in self.models.items()}
+
+    def set_weights(self, weights: Mapping) -> None:
+        for a, state in weights.items():
+            self.models[a].policy.load_state_dict(state)
+
+    def policies(self, agents: Sequence[str]) -> dict:
+        """The kit's per-signal policies for a network with `agents` (tsc_kit.episode.per_signal)."""
+        from .episode import Policy
+
+        if set(agents) != set(self.models):
+            missing, extra = [a for a in agents if a not in self.models], [a for a in self.models if a not in agents]
+            raise ValueError(f"{self.name!r} has one model per signal of another network: no model for {missing}, "
+                             f"models for signals not here {extra}. Evaluate it on the network it was trained on.")
+        return {a: Policy(self.name, self.models[a], "model", dict(PER_SIGNAL), _impl=self.models[a]) for a in agents}
+
+    def save(self, folder: str | Path) -> Path:
+        """Write one SB3 ``.zip`` per signal and ``signals.json`` (agent -> file) into `folder`."""
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        files = {}
+        for agent, model in self.models.items():
+            stem = re.sub(r"[^A-Za-z0-9_.-]", "_", str(agent)) or "signal"
+            while f"{stem}.zip" in files.values():  # two ids that differ only in unsafe characters
+                stem += "_"
+            files[agent] = f"{stem}.zip"
+            model.save(folder / files[agent], exclude=_NOT_SAVED)
+        algo = type(next(iter(self.models.values()))).__name__
+        (folder / MANIFEST).write_text(json.dumps({"name": self.name, "algo": algo, "signals": files}, indent=1))
+        return folder
+
+    @classmethod
+    def load(cls, folder: str | Path, device: str = "cpu") -> IndependentModels:
+        """The models that :meth:`save` wrote into `folder` (on the CPU)."""
+        import stable_baselines3
+
+        from .episode import load_model
+
+        folder = Path(folder)
+        if not is_models_folder(folder):
+            raise ValueError(f"{folder} holds no per-signal models: {MANIFEST} is missing (write it with "
+                             "IndependentModels.save).")
+        manifest = json.loads((folder / MANIFEST).read_text())
+        algo = getattr(stable_baselines3, manifest.get("algo", "DQN"))
+        return cls({a: load_model(folder / f, algo) for a, f in manifest["signals"].items()}, manifest.get("name", IDQN))
+
+
+def is_models_folder(path: str | Path) -> bool:
+    """True if `path` is a folder written by :meth:`IndependentModels.save`."""
+    return Path(path).is_dir() and (Path(path) / MANIFEST).is_file()
+
+
+# ----------------------------------------------------------------------------- the lockstep loop
+class _Lockstep:
+    """The network env, stepped once every signal has its action; resets itself at the episode's end."""
+
+    def __init__(self, env, seed: int):
+        self.env, self.actions, self.episodes, self.done = env, {}, [], False
+        self.obs, _ = env.reset(seed=seed)
+        self.episode_seed = env.episode_seed
+
+    def step(self) -> None:
+        obs, self.rewards, _, _, self.infos = self.env.step(self.actions)
+        self.done = not self.env.agents
+        if self.done:  # SB3's convention: the next episode's first observation, the last one in the info
+            self.terminal = obs
+            info = self.infos[self.env.possible_agents[0]]
+            self.finished = {"episode_seed": self.episode_seed,
+                             "return": float(np.mean([sum(r) for r in self.env.rewards.values()])),
+                             **{k: info[k] for k in _metrics() if k in info}}
+            obs, _ = self.env.reset()
+            self.episode_seed = self.env.episode_seed
+        self.obs = obs
+
+
+def _metrics():
+    from .metrics import METRICS
+
+    return METRICS
+
+
+def _signal_env(lockstep: _Lockstep, agent: str):
+    """One signal of the lockstep as an SB3 VecEnv of one env: its own spaces, the network's steps."""
+    from stable_baselines3.common.vec_env import VecEnv
+
+    env = lockstep.env
+
+    class SignalVecEnv(VecEnv):
+        def __init__(self):
+            super().__init__(1, env.observation_space(agent), env.action_space(agent))
+
+        def reset(self):  # the lockstep owns the simulation: its current observation
+            return lockstep.obs[agent][None].copy()
+
+        def step_async(self, actions):
+            lockstep.actions[agent] = int(np.asarray(actions).reshape(-1)[0])
+
+        def step_wait(self):  # after lockstep.step()
+            info = dict(lockstep.infos[agent])
+            if lockstep.done:
+                info.update({"terminal_observation": lockstep.terminal[agent], "TimeLimit.truncated": True})
+            return (lockstep.obs[agent][None].copy(), np.array([lockstep.rewards[agent]], np.float32),
+                    np.array([lockstep.done]), [info])
+
+        def close(self):
+            pass
+
+        def get_attr(self, name, indices=None):
+            return [getattr(env, name)]
+
+        def set_attr(self, name, value, indices=None):
+            setattr(env, name, value)
+
+        def env_method(self, name, *args, indices=None, **kwargs):
+            return [getattr(env, name)(*args, **kwargs)]
+
+        def env_is_wrapped(self, wrapper_class, indices=None):
+            return [False]
+
+    return SignalVecEnv()
+
+
+def run_lockstep(models: Mapping, lockstep: _Lockstep, decisions: int, on_decision: Callable | None = None) -> None:
+    """Train `models` (agent -> SB3 off-policy model on its :func:`_signal_env`) for `decisions` steps of
+    the network, as each model's ``learn(decisions)`` would on its own signal."""
+    from stable_baselines3.common.utils import should_collect_more_steps
+
+    collected = {}
+    for agent, m in models.items():
+        m._setup_learn(decisions, None, reset_num_timesteps=True, tb_log_name=IDQN)
+        collected[agent] = [0, 0]  # steps and episodes of the current rollout
+    for _ in range(decisions):
+        buffer_actions = {}
+        for agent, m in models.items():
+            m.policy.set_training_mode(False)
+            action, buffer_actions[agent] = m._sample_action(m.learning_starts, m.action_noise, 1)
+            m.env.step_async(action)
+        lockstep.step()
+        for agent, m in models.items():
+            new_obs, rewards, dones, infos = m.env.step_wait()
+            m.num_timesteps += 1
+            m._update_info_buffer(infos, dones)
+            m._store_transition(m.replay_buffer, buffer_actions[agent], new_obs, rewards, dones, infos)
+            m._update_current_progress_remaining(m.num_timesteps, m._total_timesteps)
+            m._on_step()  # DQN: the target copy and the exploration rate
+            rollout = collected[agent]
+            rollout[0] += 1
+            if dones[0]:
+                rollout[1] += 1
+                m._episode_num += 1
+            if not should_collect_more_steps(m.train_freq, *rollout):  # the rollout is over: learn()'s update
+                if m.num_timesteps > m.learning_starts:
+                    steps = m.gradient_steps if m.gradient_steps >= 0 else rollout[0]
+                    if steps > 0:
+                        m.train(batch_size=m.batch_size, gradient_steps=steps)
+                collected[agent] = [0, 0]
+        if on_decision is not None:
+            on_decision()
+
+
+# ----------------------------------------------------------------------------- training
+def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", net: str | None = None,
+                      traffic: str | dict | None = None, seed: int = 0, total_timesteps: int = 100_000, *,
+                      env_options: dict | None = None, eval_freq: int = EVAL_FREQ,
+                      eval_seeds: Sequence[int] = CURVE_SEEDS, checkpoint_dir: str | Path | None = None,
+                      save_path: str | Path | None = None, progress_bar: bool = True,
+                      torch_threads: int | None = 1, verbose: int = 0, normalize_reward: bool = False,
+                      **algo_options) -> IndependentModels:
+    """Train one DQN per signal of a network, all in one simulation (RESCO's IDQN); the models.
+
+    `net` names a shipped network (``"arterial3"``, ``"grid2x2"``), or `env_options` bring the files
+    (``env_options=tsc_kit.resco_scenario("cologne3")``). Every signal has its own observation and
+    action space (``shared_spaces`` is always False here). ``total_timesteps`` counts the decisions of
+    all signals, as in :func:`tsc_kit.train_network` (the same simulated hours for the same budget):
+    each model makes ``total_timesteps / signals`` decisions (rounded up), and Table I's schedules
+    (exploration, target copy every 500 steps) run on its own steps. Other keywords as in
+    :func:`tsc_kit.train_agent`: Table I overrides, ``normalize_reward`` (each signal its own running
+    scale), `eval_freq` and `eval_seeds` (``learning_curve``: the network's metrics, greedy, on
+    held-out seeds, ``timesteps`` in decisions of all signals), ``checkpoint_dir`` (a folder per
+    evaluation point) and ``save_path`` (a folder: one ``.zip`` per signal). The same seed gives the
+    same weights; each signal's model is seeded from (`seed`, its index). Every training episode draws
+    a new demand seed (the first is `seed`).
+    """
+    import stable_baselines3
+    import torch
+    from tqdm.auto import tqdm
+
+    from .env import EPISODE_KEYWORDS, NETWORK_KEYWORDS, check_keywords
+    from .episode import is_network
+    from .evaluate import evaluate
+    from .network import make_network_env
+
+    algo = str(algo).lower()
+    if algo not in ALGOS:
+        raise ValueError(f"unknown algo {algo!r} for independent learners; choose one of {list(ALGOS)} (one DQN per "
+                         "signal, RESCO's IDQN). For PPO or A2C, train one policy shared by every signal with "
+                         "tsc_kit.train_network(algo=...).")
+    if int(total_timesteps) < 1 or int(eval_freq) < 1:
+        raise ValueError(f"total_timesteps={total_timesteps} and eval_freq={eval_freq} must be positive.")
+    env_options = dict(env_options or {})
+    if net is not None:
+        env_options["net"] = net
+    check_keywords("train_independent(env_options=...)", env_options, ("net", *EPISODE_KEYWORDS, *NETWORK_KEYWORDS))
+    algo_class = getattr(stable_baselines3, algo.upper())
+    valid = [k for f in (train_independent, algo_class.__init__) for k in inspect.signature(f).parameters
+             if k not in (*_SET_BY_TRAIN_DQN, "net", "traffic", "reward", "seed", "total_timesteps")]
+    check_keywords("train_independent()", algo_options, list(dict.fromkeys(valid)),
+                   {k: f"an environment keyword: pass env_options={{{k!r}: ...}}" for k in EPISODE_KEYWORDS})
+    if not {"net", "net_file", "sumocfg"} & set(env_options):
+        raise ValueError("which network? Pass net= (a shipped network: 'arterial3', 'grid2x2') or env_options with "
+                         "net_file=/sumocfg= (a RESCO map: env_options=tsc_kit.resco_scenario('cologne3')).")
+    if not is_network(env_options):
+        raise ValueError("train_independent() trains one DQN per signal of a network, and this scenario has one "
+                         "signal: there it is plain DQN, tsc_kit.train_agent('dqn', ...).")
+    env_options.update(PER_SIGNAL)
+
+    env = make_network_env(reward=reward, traffic=traffic, **env_options)  # bad names fail here, before SUMO
+    agents, n = list(env.possible_agents), len(env.possible_agents)
+    decisions = -(-int(total_timesteps) // n)
+    method = f"{IDQN}-{env.reward_name}"
+    options = {**TABLE_I, **algo_options}
+    options["buffer_size"] = min(int(options["buffer_size"]), decisions + 1)  # the same buffer, never allocated past
+    policy_kwargs = {"net_arch": list(NET_ARCH), "activation_fn": torch.nn.ReLU, "optimizer_kwargs": {"fused": True},
+                     **options.pop("policy_kwargs", {})}
+    if checkpoint_dir is not None:
+        checkpoint_dir = Path(checkpoint_dir)
+        checkpoint_dir.mkdir(parents=True, exist_ok=True)
+
+    with _torch_threads(torch_threads):
+        lockstep = _Lockstep(env, seed)
+        models = {}
+        for k, agent in enumerate(agents):
+            venv = _signal_env(lockstep, agent)
+            if normalize_reward:
+                venv = _normalized(venv, options["gamma"])
+            agent_seed = int(np.random.SeedSequence([int(seed), k]).generate_state(1)[0])
+            models[agent] = algo_class("MlpPolicy", venv, seed=agent_seed, device="cpu", verbose=verbose,
+                                       policy_kwargs=policy_kwargs, **options)
+        result = IndependentModels(models, method)
+        snapshots = []
+
+        def snapshot(decision: int) -> None:
+            steps = decision * n
+            if not snapshots or snapshots[-1][0] != steps:
+                snapshots.append((steps, result.weights()))
+                if checkpoint_dir is not None:
+                    result.save(checkpoint_dir / f"{method}_seed{seed}_{steps}_steps")
+
+        bar = tqdm(total=decisions * n, desc=f"{method}: {n} signals", unit="decision", disable=not progress_bar)
+        done = [0]
+
+        def on_decision() -> None:
+            done[0] += 1
+            bar.update(n)
+            if lockstep.done:
+                lockstep.episodes.append({"timesteps": done[0] * n, **lockstep.finished})
+            if (done[0] * n) // int(eval_freq) > ((done[0] - 1) * n) // int(eval_freq):
+                snapshot(done[0])
+
+        snapshot(0)
+        start = time.perf_counter()
+        run_lockstep(models, lockstep, decisions, on_decision)
+        result.train_seconds = time.perf_counter() - start
+        snapshot(decisions)
+        bar.close()
+        result.untrained_weights = snapshots[0][1]
+        env.close()
+        for m in models.values():
+            forget_last_observation(m)  # the evaluation below replaces the simulation
+
+        curves = []
+        if len(eval_seeds):
+            final = result.weights()
+            for steps, weights in snapshots:
+                result.set_weights(weights)
+                rows = evaluate(result, traffic, seeds=eval_seeds, name=method, **env_options)
+                curves.append(rows.assign(timesteps=steps))
+            result.set_weights(final)
+    result.learning_curve = _tidy(curves, seed)
+    result.training_episodes = pd.DataFrame(lockstep.episodes).assign(train_seed=seed)
+    if save_path is not None:
+        result.save(save_path)
+    return result
