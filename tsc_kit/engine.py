@@ -10,7 +10,8 @@ constant action or their start. Then :func:`write_results` writes one layout, fr
   learn, empty for controllers) and ``<scenario>.csv`` per scenario; ``checks.csv`` (the
   constant-action and untrained episodes behind ``learned``); ``agents.csv`` (one row per agent:
   learned, why not, the learning curve's last change);
-* ``learning_curves.csv``, ``training_episodes.csv``, ``checkpoints/<scenario>/<method>_seed<s>.zip``,
+* ``learning_curves.csv``, ``training_episodes.csv``, ``checkpoints/<scenario>/<method>_seed<s>.zip``
+  (per-signal models, ``idqn-...``: a folder ``<method>_seed<s>/`` of one ``.zip`` per signal),
   ``series_<scenario>.csv.gz`` and ``intersections.csv`` when the study asks for them;
 * ``tasks.csv`` (time per cell) and ``run.json`` (the declaration, versions, wall time);
 
@@ -46,6 +47,7 @@ _ONE_SIMULATION = threading.Lock()  # libsumo: one simulation per process, even 
 def run_cell(cell: Cell, study: Study) -> dict:
     """Run one cell in this process; a dict of what it made (DataFrames, the model's bytes, seconds)."""
     from .evaluate import evaluate
+    from .independent import IDQN, train_independent
     from .train import _torch_threads, train_agent
 
     sc, m = cell.scenario, cell.method
@@ -65,16 +67,26 @@ def run_cell(cell: Cell, study: Study) -> dict:
             out["checks"] = pd.concat([evaluate(ConstantAction(k), sc.env_traffic, seeds=study.eval_seeds,
                                                 name=f"constant-{k}", **options) for k in range(n)], ignore_index=True)
         elif m.trained:
-            path = Path(tmp) / "model.zip"
             steps = sc.train_steps or study.total_timesteps
-            model = train_agent(m.algo, m.reward, sc.env_traffic, cell.train_seed, steps, eval_freq=study.curve_every,
-                                eval_seeds=study.curve_seeds, save_path=path, progress_bar=False,
-                                env_options=options, **study.training_options(m))
+            keywords = dict(eval_freq=study.curve_every, eval_seeds=study.curve_seeds, progress_bar=False,
+                            env_options=options, **study.training_options(m))
+            if m.algo == IDQN:  # one DQN per signal, saved as a folder of one .zip per signal
+                path = Path(tmp) / "models"
+                model = train_independent(m.reward, traffic=sc.env_traffic, seed=cell.train_seed,
+                                          total_timesteps=steps, save_path=path, **keywords)
+                out["model_files"] = {f.name: f.read_bytes() for f in sorted(path.iterdir())}
+            else:
+                path = Path(tmp) / "model.zip"
+                model = train_agent(m.algo, m.reward, sc.env_traffic, cell.train_seed, steps, save_path=path,
+                                    **keywords)
+                out["model"] = path.read_bytes()
             out.update(curve=model.learning_curve.assign(method=m.name),
-                       episodes=model.training_episodes.assign(method=m.name),
-                       model=path.read_bytes(), train_s=model.train_seconds)
+                       episodes=model.training_episodes.assign(method=m.name), train_s=model.train_seconds)
             out["rows"], out["series"], out["signals"] = episodes(path, m.name)  # the saved file, as a user gets it
-            model.policy.load_state_dict(model.untrained_weights)
+            if m.algo == IDQN:
+                model.set_weights(model.untrained_weights)
+            else:
+                model.policy.load_state_dict(model.untrained_weights)
             out["checks"] = evaluate(model, sc.env_traffic, seeds=study.eval_seeds, name=f"untrained {m.name}",
                                      **options)
         else:
@@ -89,8 +101,9 @@ def _actions(sc: Scenario) -> int:
 
     env = scenario_env(traffic=sc.env_traffic, **sc.env_options)
     try:
-        space = env.action_space(env.possible_agents[0]) if callable(env.action_space) else env.action_space
-        return int(space.n)
+        if not callable(env.action_space):
+            return int(env.action_space.n)
+        return max(int(env.action_space(a).n) for a in env.possible_agents)  # the signal with the most greens
     finally:
         env.close()
 
@@ -113,6 +126,10 @@ def save_cell(result: dict, out: Path) -> None:
             frame.to_csv(tmp / (f"{name}.csv.gz" if name == "series" else f"{name}.csv"), index=False)
     if result.get("model") is not None:
         (tmp / "model.zip").write_bytes(result["model"])
+    if result.get("model_files"):  # one model per signal: a folder
+        (tmp / "models").mkdir()
+        for name, data in result["model_files"].items():
+            (tmp / "models" / name).write_bytes(data)
     (tmp / "cell.json").write_text(json.dumps({"key": cell.key, "method": cell.method.name,
                                                "train_seed": cell.train_seed, "scenario": asdict(cell.scenario),
                                                "wall_s": round(result["wall_s"], 2),
@@ -307,11 +324,13 @@ def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), w
                                     key=lambda c: c.map(order) if c.name == "method" else c, kind="stable")
             mine.to_csv(out / f"series_{sc.key}.csv.gz", index=False)
     for c in done:
-        model = out / "cells" / c.key / "model.zip"
+        model, models = out / "cells" / c.key / "model.zip", out / "cells" / c.key / "models"
+        target = checkpoint_path(out, c.scenario, c.method.name, c.train_seed) if c.method.trained else None
         if model.is_file():
-            target = checkpoint_path(out, c.scenario, c.method.name, c.train_seed)
             target.parent.mkdir(parents=True, exist_ok=True)
             shutil.copyfile(model, target)
+        elif models.is_dir():  # one .zip per signal
+            shutil.copytree(models, target, dirs_exist_ok=True)
     tasks = [json.loads((out / "cells" / c.key / "cell.json").read_text()) for c in done]
     pd.DataFrame([{"cell": t["key"], "method": t["method"], "train_seed": t["train_seed"], "wall_s": t["wall_s"],
                    "train_s": t["train_s"],

@@ -82,6 +82,13 @@ class Scenario:
     def columns(self) -> dict:
         return {"net": self.net or "intersection", "traffic": self.traffic, "demand_scale": self.demand_scale}
 
+    @property
+    def one_signal(self) -> bool:
+        """True when the scenario is known to have one signal (the kit's intersection, a one-signal RESCO map)."""
+        from .resco_maps import MAPS
+
+        return self.net is None or (self.net in MAPS and MAPS[self.net][3] == 1)
+
 
 def grid(traffics: Sequence[str] = TRAFFICS, levels: Sequence[float] = (1.0,), nets: Sequence[str | None] = (None,),
          episode_s: int = 1000) -> tuple[Scenario, ...]:
@@ -91,7 +98,12 @@ def grid(traffics: Sequence[str] = TRAFFICS, levels: Sequence[float] = (1.0,), n
 
 @dataclass(frozen=True)
 class Method:
-    """A controller (``algo=None``) or an algorithm trained on a reward, with its training options."""
+    """A controller (``algo=None``) or an algorithm trained on a reward, with its training options.
+
+    ``algo="idqn"`` (``"idqn-waiting"``) trains one DQN per signal of a network
+    (:func:`tsc_kit.independent.train_independent`, RESCO's IDQN); ``"dqn"`` on a network trains one
+    policy shared by every signal.
+    """
 
     name: str
     algo: str | None = None
@@ -111,9 +123,11 @@ class Method:
 
 
 def method(spec: str | Method, **options) -> Method:
-    """``"max-pressure"`` -> a controller; ``"dqn-momentum"`` / ``"ppo-co2"`` -> an algorithm and a
-    reward; `options` go to :func:`tsc_kit.train_agent` (``normalize_reward=True``...)."""
+    """``"max-pressure"`` -> a controller; ``"dqn-momentum"`` / ``"ppo-co2"`` / ``"idqn-waiting"`` (one DQN
+    per signal) -> an algorithm and a reward; `options` go to :func:`tsc_kit.train_agent` or
+    :func:`tsc_kit.independent.train_independent` (``normalize_reward=True``...)."""
     from .controllers import CONTROLLERS
+    from .independent import IDQN
     from .train import ALGO_DEFAULTS
 
     if isinstance(spec, Method):
@@ -121,9 +135,10 @@ def method(spec: str | Method, **options) -> Method:
     if spec in CONTROLLERS:
         return Method(spec)
     algo, _, reward = spec.partition("-")
-    if algo not in ALGO_DEFAULTS or not reward:
+    if algo not in (*ALGO_DEFAULTS, IDQN) or not reward:
         raise ValueError(f"unknown method {spec!r}: a controller ({', '.join(CONTROLLERS)}) or "
-                         f"<algo>-<reward> with algo one of {list(ALGO_DEFAULTS)}, e.g. 'dqn-momentum'.")
+                         f"<algo>-<reward> with algo one of {[*ALGO_DEFAULTS, IDQN]}, e.g. 'dqn-momentum' "
+                         f"('{IDQN}-waiting': one DQN per signal of a network).")
     return Method(spec, algo, reward, tuple(sorted(options.items())))
 
 
@@ -167,6 +182,12 @@ class Study:
             raise ValueError(f"study {self.name!r} needs at least one scenario, method and evaluation seed.")
         if any(m.trained for m in self.methods) and not self.train_seeds:
             raise ValueError(f"study {self.name!r} trains agents but has no train_seeds.")
+        for m in (m for m in self.methods if m.algo == "idqn"):
+            single = [sc.key or "intersection" for sc in self.scenarios if m.applies(sc) and sc.one_signal]
+            if single:
+                raise ValueError(f"{m.name!r} trains one DQN per signal of a network, and scenarios {single} have one "
+                                 f"signal: there it is 'dqn-{m.reward}'. Leave it out there with "
+                                 "Scenario(agents=(...)), the methods trained in each scenario.")
 
     @property
     def episode_s(self) -> int:
@@ -217,19 +238,23 @@ class Cell:
 
 
 class ConstantAction:
-    """The policy that always asks for green `action` (shared by every signal of a network)."""
+    """The policy that always asks for green `action` (shared by every signal of a network). A signal
+    with fewer greens keeps its current one, as ``shared_spaces=True`` does with an action past its greens,
+    so every constant runs on a network whose signals have different numbers of greens."""
 
     def __init__(self, action: int):
         self.action = int(action)
         self.__name__ = f"constant-{self.action}"
 
     def __call__(self, snapshot) -> int:
-        return self.action
+        return self.action if self.action < snapshot.n_green else snapshot.green
 
 
 def checkpoint_path(out: str | Path, scenario: Scenario, method_name: str, seed: int) -> Path:
-    """Where a study keeps a trained model: ``out/checkpoints/<scenario>/<method>_seed<seed>.zip``."""
-    return Path(out) / "checkpoints" / scenario.key / f"{method_name}_seed{seed}.zip"
+    """Where a study keeps a trained model: ``out/checkpoints/<scenario>/<method>_seed<seed>.zip``; per-signal
+    models (``idqn-...``) a folder ``<method>_seed<seed>/`` with one ``.zip`` per signal."""
+    per_signal = method_name.startswith("idqn-")
+    return Path(out) / "checkpoints" / scenario.key / f"{method_name}_seed{seed}{'' if per_signal else '.zip'}"
 
 
 def declaration(study: Study) -> dict:

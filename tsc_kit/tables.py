@@ -50,6 +50,7 @@ LABELS = {  # method -> row name in the tables (the paper's, where the paper has
     "ppo-momentum": "PPO-MBRF",
     "ppo-co2": "PPO-CO2",
     "static": "Fixed time (net's program)",
+    "idqn-waiting": "IDQN-Wait",  # one DQN per signal (RESCO's IDQN); "dqn-waiting" on a network: one shared
 }
 STYLES = {  # method -> (colour, line style) in every figure of the kit, in both traffic mixes
     "dqn-waiting": ("#8c564b", "-"),
@@ -66,6 +67,7 @@ STYLES = {  # method -> (colour, line style) in every figure of the kit, in both
     "ppo-co2": ("#e377c2", ":"),
     "green-wave": ("#393b79", ":"),
     "static": ("#000000", ":"),
+    "idqn-waiting": ("#8c564b", "--"),
 }
 WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
 PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
