@@ -1,7 +1,8 @@
 """The field's benchmark on RESCO's eight maps: the study, its summary and README. Notebook 09.
 
-:func:`resco_study` declares it on the study engine (every controller on every map, shared DQN
-agents on four), :func:`run` runs it (``python -m tsc_kit resco``), :func:`write_summary` writes
+:func:`resco_study` declares it on the study engine (every controller on every map, DQN agents on
+four: on the networks both RESCO's IDQN, one DQN per signal (``idqn-waiting``, :mod:`tsc_kit.independent`),
+and one DQN shared by every signal (``dqn-waiting``)), :func:`run` runs it (``python -m tsc_kit resco``), :func:`write_summary` writes
 ``summary.csv`` and :func:`write_readme` the README that sets the kit's delays beside RESCO's
 published ones (:data:`PUBLISHED`). The maps and RESCO's settings are in :mod:`tsc_kit.resco_maps`.
 """
@@ -25,19 +26,30 @@ EPISODES = {"cologne1": 30, "ingolstadt1": 30, "grid4x4": 8, "cologne3": 15}  # 
 # the rewards trained on each map: all three on one signal; on the networks only waiting (RESCO's IDQN's),
 # for the 2-core budget of the shipped run (an hour of a network costs 10-60 s, a gridlocked one more)
 MAP_REWARDS = {"cologne1": REWARDS, "ingolstadt1": REWARDS, "grid4x4": ("waiting",), "cologne3": ("waiting",)}
+# on a network each reward trains two agents: one DQN shared by every signal (dqn-, padded spaces) and one DQN
+# per signal (idqn-, RESCO's IDQN); on one signal the two are the same thing, dqn-
+AGENT_KINDS = ("dqn", "idqn")
 PRESETS = {  # name -> (maps with agents, training seeds, evaluation seeds, episodes factor)
     "controllers": ((), 0, 3, 1.0),
     "full": (TRAINED_MAPS, 3, 3, 1.0),
-    "smoke": (("cologne1",), 1, 1, 0.02),
+    "smoke": (("cologne1", "cologne3"), 1, 1, 0.02),
 }
 
 
+def map_agents(name: str) -> tuple[str, ...]:
+    """The agents trained on map `name` (when its preset trains there): see :data:`MAP_REWARDS`."""
+    kinds = AGENT_KINDS if MAPS[name][3] > 1 else ("dqn",)
+    return tuple(f"{kind}-{r}" for kind in kinds for r in MAP_REWARDS.get(name, REWARDS))
+
+
 def resco_study(preset: str = "full", maps=tuple(MAPS)):
-    """The RESCO study: every controller on every map; shared DQN agents (one policy for all signals,
-    ``shared_spaces=True``) with the rewards of :data:`MAP_REWARDS` on the maps of the preset, reward-normalized
-    (results/collapse). A training budget is counted in one-hour episodes (:data:`EPISODES`: RESCO
+    """The RESCO study: every controller on every map; DQN agents with the rewards of :data:`MAP_REWARDS`
+    on the maps of the preset, reward-normalized (results/collapse): on one signal one DQN (``dqn-``,
+    RESCO's IDQN there), on a network both one DQN per signal with its own spaces (``idqn-``, RESCO's IDQN,
+    :func:`tsc_kit.independent.train_independent`) and one policy shared by every signal (``dqn-``,
+    ``shared_spaces=True``). A training budget is counted in one-hour episodes (:data:`EPISODES`: RESCO
     trains 100; the kit 30 on one signal and fewer on networks, on 2 cores) times the signals (decisions of
-    all signals)."""
+    all signals): the same simulated hours for the shared and the independent agents."""
     from .env import EVAL_SEEDS
     from .study import ROUTE_FILE, Scenario, Study
 
@@ -50,16 +62,19 @@ def resco_study(preset: str = "full", maps=tuple(MAPS)):
     for name in maps:
         begin_s, step, _, n = MAPS[name]
         steps = max(int(EPISODES.get(name, 0) * factor * EPISODE_S // step) * n, 1)
-        agents = tuple(f"dqn-{r}" for r in MAP_REWARDS.get(name, REWARDS)) if name in trained else False
+        agents = map_agents(name) if name in trained else False
         scenarios.append(Scenario(ROUTE_FILE, 1.0, name, EPISODE_S, (("shared_spaces", True),) if n > 1 else (),
-                                  agents=agents, train_steps=steps))
-    agents = tuple(f"dqn-{r}" for r in REWARDS) if trained else ()
+                                  agents=agents, train_steps=steps))  # the idqn- agents use each signal's own spaces
+    trained_here = {a for sc in scenarios if sc.agents for a in sc.agents}
+    agents = tuple(f"{kind}-{r}" for kind in AGENT_KINDS for r in REWARDS if f"{kind}-{r}" in trained_here)
+    pairs = [("dqn-momentum", "dqn-waiting"), ("dqn-co2", "dqn-waiting"), ("dqn-waiting", "max-pressure"),
+             ("idqn-waiting", "dqn-waiting"), ("idqn-waiting", "max-pressure")]
     return Study("resco", tuple(scenarios), (*CONTROLLERS, *agents), train_seeds=tuple(range(n_train)),
                  eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=1, curve_every=10_000,
                  curve_seeds=EVAL_SEEDS[:1], train_options=(("normalize_reward", True),),
-                 pairs=(("dqn-momentum", "dqn-waiting"), ("dqn-co2", "dqn-waiting"), ("dqn-waiting", "max-pressure"))
-                 if agents else (), pair_metrics=("delay_s", "co2_per_trip_g", "throughput"),
-                 purpose="RESCO's eight maps: the controllers everywhere, shared DQN agents on "
+                 pairs=tuple((a, b) for a, b in pairs if {a, b} <= {*agents, *CONTROLLERS}),
+                 pair_metrics=("delay_s", "co2_per_trip_g", "throughput"),
+                 purpose="RESCO's eight maps: the controllers everywhere, DQN agents (one per signal and shared) on "
                          f"{', '.join(trained) or 'none'}", preset=preset)
 
 
@@ -83,7 +98,14 @@ PUBLISHED: dict[str, dict[str, float]] = {
 PUBLISHED_SOURCE = ("Ault and Sharon 2021, Table 1, as transcribed in github.com/E-nej/Adaptive-Traffic-Signal-Control "
                     "docs/PLAN_REALISM.md (commit a6680984) and configs/v6/summarize.py (commit 0f1df254); the "
                     "ingolstadt7 column agrees with an independent copy (a 2026 slide deck citing RESCO).")
-KIT_FOR = {"dqn-waiting": "IDQN"}  # the kit's method nearest to a RESCO row: DQN per signal on the waiting time
+# the kit's methods nearest to a RESCO row: on a network idqn-waiting is RESCO's IDQN (one DQN per signal on the
+# waiting time) and dqn-waiting (one DQN shared by every signal) stands beside it; on one signal dqn-waiting is IDQN
+KIT_FOR = {"idqn-waiting": "IDQN", "dqn-waiting": "IDQN"}
+
+
+def kit_idqn(map_name: str) -> str:
+    """The kit's method that is RESCO's IDQN on `map_name`: one DQN per signal."""
+    return "dqn-waiting" if MAPS[map_name][3] == 1 else "idqn-waiting"
 
 
 def summary(out: str | Path) -> pd.DataFrame:
@@ -142,12 +164,13 @@ def add_resco(subparsers) -> None:
     """The ``resco`` command of ``python -m tsc_kit``."""
     p = subparsers.add_parser(
         "resco", help="RESCO's eight maps: controllers everywhere, agents on four (resumable)",
-        description="Run the controllers on RESCO's maps and train shared DQN agents on the preset's maps; "
+        description="Run the controllers on RESCO's maps and train DQN agents on the preset's maps (on networks "
+                    "one DQN per signal, idqn-waiting, and one shared by every signal, dqn-waiting); "
                     "write resco.csv, summary.csv (map, method, delay_s...), report.md and README.md (beside "
                     f"RESCO's published delays) into --out. Needs {INSTALL}.")
     p.add_argument("--preset", choices=list(PRESETS), default="controllers",
                    help="controllers: no agents; full: 3 rewards x 3 training seeds on "
-                        f"{', '.join(TRAINED_MAPS)}; smoke: one brief agent on cologne1")
+                        f"{', '.join(TRAINED_MAPS)}; smoke: brief agents on cologne1 and cologne3")
     p.add_argument("--maps", nargs="+", choices=list(MAPS), default=list(MAPS), metavar="MAP",
                    help=f"which maps ({', '.join(MAPS)})")
     p.add_argument("--out", metavar="DIR", default="runs/resco", help="output folder")
@@ -202,7 +225,9 @@ def write_readme(out: str | Path) -> Path:
     learned = table.set_index(["map", "method"])["learned"].fillna("")
     lines += ["## Delay per vehicle (s), every method on every map", "",
               "`delay_s`: time loss plus departure delay, with the vehicles that never entered counted (RESCO's "
-              "metric). Agents: only those that learned enter a mean; `k/n` says how many learned.", "",
+              "metric). Agents: only those that learned enter a mean; `k/n` says how many learned. On a network "
+              f"{name('dqn-waiting')} is one DQN shared by every signal and {name('idqn-waiting')} one DQN per signal "
+              "(RESCO's IDQN); on one signal they are the same, and only the first is trained.", "",
               "| map | " + " | ".join(name(m) for m in methods) + " |", "|---|" + "---|" * len(methods)]
     for m, r in delay.iterrows():
         cells = []
@@ -236,35 +261,49 @@ def write_readme(out: str | Path) -> Path:
               "(of the mean over 5 seeds): an optimistic figure beside the kit's final greedy policy. Source: "
               f"{PUBLISHED_SOURCE} It has no row for Fixed Time or Max Pressure (they are dashed lines in its "
               "figure) and no grid4x4 or arterial4x4 column, so those cells have no RESCO number here.", "",
-              "| map | kit: DQN-Wait, mean (median) | kit: best agent, mean (median) | kit: Max Pressure, mean "
-              "(median) | RESCO IDQN | kit DQN-Wait / RESCO IDQN (means) | RESCO IPPO | RESCO MPLight | RESCO FMA2C |",
-              "|---|---|---|---|---|---|---|---|---|"]
-    far = []
+              "The kit's IDQN is RESCO's method, one DQN per signal on the waiting time: `idqn-waiting` on a "
+              "network (each signal its own observation and greens, `tsc_kit.independent`), `dqn-waiting` on one "
+              "signal (one DQN for its one signal is the same thing). Beside it on a network, `dqn-waiting` is one "
+              "DQN shared by every signal (padded observations and the signal's one-hot, `shared_spaces=True`): "
+              "not a RESCO row.", "",
+              "| map | kit IDQN, mean (median) | kit shared DQN-Wait, mean (median) | kit: best agent, mean (median) | "
+              "kit: Max Pressure, mean (median) | RESCO IDQN | kit / RESCO IDQN (means) | RESCO IPPO | "
+              "RESCO MPLight | RESCO FMA2C |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    far, compared = [], []
+    fmt = lambda v: "" if v is None or (isinstance(v, float) and pd.isna(v)) else f"{v:.1f}"  # noqa: E731
+    both = lambda t: f"{t['delay_s'].iloc[0]:.1f} ({t['delay_median'].iloc[0]:.1f})"  # noqa: E731
     for m in MAPS:
-        kit = table[(table["map"] == m) & (table["method"] == "dqn-waiting")]
-        mp = table[(table["map"] == m) & (table["method"] == "max-pressure")]
-        both = lambda t: f"{t['delay_s'].iloc[0]:.1f} ({t['delay_median'].iloc[0]:.1f})"  # noqa: E731
-        agents = table[(table["map"] == m) & table["method"].str.startswith("dqn-")].sort_values("delay_s")
+        here = table[table["map"] == m]
+        kit = here[here["method"] == kit_idqn(m)]
+        shared = here[here["method"] == "dqn-waiting"] if signals(m) > 1 else here.iloc[:0]
+        mp = here[here["method"] == "max-pressure"]
+        agents = here[~here["method"].isin(CONTROLLERS)].sort_values("delay_s")
         best_agent = f"{name(agents['method'].iloc[0])}: {both(agents)}" if len(agents) else ""
         idqn = PUBLISHED["IDQN"].get(m)
-        ratio = kit["delay_s"].iloc[0] / idqn if len(kit) and idqn else None
-        if ratio is not None and not 1 / RATIO_NOTE <= ratio <= RATIO_NOTE:
-            far.append(f"{m} ({ratio:.2f}x)")
-        fmt = lambda v: "" if v is None or (isinstance(v, float) and pd.isna(v)) else f"{v:.1f}"  # noqa: E731
-        lines.append(f"| {m} | {both(kit) if len(kit) else 'not trained'} | {best_agent} | "
-                     f"{both(mp) if len(mp) else ''} | {fmt(idqn)} | "
-                     f"{'' if ratio is None else f'{ratio:.2f}'} | {fmt(PUBLISHED['IPPO'].get(m))} | "
+        ratios = []
+        for label, t in (("IDQN", kit), ("shared", shared)):
+            if len(t) and idqn:
+                ratio = t["delay_s"].iloc[0] / idqn
+                ratios.append(f"{label} {ratio:.2f}")
+                compared.append(f"{m} ({label})")
+                if not 1 / RATIO_NOTE <= ratio <= RATIO_NOTE:
+                    far.append(f"{m} ({'the shared DQN-Wait, ' if label == 'shared' else ''}{ratio:.2f}x)")
+        kit_cell = f"{name(kit_idqn(m))}: {both(kit)}" if len(kit) else "not trained"
+        shared_cell = "(one signal: the IDQN)" if signals(m) == 1 else both(shared) if len(shared) else "not trained"
+        lines.append(f"| {m} | {kit_cell} | {shared_cell} | {best_agent} | {both(mp) if len(mp) else ''} | "
+                     f"{fmt(idqn)} | {', '.join(ratios)} | {fmt(PUBLISHED['IPPO'].get(m))} | "
                      f"{fmt(PUBLISHED['MPLight'].get(m))} | {fmt(PUBLISHED['FMA2C'].get(m))} |")
-    compared = [m for m in MAPS if PUBLISHED["IDQN"].get(m) and
-                len(table[(table["map"] == m) & (table["method"] == "dqn-waiting")])]
-    lines += ["", f"Maps where the kit's DQN-Wait and RESCO's IDQN can be set side by side: {len(compared)}"
+    lines += ["", f"Kit agents set beside RESCO's IDQN: {len(compared)}"
               + (f" ({', '.join(compared)})" if compared else "") + ". Delays more than 1.5x apart: "
               + (", ".join(far) if far else "none") + ".", "",
               "Why the kit's numbers differ: SUMO 1.28 against 1.9 (car-following and insertion changed); the "
               "kit's observation (phase, per-lane density and queue) and reward against RESCO's (IDQN: per-lane "
-              "waiting, queue, approaching vehicles and speeds; reward -waiting/224, clipped); one DQN shared by "
-              "every signal (padded observations) against RESCO's one DQN per signal; the training budget (below); "
-              "and RESCO's best training episode against the kit's final policy on held-out seeds.", ""]
+              "waiting, queue, approaching vehicles and speeds; reward -waiting/224, clipped); Table I's DQN "
+              "(exploration 0.05 -> 0.01, a replay buffer of every step) against RESCO's (1.0 -> 0.0, 10,000 "
+              "steps); for the shared DQN-Wait, one DQN for every signal against RESCO's one per signal; the "
+              "training budget (below); and RESCO's best training episode against the kit's final policy on "
+              "held-out seeds.", ""]
     # the emissions question: totals beside per trip and the backlog
     lines += ["## CO2: totals beside per trip and the backlog", "",
               "Under a backlog the total favours a policy that keeps vehicles out, so CO2 per completed trip and "
@@ -278,9 +317,12 @@ def write_readme(out: str | Path) -> Path:
         hours = lambda sc: sc.train_steps // (EPISODE_S // MAPS[sc.net][1]) // MAPS[sc.net][3]  # noqa: E731
         budget = "; ".join(f"{sc.net} {sc.train_steps:,} decisions ({hours(sc)} one-hour episodes)"
                            for sc in study.scenarios if sc.agents)
+        kinds = ("one DQN per signal (`idqn-`, RESCO's IDQN) and one shared by every signal (`dqn-`)"
+                 if any(m.algo == "idqn" for m in trained) else "one DQN shared by every signal (`dqn-`)")
         lines += ["", "## Agents", "",
-                  f"Shared DQN (Table I, reward-normalized), training seeds {list(seeds)}: {budget}. RESCO trains "
-                  "IDQN for 100 episodes per map.", ""]
+                  f"DQN with Table I's settings, reward-normalized: on one signal one DQN (`dqn-`), on a network "
+                  f"{kinds}. Training seeds {list(seeds)}: {budget} (decisions of all signals: the same simulated "
+                  "hours for every agent of a map). RESCO trains IDQN for 100 episodes per map.", ""]
         for sc in study.scenarios:
             if not sc.agents:
                 continue
