@@ -7,8 +7,9 @@ import gymnasium as gym
 
 from .controllers import CONTROLLERS, Controller, make_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
-from .episode import as_policy, run_episode
+from .episode import as_policy, load_model, run_episode
 from .evaluate import evaluate
+from .independent import IndependentModels, train_independent
 from .experiments import PRESETS, reproduce
 from .metrics import METRICS
 from .network import NETWORKS, NetworkEnv, make_network_env
@@ -30,6 +31,7 @@ __all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_
 __all__ += ["ALGO_DEFAULTS", "PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_agent", "train_dqn"]
 __all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "draw_network", "record_episode"]
 __all__ += ["NETWORKS", "NetworkEnv", "make_network_env", "train_network", "resco_scenario"]
+__all__ += ["IndependentModels", "load_model", "train_independent"]
 
 ENV_ID = "tsc_kit/Intersection-v0"
 if ENV_ID not in gym.registry:

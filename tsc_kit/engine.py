@@ -314,6 +314,7 @@ def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), w
                               ("signals", "intersections.csv", ("train_seed", "eval_seed"))):
         frame = _read(out, done, name)
         if frame is not None:
+            keys_ = [k for k in keys_ if k in frame]  # a brief run may finish no training episode
             sort(_first(frame, [*KEYS, "method", *keys_]), *keys_).to_csv(out / file, index=False)
     series = _read(out, done, "series")
     if series is not None:

@@ -35,10 +35,9 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
-from .train import (EVAL_FREQ, NET_ARCH, TABLE_I, CURVE_SEEDS, _normalized, _NOT_SAVED, _SET_BY_TRAIN_DQN,
-                    _tidy, _torch_threads, forget_last_observation)
+from .train import (CURVE_SEEDS, EVAL_FREQ, NET_ARCH, TABLE_I, _NOT_SAVED, _SET_BY_TRAIN_DQN, _normalized, _tidy,
+                    _torch_threads, episodes_frame, forget_last_observation)
 
 IDQN = "idqn"  # the algorithm's name in a study's methods: "idqn-waiting"
 ALGOS = ("dqn",)  # what each signal can learn with (off-policy, stepped by the lockstep loop)
@@ -364,7 +363,7 @@ def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", ne
                 curves.append(rows.assign(timesteps=steps))
             result.set_weights(final)
     result.learning_curve = _tidy(curves, seed)
-    result.training_episodes = pd.DataFrame(lockstep.episodes).assign(train_seed=seed)
+    result.training_episodes = episodes_frame(lockstep.episodes, seed)
     if save_path is not None:
         result.save(save_path)
     return result

@@ -264,7 +264,7 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
                 curves.append(rows.assign(timesteps=steps))
             model.policy.load_state_dict(final)
     model.learning_curve = _tidy(curves, seed)
-    model.training_episodes = pd.DataFrame(recorder.episodes).assign(train_seed=seed)
+    model.training_episodes = episodes_frame(recorder.episodes, seed)
     if save_path is not None:
         save_path = Path(save_path)
         save_path.parent.mkdir(parents=True, exist_ok=True)
@@ -293,6 +293,11 @@ def train_network(reward: str | Callable = "momentum", algo: str = "dqn", net: s
                          "tsc_kit.network.NETWORKS) or env_options={'net_file': <a net with several signals>}; "
                          "for one intersection use train_agent().")
     return train_agent(algo, reward, traffic, seed, total_timesteps, env_options=env_options, **options)
+
+
+def episodes_frame(episodes: list[dict], seed: int) -> pd.DataFrame:
+    """The training episodes as a table, with its columns even when no episode finished (a brief run)."""
+    return pd.DataFrame(episodes, columns=["timesteps", "episode_seed", "return", *METRICS]).assign(train_seed=seed)
 
 
 def _tidy(curves: list[pd.DataFrame], seed: int) -> pd.DataFrame:
