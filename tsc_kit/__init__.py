@@ -9,8 +9,8 @@ from .controllers import CONTROLLERS, Controller, make_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
 from .episode import as_policy, load_model, run_episode
 from .evaluate import evaluate
-from .independent import IndependentModels, train_independent
 from .experiments import PRESETS, reproduce
+from .independent import IndependentModels, train_independent
 from .metrics import METRICS
 from .network import NETWORKS, NetworkEnv, make_network_env
 from .options import SimOptions

@@ -36,8 +36,19 @@ from pathlib import Path
 
 import numpy as np
 
-from .train import (CURVE_SEEDS, EVAL_FREQ, NET_ARCH, TABLE_I, _NOT_SAVED, _SET_BY_TRAIN_DQN, _normalized, _tidy,
-                    _torch_threads, episodes_frame, forget_last_observation)
+from .train import (
+    _NOT_SAVED,
+    _SET_BY_TRAIN_DQN,
+    CURVE_SEEDS,
+    EVAL_FREQ,
+    NET_ARCH,
+    TABLE_I,
+    _normalized,
+    _tidy,
+    _torch_threads,
+    episodes_frame,
+    forget_last_observation,
+)
 
 IDQN = "idqn"  # the algorithm's name in a study's methods: "idqn-waiting"
 ALGOS = ("dqn",)  # what each signal can learn with (off-policy, stepped by the lockstep loop)
@@ -128,7 +139,8 @@ class IndependentModels(Mapping):
                              "IndependentModels.save).")
         manifest = json.loads((folder / MANIFEST).read_text())
         algo = getattr(stable_baselines3, manifest.get("algo", "DQN"))
-        return cls({a: load_model(folder / f, algo) for a, f in manifest["signals"].items()}, manifest.get("name", IDQN))
+        models = {a: load_model(folder / f, algo) for a, f in manifest["signals"].items()}
+        return cls(models, manifest.get("name", IDQN))
 
 
 def is_models_folder(path: str | Path) -> bool:

@@ -64,18 +64,16 @@ class Junction:
         self._show(signal)
         return signal
 
-    def after_second(self, now: dict[str, tuple[float, int]], occupied: set[str] | None) -> int:
-        """After SUMO's step: `now` (this second's CO2 and halting vehicles of the signals' incoming lanes
-        that hold a vehicle) added to the step's CO2; returns the halting vehicles on this signal's lanes.
-        `occupied` (the lanes holding a vehicle, None if unknown) lets the snapshot skip empty lanes."""
-        step_co2, halting = self._lane_co2_mg, 0
+    def after_second(self, occupied: set[str] | None = None) -> int:
+        """After SUMO's step: the CO2 on the incoming lanes added up; returns their halting vehicles.
+        With `occupied` (the lanes that hold a vehicle; None: unknown), only those are read: an empty
+        lane adds nothing, and the snapshot skips them too until the next second."""
+        raw, co2, index = self._raw, self._lane_co2_mg, self._lane_index
         self._occupied = occupied
-        for lane, k in self._lane_index.items():
-            if lane in now:
-                co2, halted = now[lane]
-                step_co2[k] += co2  # mg/s over this second
-                halting += halted
-        return halting
+        lanes = self.intersection.in_lanes if occupied is None else occupied.intersection(index)
+        for lane in lanes:
+            co2[index[lane]] += raw.lane_getCO2Emission(lane)  # mg/s over this second
+        return sum(map(raw.lane_getLastStepHaltingNumber, lanes))
 
     def _show(self, state: str) -> None:
         if state != self._shown:
@@ -85,9 +83,8 @@ class Junction:
     # ------------------------------------------------------------------ at a decision
     def snapshot(self, time_s: float) -> Snapshot:
         """What the signal senses now (episode time `time_s`); the step's CO2 count starts again."""
-        raw, x, occupied = self._raw, self.intersection, self._occupied
-        vehicles = raw.lane_getLastStepVehicleIDs if occupied is None else \
-            lambda lane: raw.lane_getLastStepVehicleIDs(lane) if lane in occupied else ()  # (an empty lane: none)
+        raw, x = self._raw, self.intersection
+        vehicles, number, halting = self._readers()
         ids, lanes = [], []
         for k, lane in enumerate(x.in_lanes):
             on_lane = self._seen(vehicles(lane), lane, from_end=True)
@@ -96,9 +93,8 @@ class Junction:
             ids.extend(on_lane)
             lanes.extend([k] * len(on_lane))
         if self._full_sensing:
-            seen = x.out_lanes if occupied is None else [o for o in x.out_lanes if o in occupied]
-            out_vehicles = np.array([raw.lane_getLastStepVehicleNumber(o) if o in seen else 0 for o in x.out_lanes])
-            out_halting = np.array([raw.lane_getLastStepHaltingNumber(o) if o in seen else 0 for o in x.out_lanes])
+            out_vehicles = np.array([number(o) for o in x.out_lanes])
+            out_halting = np.array([halting(o) for o in x.out_lanes])
         else:
             out = [self._seen(vehicles(o), o, from_end=False) for o in x.out_lanes]
             out_vehicles = np.array([len(v) for v in out])
@@ -125,6 +121,18 @@ class Junction:
             out_capacity=self._capacity(x.out_capacity),
             lane_co2_g=self._step_co2_g(),
         )
+
+    def _readers(self):
+        """SUMO's lane reads (vehicle ids, number, halting); those that skip the lanes the last second
+        saw empty when it knew them (on big maps most are)."""
+        raw, occupied = self._raw, self._occupied
+        reads = raw.lane_getLastStepVehicleIDs, raw.lane_getLastStepVehicleNumber, raw.lane_getLastStepHaltingNumber
+        if occupied is None:
+            return reads
+        ids, number, halting = reads
+        return (lambda lane: ids(lane) if lane in occupied else (),
+                lambda lane: number(lane) if lane in occupied else 0,
+                lambda lane: halting(lane) if lane in occupied else 0)
 
     def _step_co2_g(self) -> np.ndarray:
         co2 = np.array(self._lane_co2_mg) / 1000.0

@@ -118,12 +118,8 @@ class SignalSimulation:
         self._step = sumo.libsumo().simulationStep  # (it also runs the StepHooks' listeners)
         self._raw = raw = sumo.fast()
         self._edges = list(raw.edge_getIDList())  # internal edges included
-        lanes = [[f"{edge}_{i}" for i in range(raw.edge_getLaneNumber(edge))] for edge in self._edges]
-        self._edge_of = {lane: k for k, edge_lanes in enumerate(lanes) for lane in edge_lanes}  # lane -> edge
-        self._signal_lanes = {lane for junction in self.junctions for lane in junction.intersection.in_lanes}
-        # an edge whose lanes all lead to signals is the sum of those lanes, which are read anyway
-        self._edge_lanes = {k: edge_lanes for k, edge_lanes in enumerate(lanes)
-                            if all(lane in self._signal_lanes for lane in edge_lanes)}
+        self._edge_of = {f"{edge}_{i}": k for k, edge in enumerate(self._edges)  # lane -> its edge's index
+                         for i in range(raw.edge_getLaneNumber(edge))}
         self._depart: dict[str, float] = {}
         self.recorder = EpisodeRecorder()
         for junction in self.junctions:
@@ -144,15 +140,14 @@ class SignalSimulation:
         arrived = raw.simulation_getArrivedIDList()
         travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
         occupied = self._occupied_lanes()
-        lanes = self._signal_lanes if occupied is None else occupied.intersection(self._signal_lanes)
-        now = {lane: (raw.lane_getCO2Emission(lane), raw.lane_getLastStepHaltingNumber(lane)) for lane in lanes}
-        queues = [junction.after_second(now, occupied) for junction in self.junctions]
-        halting, co2 = self._network_sums(occupied, now)
+        edges = self._edges if occupied is None else \
+            [self._edges[k] for k in sorted({self._edge_of[lane] for lane in occupied})]  # in SUMO's order
+        queues = [junction.after_second(occupied) for junction in self.junctions]
         self.recorder.second(
             self._time - self.begin_s,
             sum(queues),
-            halting,
-            co2,
+            sum(map(raw.edge_getLastStepHaltingNumber, edges)),
+            sum(map(raw.edge_getCO2Emission, edges)),  # an empty edge would add exactly 0
             raw.simulation_getDepartedNumber(),
             len(arrived), travel, signals[0] if len(signals) == 1 else " ".join(signals),
             queues,
@@ -164,29 +159,10 @@ class SignalSimulation:
         of its front, as SUMO's lane and edge sums count it."""
         if self._raw.vehicle_getIDCount() >= len(self._edges):
             return None
-        occupied = set(map(self._raw.vehicle_getLaneID, self._raw.vehicle_getIDList()))
+        lane_of = self._raw.vehicle_getLaneID
+        occupied = {lane_of(vehicle) for vehicle in self._raw.vehicle_getIDList()}
         occupied.discard("")  # (a vehicle off the road, e.g. parked, is on no lane's count either)
         return occupied
-
-    def _network_sums(self, occupied: set[str] | None, now: dict[str, tuple[float, int]]) -> tuple[int, float]:
-        """Halting vehicles and CO2 (mg/s) on every edge, internal ones included, summed in SUMO's edge
-        order, exactly as reading each edge would give; an edge of signal lanes from their reads, `now`."""
-        raw, edges, from_lanes = self._raw, self._edges, self._edge_lanes
-        indices = range(len(edges)) if occupied is None else sorted({self._edge_of[lane] for lane in occupied})
-        halting, co2 = 0, []
-        for k in indices:
-            lanes = from_lanes.get(k)
-            if lanes is None:
-                halting += raw.edge_getLastStepHaltingNumber(edges[k])
-                co2.append(raw.edge_getCO2Emission(edges[k]))
-            else:
-                edge_co2 = 0.0  # as SUMO adds its lanes up
-                for lane in lanes:
-                    if lane in now:  # (an empty lane adds nothing)
-                        edge_co2 += now[lane][0]
-                        halting += now[lane][1]
-                co2.append(edge_co2)
-        return halting, sum(co2)
 
     def _finish(self) -> dict[str, float]:
         """The episode is over: its metrics."""
