@@ -4,7 +4,8 @@
 four: on the networks both RESCO's IDQN, one DQN per signal (``idqn-waiting``, :mod:`tsc_kit.independent`),
 and one DQN shared by every signal (``dqn-waiting``)), :func:`run` runs it (``python -m tsc_kit resco``),
 :func:`write_summary` writes ``summary.csv`` and :func:`write_readme` the README that sets the kit's
-delays beside RESCO's published ones (:data:`PUBLISHED`). The maps and RESCO's settings are in :mod:`tsc_kit.resco_maps`.
+delays beside RESCO's published ones (:data:`PUBLISHED`). The maps and RESCO's settings are in
+:mod:`tsc_kit.resco_maps`.
 """
 
 from __future__ import annotations
