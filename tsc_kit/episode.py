@@ -8,7 +8,7 @@ what it is made for:
 * a plain function: ``f(snapshot) -> green phase``, like the controllers (it sees the
   :class:`~tsc_kit.state.Snapshot`; ``tsc_kit.observe(snapshot)`` is what an agent sees);
 * a stable-baselines3 model, or the path of a saved one: ``predict(observation)``, greedily;
-* on a network, one model per signal (a dict signal -> model, :class:`tsc_kit.independent.IndependentModels`
+* on a network, one model per signal (a dict signal -> model, :class:`tsc_kit.models.IndependentModels`
   or the folder it saves): each signal's own ``predict``, on its own observation.
 
 :func:`run_episode` is the kit's one episode runner: evaluation, CO2 per vehicle, recorded frames
@@ -22,8 +22,6 @@ from __future__ import annotations
 
 import contextlib
 import itertools
-import json
-import zipfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,6 +30,7 @@ import numpy as np
 
 from .controllers import CONTROLLERS, Controller, make_controller
 from .env import make_env
+from .models import PER_SIGNAL, IndependentModels, is_models_folder, load_model  # noqa: F401  (load_model: here too)
 
 
 @dataclass
@@ -62,8 +61,6 @@ class Policy:
 
     def reset(self, env) -> None:
         """Called at the start of every episode: controllers read the env, models are checked."""
-        from .independent import IndependentModels
-
         impl = self.load()._impl
         if isinstance(impl, IndependentModels):  # per_signal() splits them on a network
             raise ValueError(f"{self.name!r} holds one model per signal of a network; this environment has one "
@@ -89,40 +86,11 @@ class Policy:
         return int(np.asarray(action).reshape(-1)[0])
 
 
-def load_model(path: str | Path, model_class=None):
-    """A saved stable-baselines3 model, on the CPU; its algorithm (DQN, PPO, A2C...) is read from the file.
-
-    A folder written by :meth:`tsc_kit.independent.IndependentModels.save` (one model per signal) loads
-    as those models.
-    """
-    import stable_baselines3
-
-    from .independent import IndependentModels, is_models_folder
-
-    if is_models_folder(path):
-        return IndependentModels.load(path)
-    if model_class is None:  # the algorithm's own settings in the file's "data" tell which one it is
-        try:
-            with zipfile.ZipFile(path) as archive:
-                data = json.loads(archive.read("data"))
-        except (KeyError, ValueError, zipfile.BadZipFile, OSError):
-            data = {}
-        name = "DQN" if "target_update_interval" in data or not data else "PPO" if "n_epochs" in data else "A2C"
-        model_class = getattr(stable_baselines3, name)
-    try:
-        return model_class.load(str(path), device="cpu")
-    except (OSError, ValueError, KeyError, RuntimeError, zipfile.BadZipFile) as error:
-        raise ValueError(f"could not load {path} as a stable-baselines3 {model_class.__name__} model: "
-                         f"{error}") from None
-
-
 def as_policy(policy, name: str | None = None) -> Policy:
     """A controller name, Controller, function of the Snapshot, SB3 model or model path -> Policy.
 
     An unknown name is a ValueError that lists the controller names, before SUMO starts.
     """
-    from .independent import PER_SIGNAL, IndependentModels, is_models_folder
-
     if isinstance(policy, Policy):
         return policy
     if isinstance(policy, Mapping) and policy and all(hasattr(m, "predict") for m in policy.values()):
@@ -154,14 +122,17 @@ def as_policy(policy, name: str | None = None) -> Policy:
 
 def per_signal(policy: Policy, agents) -> dict[str, Policy]:
     """The policy of every signal of a network: a controller of its own for each (they keep state),
-    its own model for each of per-signal models (:class:`tsc_kit.independent.IndependentModels`), one
+    its own model for each of per-signal models (:class:`tsc_kit.models.IndependentModels`), one
     shared function or model for all (parameter sharing)."""
     import copy
 
-    from .independent import IndependentModels
-
-    if isinstance(policy.load()._impl, IndependentModels):
-        return policy._impl.policies(list(agents))
+    models = policy.load()._impl
+    if isinstance(models, IndependentModels):
+        if set(agents) != set(models):
+            missing, extra = [a for a in agents if a not in models], [a for a in models if a not in agents]
+            raise ValueError(f"{models.name!r} has one model per signal of another network: no model for {missing}, "
+                             f"models for signals not here {extra}. Evaluate it on the network it was trained on.")
+        return {a: Policy(models.name, models[a], "model", dict(PER_SIGNAL), _impl=models[a]) for a in agents}
     if policy.kind != "controller":
         return dict.fromkeys(agents, policy)
     return {a: Policy(policy.name, policy.source if isinstance(policy.source, str) else copy.deepcopy(policy.source),

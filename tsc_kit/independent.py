@@ -28,16 +28,14 @@ step (tests/test_independent.py checks that on one signal it gives ``learn()``'s
 from __future__ import annotations
 
 import inspect
-import json
-import re
 import time
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
 
+from .models import PER_SIGNAL, IndependentModels, is_models_folder  # noqa: F401  (re-exported)
 from .train import (
-    _NOT_SAVED,
     _SET_BY_TRAIN_DQN,
     CURVE_SEEDS,
     EVAL_FREQ,
@@ -52,103 +50,6 @@ from .train import (
 
 IDQN = "idqn"  # the algorithm's name in a study's methods: "idqn-waiting"
 ALGOS = ("dqn",)  # what each signal can learn with (off-policy, stepped by the lockstep loop)
-PER_SIGNAL = {"shared_spaces": False}  # what these models need of the network env: each signal's own spaces
-MANIFEST = "signals.json"
-
-
-class IndependentModels(Mapping):
-    """One stable-baselines3 model per signal: ``models[agent]``; a policy of :func:`tsc_kit.evaluate`.
-
-    After :func:`train_independent` it also holds ``learning_curve``, ``training_episodes``,
-    ``train_seconds`` and ``untrained_weights`` (each signal's policy before the first step).
-    """
-
-    def __init__(self, models: Mapping, name: str = IDQN):
-        if not models:
-            raise ValueError("IndependentModels needs one model per signal; got none.")
-        bad = [a for a, m in models.items() if not hasattr(m, "predict")]
-        if bad:
-            raise TypeError(f"the models of signals {bad} are not stable-baselines3 models (no predict()).")
-        self.models, self.name = dict(models), name
-
-    def __getitem__(self, agent):
-        return self.models[agent]
-
-    def __iter__(self):
-        return iter(self.models)
-
-    def __len__(self):
-        return len(self.models)
-
-    def __repr__(self):
-        return f"IndependentModels({self.name!r}, {len(self)} signals: {list(self)})"
-
-    @property
-    def num_timesteps(self) -> int:
-        """Decisions of all signals, as :func:`tsc_kit.train_network` counts them."""
-        return sum(int(m.num_timesteps) for m in self.models.values())
-
-    def act(self, observations: Mapping) -> dict:
-        """Every signal's greedy green for a network env's observations (a dict by agent)."""
-        return {a: int(np.asarray(self.models[a].predict(o, deterministic=True)[0]).reshape(-1)[0])
-                for a, o in observations.items()}
-
-    def weights(self) -> dict:
-        """A copy of every signal's policy weights, by agent."""
-        return {a: {k: v.detach().clone() for k, v in m.policy.state_dict().items()} for a, m in self.models.items()}
-
-    def set_weights(self, weights: Mapping) -> None:
-        for a, state in weights.items():
-            self.models[a].policy.load_state_dict(state)
-
-    def policies(self, agents: Sequence[str]) -> dict:
-        """The kit's per-signal policies for a network with `agents` (tsc_kit.episode.per_signal)."""
-        from .episode import Policy
-
-        if set(agents) != set(self.models):
-            missing, extra = [a for a in agents if a not in self.models], [a for a in self.models if a not in agents]
-            raise ValueError(f"{self.name!r} has one model per signal of another network: no model for {missing}, "
-                             f"models for signals not here {extra}. Evaluate it on the network it was trained on.")
-        return {a: Policy(self.name, self.models[a], "model", dict(PER_SIGNAL), _impl=self.models[a]) for a in agents}
-
-    def save(self, folder: str | Path) -> Path:
-        """Write one SB3 ``.zip`` per signal and ``signals.json`` (agent -> file) into `folder`."""
-        folder = Path(folder)
-        folder.mkdir(parents=True, exist_ok=True)
-        files = {}
-        for agent, model in self.models.items():
-            stem = re.sub(r"[^A-Za-z0-9_.-]", "_", str(agent)) or "signal"
-            while f"{stem}.zip" in files.values():  # two ids that differ only in unsafe characters
-                stem += "_"
-            files[agent] = f"{stem}.zip"
-            model.save(folder / files[agent], exclude=_NOT_SAVED)
-        algo = type(next(iter(self.models.values()))).__name__
-        (folder / MANIFEST).write_text(json.dumps({"name": self.name, "algo": algo, "signals": files}, indent=1))
-        return folder
-
-    @classmethod
-    def load(cls, folder: str | Path, device: str = "cpu") -> IndependentModels:
-        """The models that :meth:`save` wrote into `folder` (on the CPU)."""
-        import stable_baselines3
-
-        from .episode import load_model
-
-        folder = Path(folder)
-        if not is_models_folder(folder):
-            raise ValueError(f"{folder} holds no per-signal models: {MANIFEST} is missing (write it with "
-                             "IndependentModels.save).")
-        manifest = json.loads((folder / MANIFEST).read_text())
-        algo = getattr(stable_baselines3, manifest.get("algo", "DQN"))
-        models = {a: load_model(folder / f, algo) for a, f in manifest["signals"].items()}
-        return cls(models, manifest.get("name", IDQN))
-
-
-def is_models_folder(path: str | Path) -> bool:
-    """True if `path` is a folder written by :meth:`IndependentModels.save`."""
-    return Path(path).is_dir() and (Path(path) / MANIFEST).is_file()
-
-
-# ----------------------------------------------------------------------------- the lockstep loop
 class _Lockstep:
     """The network env, stepped once every signal has its action; resets itself at the episode's end."""
 

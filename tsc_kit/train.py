@@ -44,6 +44,7 @@ import pandas as pd
 from .env import EPISODE_KEYWORDS, EVAL_SEEDS, NETWORK_KEYWORDS, check_keywords, make_env
 from .episode import is_network
 from .metrics import METRICS
+from .models import NOT_SAVED
 
 TABLE_I = {
     "learning_rate": 1e-3,
@@ -80,7 +81,6 @@ NET_ARCH = (64, 64)  # every algorithm: two hidden layers of 64, ReLU (PPO and A
 EVAL_FREQ = 10_000  # Table I: evaluation every 10,000 steps
 CURVE_SEEDS = EVAL_SEEDS[:3]  # held-out demand seeds of the learning curve
 _SET_BY_TRAIN_DQN = ("self", "policy", "env", "device", "_init_setup_model", "env_options", "algo_options", "algo")
-_NOT_SAVED = ["learning_curve", "training_episodes", "train_seconds", "untrained_weights"]  # kept out of the .zip files
 
 
 @contextlib.contextmanager
@@ -115,7 +115,7 @@ def _recorder(eval_freq: int, checkpoint_dir: Path | None, name: str):
             state = {k: v.detach().clone() for k, v in self.model.policy.state_dict().items()}
             self.snapshots.append((steps, state))
             if checkpoint_dir is not None:
-                self.model.save(checkpoint_dir / f"{name}_{steps}_steps.zip", exclude=_NOT_SAVED)
+                self.model.save(checkpoint_dir / f"{name}_{steps}_steps.zip", exclude=NOT_SAVED)
 
         def _episode_seed(self):
             return (self.training_env.unwrapped.reset_infos[0] or {}).get("episode_seed")
@@ -268,7 +268,7 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
     if save_path is not None:
         save_path = Path(save_path)
         save_path.parent.mkdir(parents=True, exist_ok=True)
-        model.save(save_path, exclude=_NOT_SAVED)
+        model.save(save_path, exclude=NOT_SAVED)
     return model
 
 
