@@ -64,13 +64,15 @@ class Junction:
         self._show(signal)
         return signal
 
-    def after_second(self, occupied: set[str] | None = None) -> int:
+    def after_second(self, lanes: list[str] | None = None, occupied: set[str] | None = None) -> int:
         """After SUMO's step: the CO2 on the incoming lanes added up; returns their halting vehicles.
-        With `occupied` (the lanes that hold a vehicle; None: unknown), only those are read: an empty
-        lane adds nothing, and the snapshot skips them too until the next second."""
+        Only `lanes` are read (None: all), the ones that hold a vehicle: an empty lane adds nothing.
+        `occupied`, every lane of the network that holds one (None: unknown), lets the snapshot skip
+        the empty lanes too until the next second."""
         raw, co2, index = self._raw, self._lane_co2_mg, self._lane_index
         self._occupied = occupied
-        lanes = self.intersection.in_lanes if occupied is None else occupied.intersection(index)
+        if lanes is None:
+            lanes = self.intersection.in_lanes
         for lane in lanes:
             co2[index[lane]] += raw.lane_getCO2Emission(lane)  # mg/s over this second
         return sum(map(raw.lane_getLastStepHaltingNumber, lanes))

@@ -120,6 +120,8 @@ class SignalSimulation:
         self._edges = list(raw.edge_getIDList())  # internal edges included
         self._edge_of = {f"{edge}_{i}": k for k, edge in enumerate(self._edges)  # lane -> its edge's index
                          for i in range(raw.edge_getLaneNumber(edge))}
+        self._signal_of = {lane: j for j, junction in enumerate(self.junctions)  # incoming lane -> its signal
+                           for lane in junction.intersection.in_lanes}
         self._depart: dict[str, float] = {}
         self.recorder = EpisodeRecorder()
         for junction in self.junctions:
@@ -142,7 +144,14 @@ class SignalSimulation:
         occupied = self._occupied_lanes()
         edges = self._edges if occupied is None else \
             [self._edges[k] for k in sorted({self._edge_of[lane] for lane in occupied})]  # in SUMO's order
-        queues = [junction.after_second(occupied) for junction in self.junctions]
+        if occupied is None:
+            queues = [junction.after_second(None, None) for junction in self.junctions]
+        else:  # each signal reads its own occupied lanes; one without vehicles reads nothing
+            by_signal = [[] for _ in self.junctions]
+            for lane in occupied:
+                if lane in self._signal_of:
+                    by_signal[self._signal_of[lane]].append(lane)
+            queues = [junction.after_second(lanes, occupied) for junction, lanes in zip(self.junctions, by_signal)]
         self.recorder.second(
             self._time - self.begin_s,
             sum(queues),
