@@ -166,10 +166,11 @@ class SignalSimulation:
         """The lanes with a vehicle on them when vehicles are fewer than edges (RESCO's maps: most lanes
         are empty, and an empty one adds exactly 0), else None: read them all. A vehicle is on the lane
         of its front, as SUMO's lane and edge sums count it."""
-        if self._raw.vehicle_getIDCount() >= len(self._edges):
+        vehicles = self._raw.vehicle_getIDList()  # (SUMO's count costs as much as the list)
+        if len(vehicles) >= len(self._edges):
             return None
         lane_of = self._raw.vehicle_getLaneID
-        occupied = {lane_of(vehicle) for vehicle in self._raw.vehicle_getIDList()}
+        occupied = {lane_of(vehicle) for vehicle in vehicles}
         occupied.discard("")  # (a vehicle off the road, e.g. parked, is on no lane's count either)
         return occupied
 
