@@ -14,48 +14,14 @@ Needs ``pip install 'tsc_kit[resco]'`` (sumo-rl).
 from __future__ import annotations
 
 import argparse
-import os
 import statistics
-import time
 
-import numpy as np
 from bench_env import env_episode, plain_episode
+from peer import sumo_rl_episode
 
 import tsc_kit
-from tsc_kit import sumo
 from tsc_kit.resco_maps import MAPS
-
-
-def sumo_rl_episode(options: dict, seed: int) -> float:
-    """One episode of sumo-rl's parallel env with random actions (libsumo, as RESCO's fast path)."""
-    import sys
-
-    import libsumo
-
-    os.environ.setdefault("SUMO_HOME", str(sumo.sumo_home()))
-    os.environ["LIBSUMO_AS_TRACI"] = "quiet"  # sumo-rl's fast path: libsumo in this process, as traci
-    sys.modules["traci"] = libsumo
-    import sumo_rl
-    import sumo_rl.environment.env as sumo_rl_env
-    from pettingzoo.utils.agent_selector import AgentSelector
-
-    from tsc_kit.routes import read_sumocfg
-
-    sumo_rl_env.agent_selector = AgentSelector  # sumo-rl 1.4.5 predates PettingZoo 1.25's rename of agent_selector
-
-    files = read_sumocfg(options["sumocfg"])
-    rng = np.random.default_rng(seed)
-    start = time.perf_counter()
-    env = sumo_rl.parallel_env(net_file=str(files["net_file"]), route_file=",".join(map(str, files["route_files"])),
-                               begin_time=int(options["begin_s"]), num_seconds=int(options["episode_s"]),
-                               delta_time=int(options["delta_t"]), yellow_time=int(options["yellow_s"]),
-                               min_green=int(options["delta_t"]), max_green=int(options["max_green_s"]),
-                               sumo_seed=seed, use_gui=False, sumo_warnings=False)
-    env.reset(seed=seed)
-    while env.agents:
-        env.step({a: int(rng.integers(env.action_space(a).n)) for a in env.agents})
-    env.close()
-    return time.perf_counter() - start
+from tsc_kit.routes import read_sumocfg
 
 
 def compare(name: str, repeats: int, episode_s: int) -> None:
@@ -66,7 +32,10 @@ def compare(name: str, repeats: int, episode_s: int) -> None:
     for _ in range(repeats):  # interleaved
         times["kit"].append(env_episode(env, seed))
         times["plain"].append(plain_episode(env, ",".join(map(str, env.route_files)), seed=seed))
-        times["sumo-rl"].append(sumo_rl_episode(options, seed))
+        files = read_sumocfg(options["sumocfg"])
+        times["sumo-rl"].append(sumo_rl_episode(files["net_file"], files["route_files"], options["begin_s"],
+                                                episode_s, options["delta_t"], options["yellow_s"],
+                                                options["delta_t"], options["max_green_s"], seed))
     env.close()
     median = {k: statistics.median(v) for k, v in times.items()}
     print(f"{name} ({len(env.possible_agents)} signals, {episode_s} s from t = {options['begin_s']} s, a decision "
