@@ -91,6 +91,8 @@ def test_a_rerun_runs_only_the_missing_cells(ran, tmp_path):
     assert set(after) - set(before) == {"heterogeneous__max-pressure"}
     assert all(after[k] == before[k] for k in before)  # nothing else ran again
     pd.testing.assert_frame_equal(again, rows)
+    first, resumed = (json.loads((folder / "run.json").read_text()) for folder in (out, tmp_path / "again"))
+    assert resumed["wall_s"] == pytest.approx(first["wall_s"] + resumed["wall_s_this_run"], abs=0.11)  # both runs
 
 
 @pytest.mark.slow

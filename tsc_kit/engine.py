@@ -204,7 +204,10 @@ def run_study(study: Study, out: str | Path, jobs: int = 1, scheduler=None, prog
         bar.set_postfix_str(result["cell"].key)
         bar.update()
     bar.close()
-    rows = write_results(study, out, time.perf_counter() - start, where)
+    this_run = time.perf_counter() - start
+    before = json.loads(previous.read_text()).get("wall_s", 0.0) if previous.is_file() and len(todo) < len(cells) \
+        else 0.0  # a resumed study: its earlier runs' time too
+    rows = write_results(study, out, before + this_run, where, this_run=this_run)
     write_report(out)
     return rows
 
@@ -268,7 +271,8 @@ def _first(frame: pd.DataFrame, columns: Sequence[str]) -> pd.DataFrame:
     return frame[[*columns, *[c for c in frame.columns if c not in columns]]]
 
 
-def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), where: str = "") -> pd.DataFrame:
+def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), where: str = "",
+                  this_run: float | None = None) -> pd.DataFrame:
     """Write the results layout (module docstring) from the cells `out` holds; the rows."""
     out = Path(out)
     cells = study.cells()
@@ -341,7 +345,9 @@ def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), w
     if np.isnan(wall_s) and (out / "run.json").is_file():  # rewritten from the cells: keep the run's own record
         before = json.loads((out / "run.json").read_text())
         wall_s, where = before.get("wall_s", before.get("wall_s_this_run", wall_s)), before.get("ran_on", where)
-    (out / "run.json").write_text(json.dumps(run_info(study, wall_s, where, tasks, missing), indent=1) + "\n")
+        this_run = before.get("wall_s_this_run", wall_s)
+    info = run_info(study, wall_s, where, tasks, missing, this_run=this_run)
+    (out / "run.json").write_text(json.dumps(info, indent=1) + "\n")
     return rows
 
 
@@ -352,7 +358,9 @@ def _at(frame: pd.DataFrame, sc: Scenario) -> pd.Series:
 
 
 def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = (),
-             missing: Sequence[str] = ()) -> dict:
+             missing: Sequence[str] = (), this_run: float | None = None) -> dict:
+    """run.json: the declaration, the preset, the wall time (every run of a resumed study; `this_run`:
+    the last one), where it ran, the machine and the versions."""
     from importlib.metadata import version
 
     packages = ("tsc_kit", "stable-baselines3", "torch", "gymnasium", "eclipse-sumo", "libsumo", "numpy")
@@ -362,7 +370,7 @@ def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = ()
               "episode_s": study.scenarios[0].episode_s, "purpose": study.purpose}
     return {"study": declaration(study), "preset": preset, "wall_s": round(wall_s, 1),
             "eval_seeds": list(study.eval_seeds), "curve_seeds": list(study.curve_seeds),
-            "wall_s_this_run": round(wall_s, 1), "wall_s_cells": round(sum(t["wall_s"] for t in tasks), 1),
+            "wall_s_this_run": round(wall_s if this_run is None else this_run, 1), "wall_s_cells": round(sum(t["wall_s"] for t in tasks), 1),
             "ran_on": where, "cells_missing": list(missing),
             "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(),
                         "cpus": __import__("os").cpu_count()},
