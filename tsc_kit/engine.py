@@ -370,7 +370,8 @@ def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = ()
               "episode_s": study.scenarios[0].episode_s, "purpose": study.purpose}
     return {"study": declaration(study), "preset": preset, "wall_s": round(wall_s, 1),
             "eval_seeds": list(study.eval_seeds), "curve_seeds": list(study.curve_seeds),
-            "wall_s_this_run": round(wall_s if this_run is None else this_run, 1), "wall_s_cells": round(sum(t["wall_s"] for t in tasks), 1),
+            "wall_s_this_run": round(wall_s if this_run is None else this_run, 1),
+            "wall_s_cells": round(sum(t["wall_s"] for t in tasks), 1),
             "ran_on": where, "cells_missing": list(missing),
             "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(),
                         "cpus": __import__("os").cpu_count()},
