@@ -85,20 +85,22 @@ class Junction:
     # ------------------------------------------------------------------ at a decision
     def snapshot(self, time_s: float) -> Snapshot:
         """What the signal senses now (episode time `time_s`); the step's CO2 count starts again."""
-        raw, x = self._raw, self.intersection
-        vehicles, number, halting = self._readers()
+        raw, x, occupied = self._raw, self.intersection, self._occupied  # a lane seen empty holds no vehicle
         ids, lanes = [], []
         for k, lane in enumerate(x.in_lanes):
-            on_lane = self._seen(vehicles(lane), lane, from_end=True)
+            on_lane = self._seen(raw.lane_getLastStepVehicleIDs(lane), lane, from_end=True) \
+                if occupied is None or lane in occupied else []
             for before, offset in x.approaches[k] if x.approaches else ():  # a short lane's approach
-                on_lane += self._seen(vehicles(before), before, True, offset)
+                if occupied is None or before in occupied:
+                    on_lane += self._seen(raw.lane_getLastStepVehicleIDs(before), before, True, offset)
             ids.extend(on_lane)
             lanes.extend([k] * len(on_lane))
         if self._full_sensing:
-            out_vehicles = np.array([number(o) for o in x.out_lanes])
-            out_halting = np.array([halting(o) for o in x.out_lanes])
+            out_vehicles = self._out_counts(raw.lane_getLastStepVehicleNumber)
+            out_halting = self._out_counts(raw.lane_getLastStepHaltingNumber)
         else:
-            out = [self._seen(vehicles(o), o, from_end=False) for o in x.out_lanes]
+            out = [self._seen(raw.lane_getLastStepVehicleIDs(o), o, from_end=False)
+                   if occupied is None or o in occupied else [] for o in x.out_lanes]
             out_vehicles = np.array([len(v) for v in out])
             out_halting = np.array([sum(raw.vehicle_getSpeed(i) < HALTING_SPEED for i in v) for v in out])
         type_mass = self._type_mass
@@ -124,17 +126,12 @@ class Junction:
             lane_co2_g=self._step_co2_g(),
         )
 
-    def _readers(self):
-        """SUMO's lane reads (vehicle ids, number, halting); those that skip the lanes the last second
-        saw empty when it knew them (on big maps most are)."""
-        raw, occupied = self._raw, self._occupied
-        reads = raw.lane_getLastStepVehicleIDs, raw.lane_getLastStepVehicleNumber, raw.lane_getLastStepHaltingNumber
+    def _out_counts(self, read) -> np.ndarray:
+        """`read` (SUMO's vehicle or halting count) of every outgoing lane; 0 on one seen empty."""
+        out, occupied = self.intersection.out_lanes, self._occupied
         if occupied is None:
-            return reads
-        ids, number, halting = reads
-        return (lambda lane: ids(lane) if lane in occupied else (),
-                lambda lane: number(lane) if lane in occupied else 0,
-                lambda lane: halting(lane) if lane in occupied else 0)
+            return np.array(list(map(read, out)))
+        return np.array([read(o) if o in occupied else 0 for o in out])
 
     def _step_co2_g(self) -> np.ndarray:
         co2 = np.array(self._lane_co2_mg) / 1000.0
