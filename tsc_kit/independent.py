@@ -34,6 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .metrics import METRICS
 from .models import PER_SIGNAL, IndependentModels, is_models_folder  # noqa: F401  (re-exported)
 from .train import (
     _SET_BY_TRAIN_DQN,
@@ -50,6 +51,8 @@ from .train import (
 
 IDQN = "idqn"  # the algorithm's name in a study's methods: "idqn-waiting"
 ALGOS = ("dqn",)  # what each signal can learn with (off-policy, stepped by the lockstep loop)
+
+
 class _Lockstep:
     """The network env, stepped once every signal has its action; resets itself at the episode's end."""
 
@@ -66,16 +69,10 @@ class _Lockstep:
             info = self.infos[self.env.possible_agents[0]]
             self.finished = {"episode_seed": self.episode_seed,
                              "return": float(np.mean([sum(r) for r in self.env.rewards.values()])),
-                             **{k: info[k] for k in _metrics() if k in info}}
+                             **{k: info[k] for k in METRICS if k in info}}
             obs, _ = self.env.reset()
             self.episode_seed = self.env.episode_seed
         self.obs = obs
-
-
-def _metrics():
-    from .metrics import METRICS
-
-    return METRICS
 
 
 def _signal_env(lockstep: _Lockstep, agent: str):
