@@ -380,11 +380,20 @@ class TestLessons:
     def test_lesson09_co2_rankings(self, capsys, resco_summary):
         table = resco_summary
         maps = list(dict.fromkeys(table["map"]))
-        right = [m for m in maps if table[table["map"] == m].set_index("method")["co2_g"].idxmin()
-                 != table[table["map"] == m].set_index("method")["co2_per_trip_g"].idxmin()]
+
+        def opposite(m):  # two methods ranked one way by the total, the other way per trip
+            rows = table[table["map"] == m].set_index("method")
+            return any(rows.loc[a, "co2_g"] < rows.loc[b, "co2_g"]
+                       and rows.loc[a, "co2_per_trip_g"] > rows.loc[b, "co2_per_trip_g"]
+                       for a in rows.index for b in rows.index)
+
+        right = [m for m in maps if opposite(m)]
+        assert right, "on the shipped summary the answer of 09.3 is []: a guessable exercise, ask another question"
+        lowest = [m for m in maps if table[table["map"] == m].set_index("method")["co2_g"].idxmin()
+                  != table[table["map"] == m].set_index("method")["co2_per_trip_g"].idxmin()]
         others = [m for m in maps if m not in right]
-        wrong = [None, "ingolstadt7", 7, ["koeln"], *([maps, right + others[:1]] if others else [])]
-        wrong += [right[1:]] if right else []
+        wrong = [None, "ingolstadt7", 7, ["koeln"], [], maps, right + others[:1], right[1:], right[:-1]]
+        wrong += [lowest] if set(lowest) != set(right) else []  # the old question's answer (the lowest of each)
         for answer in wrong:
             says(capsys, ex.lesson09_co2_rankings(answer, table), False)
         says(capsys, ex.lesson09_co2_rankings(right, table), True)
@@ -392,12 +401,18 @@ class TestLessons:
         says(capsys, ex.lesson09_co2_rankings(tuple(right), table), True)
 
     def test_lesson09_co2_rankings_on_a_made_up_table(self, capsys):
-        table = pd.DataFrame({"map": ["cologne1"] * 2 + ["ingolstadt7"] * 2, "method": ["max-pressure", "actuated"] * 2,
-                              "co2_g": [100.0, 120.0, 500.0, 540.0], "co2_per_trip_g": [50.0, 60.0, 200.0, 180.0],
-                              "backlog": [0, 0, 269, 0]})
-        says(capsys, ex.lesson09_co2_rankings([], table), False)
-        says(capsys, ex.lesson09_co2_rankings(["cologne1"], table), False)
-        says(capsys, ex.lesson09_co2_rankings(["Ingolstadt7"], table), True)
-        agreed = table.assign(co2_per_trip_g=[50.0, 60.0, 180.0, 200.0])
+        table = pd.DataFrame({"map": ["cologne1"] * 3 + ["ingolstadt7"] * 2,
+                              "method": ["max-pressure", "actuated", "static", "max-pressure", "actuated"],
+                              "co2_g": [100.0, 120.0, 130.0, 500.0, 540.0],
+                              "co2_per_trip_g": [50.0, 70.0, 60.0, 200.0, 210.0], "backlog": [0, 40, 0, 0, 0]})
+        says(capsys, ex.lesson09_co2_rankings([], table), False)  # actuated and static change places on cologne1
+        ex.lesson09_co2_rankings([], table)
+        assert "at least one" in capsys.readouterr().out
+        says(capsys, ex.lesson09_co2_rankings(["ingolstadt7"], table), False)
+        says(capsys, ex.lesson09_co2_rankings(["cologne1", "ingolstadt7"], table), False)
+        says(capsys, ex.lesson09_co2_rankings(["Cologne1"], table), True)  # the lowest of both is one method there
+        ex.lesson09_co2_rankings(["cologne1"], table)
+        assert "SUMO actuated has the lower total" in capsys.readouterr().out
+        agreed = table.assign(co2_per_trip_g=[50.0, 60.0, 70.0, 200.0, 210.0])
         says(capsys, ex.lesson09_co2_rankings([], agreed), True)  # none: [] is then the answer
-        says(capsys, ex.lesson09_co2_rankings(["ingolstadt7"], agreed), False)
+        says(capsys, ex.lesson09_co2_rankings(["cologne1"], agreed), False)

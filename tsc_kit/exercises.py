@@ -676,21 +676,27 @@ def lesson09_co2_per_trip(co2_per_trip, result) -> bool:
     return report(False, "", hint)
 
 
+def _opposite_pairs(rows) -> list[tuple[str, str]]:
+    """The pairs (a, b) of a map's methods (`rows`, indexed by method) where a has the lower total CO2 and b
+    the lower CO2 per completed trip: the two columns rank them in opposite order."""
+    total, trip = rows["co2_g"].astype(float), rows["co2_per_trip_g"].astype(float)
+    return [(a, b) for a in rows.index for b in rows.index if total[a] < total[b] and trip[a] > trip[b]]
+
+
 @_check
 def lesson09_co2_rankings(maps, table) -> bool:
-    """09.3: the maps where the method with the lowest total CO2 is not the one with the lowest CO2 per
-    completed trip (`table`: ``summary.csv``, every method in it). A list of map names, in any case."""
+    """09.3: the maps where total CO2 and CO2 per completed trip rank some pair of methods in opposite order
+    (one has the lower total, the other the lower per-trip figure; `table`: ``summary.csv``, every method in
+    it). A list of map names, in any case."""
     from .resco import MAPS
+    from .tables import LABELS
 
     names = [m for m in MAPS if m in set(table["map"])]
-    truth = []
-    for m in names:
-        rows = table[table["map"] == m].set_index("method")
-        if rows["co2_g"].astype(float).idxmin() != rows["co2_per_trip_g"].astype(float).idxmin():
-            truth.append(m)
+    pairs = {m: _opposite_pairs(table[table["map"] == m].set_index("method")) for m in names}
+    truth = [m for m in names if pairs[m]]
     if maps is None:
-        return report(False, "", "for each map, find the method with the smallest co2_g and the one with the "
-                                 "smallest co2_per_trip_g; list the maps where they are not the same method")
+        return report(False, "", "for each map, compare every two methods: list the maps where one has the smaller "
+                                 "co2_g and the other the smaller co2_per_trip_g")
     if isinstance(maps, str) or not hasattr(maps, "__iter__"):
         return report(False, "", f"maps = {maps!r}: give a list of map names, e.g. ['cologne1'] ([] if none)")
     given = []
@@ -700,22 +706,31 @@ def lesson09_co2_rankings(maps, table) -> bool:
             return report(False, "", problem)
         given.append(name)
     given = set(given)
+    if not given and truth:
+        return report(False, "", "there is at least one such map: the pair need not hold the lowest of either "
+                                 "column; on each map, sort the methods by co2_g and by co2_per_trip_g and look for "
+                                 "two that change places")
     if given == set(names) and set(truth) != given:
-        return report(False, "", "not every map: on most of them one method is lowest on both; compare the two "
-                                 "columns map by map")
+        return report(False, "", "not every map: on most of them the two columns rank every pair the same way; "
+                                 "compare them map by map")
     if given != set(truth):
         missing, extra = len(set(truth) - given), len(given - set(truth))
         parts = ([f"{missing} map(s) missing"] if missing else []) + \
-                ([f"{extra} map(s) where the same method is lowest on both"] if extra else [])
-        return report(False, "", "; ".join(parts) + ": compare, map by map, the method of the smallest co2_g "
-                                                    "with that of the smallest co2_per_trip_g")
+                ([f"{extra} map(s) where the two columns rank every pair the same way"] if extra else [])
+        return report(False, "", "; ".join(parts) + ": on each map, look for two methods where one has the "
+                                                    "smaller co2_g and the other the smaller co2_per_trip_g")
     found = []
     for m in truth:
         rows = table[table["map"] == m].set_index("method")
-        total, trip = rows["co2_g"].astype(float).idxmin(), rows["co2_per_trip_g"].astype(float).idxmin()
-        found.append(f"{m}: lowest total {total} (backlog {float(rows.loc[total, 'backlog']):.0f}), lowest per "
-                     f"trip {trip} (backlog {float(rows.loc[trip, 'backlog']):.0f})")
-    return report(True, "; ".join(found) if found else "none: on every map one method is lowest on both", "")
+        (a, b), more = pairs[m][0], len(pairs[m]) - 1
+        total, trip, backlog = (rows[c].astype(float) for c in ("co2_g", "co2_per_trip_g", "backlog"))
+        found.append(f"{m}: {LABELS.get(a, a)} has the lower total ({total[a] / 1000:.1f} kg against "
+                     f"{total[b] / 1000:.1f}), {LABELS.get(b, b)} the lower per trip ({trip[b]:.1f} g against "
+                     f"{trip[a]:.1f}), backlogs {backlog[a]:.0f} and {backlog[b]:.0f}"
+                     + (f" (and {more} more pair(s))" if more else ""))
+    return report(True, "; ".join(found) if found else "none: on every map the two columns rank every pair of "
+                                                        "methods the same way", "")
+
 
 CHECKS = {name: fn for name, fn in globals().items() if name.startswith("lesson")}
 __all__ = ["CHECKS", "report", *CHECKS]
