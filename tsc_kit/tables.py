@@ -67,7 +67,7 @@ STYLES = {  # method -> (colour, line style) in every figure of the kit, in both
     "ppo-co2": ("#e377c2", ":"),
     "green-wave": ("#393b79", ":"),
     "static": ("#000000", ":"),
-    "idqn-waiting": ("#8c564b", "--"),
+    "idqn-waiting": ("#637939", "--"),  # its own colour beside the shared DQN-Wait
 }
 WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
 PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
