@@ -1,0 +1,38 @@
+"""The benchmarks still run and print their figures side by side (short runs; the figures are not checked:
+speed is measured in the benchmarks, never asserted in tests)."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+BENCH = Path(__file__).parent.parent / "benchmarks"
+
+
+def run(*args: str) -> str:
+    done = subprocess.run([sys.executable, *args], cwd=BENCH, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return done.stdout
+
+
+@pytest.mark.slow
+def test_bench_network_prints_the_kit_beside_plain_stepping_and_the_peer():
+    out = run("bench_network.py", "--repeats", "1", "--rows", "intersection", "grid4x4")
+    rows = [line for line in out.splitlines() if re.search(r"\d+\.\d+s\s+\d+\.\d+s \(\d+\.\d+x\)", line)]
+    assert len(rows) == 2 and "RESCO grid4x4" in rows[1], out
+    assert all("nan" not in row for row in rows), "sumo-rl (the peer) did not run"
+
+
+@pytest.mark.slow
+def test_profile_engine_splits_an_episode():
+    out = run("profile_engine.py", "--scenario", "arterial3", "--episode-s", "200")
+    shares = [float(s) for s in re.findall(r"(\d+\.\d) %", out)]
+    assert "SUMO step" in out and len(shares) == 7 and sum(shares) == pytest.approx(100, abs=0.5), out
+
+
+@pytest.mark.slow
+def test_check_repeat_counts_the_outcomes():
+    out = run("check_repeat.py", "--map", "ingolstadt1", "--starts", "2")
+    assert "counts:" in out and "ingolstadt1" in out, out
