@@ -117,6 +117,10 @@ def test_shipped_summary_has_max_pressure_everywhere_and_agents_on_four_maps(shi
         assert set(shipped.loc[shipped["method"] == controller, "map"]) == set(resco.MAPS), controller
     agents = shipped[shipped["method"].str.startswith("dqn-")]
     assert agents["map"].nunique() >= 4 and set(agents["map"]) >= set(resco.TRAINED_MAPS)
+    idqn = shipped[shipped["method"] == "idqn-waiting"]
+    assert set(idqn["map"]) == {"cologne3", "grid4x4"}  # RESCO's IDQN on the networks, one DQN per signal
+    trained = shipped[shipped["learned"].notna()]
+    assert (trained["learned"] == trained["train_seeds"].map(lambda n: f"{n} of {n}")).all()  # every agent learned
 
 
 def test_shipped_summary_and_readme_regenerate_from_the_csvs(shipped, tmp_path):
@@ -154,6 +158,17 @@ def test_a_shipped_agent_is_regenerated_from_its_checkpoint():
     row = rows[(rows["net"] == "ingolstadt1") & (rows["method"] == "dqn-waiting") & (rows["train_seed"] == 0)].iloc[0]
     path = SHIPPED_RESCO / "checkpoints" / "ingolstadt1" / "dqn-waiting_seed0.zip"
     again = tsc_kit.evaluate(path, seeds=[int(row["eval_seed"])], **tsc_kit.resco_scenario("ingolstadt1")).iloc[0]
+    for metric in ("delay_s", "throughput", "co2_g"):
+        assert again[metric] == pytest.approx(row[metric], rel=1e-9), metric
+
+
+@pytest.mark.slow
+def test_a_shipped_idqn_is_regenerated_from_its_folder_of_per_signal_models():
+    """cologne3 repeats exactly in one process (tests/engine_baseline.py), so a shipped IDQN row does too."""
+    rows = pd.read_csv(SHIPPED_RESCO / "cologne3.csv").astype({"train_seed": "Int64"})
+    row = rows[(rows["method"] == "idqn-waiting") & (rows["train_seed"] == 0)].iloc[0]
+    folder = SHIPPED_RESCO / "checkpoints" / "cologne3" / "idqn-waiting_seed0"
+    again = tsc_kit.evaluate(folder, seeds=[int(row["eval_seed"])], **tsc_kit.resco_scenario("cologne3")).iloc[0]
     for metric in ("delay_s", "throughput", "co2_g"):
         assert again[metric] == pytest.approx(row[metric], rel=1e-9), metric
 
