@@ -142,11 +142,10 @@ class SignalSimulation:
         arrived = raw.simulation_getArrivedIDList()
         travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
         occupied = self._occupied_lanes()
-        edges = self._edges if occupied is None else \
-            [self._edges[k] for k in sorted({self._edge_of[lane] for lane in occupied})]  # in SUMO's order
-        if occupied is None:
-            queues = [junction.after_second(None, None) for junction in self.junctions]
-        else:  # each signal reads its own occupied lanes; one without vehicles reads nothing
+        if occupied is None:  # read every edge and every signal's lanes
+            edges, queues = self._edges, [junction.after_second() for junction in self.junctions]
+        else:  # only the occupied edges (in SUMO's order), each signal its own occupied lanes
+            edges = [self._edges[k] for k in sorted({self._edge_of[lane] for lane in occupied})]
             by_signal = [[] for _ in self.junctions]
             for lane in occupied:
                 if lane in self._signal_of:
