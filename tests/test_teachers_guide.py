@@ -162,3 +162,17 @@ def test_every_common_error_is_quoted(messages):
 def test_the_lists_in_the_guide_are_complete(messages):
     """The lists of valid names in the quotes are the kit's (lesson 02's rewards, lesson 03's controllers)."""
     assert "'co2'" in messages["02 reward name"] and "'green-wave'" in messages["03 controller"]
+
+
+def test_lesson_09s_entry_quotes_the_shipped_resco_delays():
+    """The guide's lesson-09 entry quotes shipped delays; a regenerated summary that changes them fails here."""
+    import pandas as pd
+
+    from tsc_kit.paths import SHIPPED_RESCO
+
+    guide = (Path(__file__).parent.parent / "notebooks" / "README.md").read_text()
+    summary = pd.read_csv(SHIPPED_RESCO / "summary.csv").set_index(["map", "method"])["delay_s"]
+    quoted = [("cologne1", "dqn-waiting"), ("cologne3", "idqn-waiting"), ("cologne3", "dqn-waiting"),
+              ("grid4x4", "idqn-waiting"), ("grid4x4", "dqn-waiting"), ("grid4x4", "max-pressure")]
+    for key in quoted:
+        assert f"{summary[key]:.1f} s" in guide, key
