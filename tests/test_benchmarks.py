@@ -36,3 +36,11 @@ def test_profile_engine_splits_an_episode():
 def test_check_repeat_counts_the_outcomes():
     out = run("check_repeat.py", "--map", "ingolstadt1", "--starts", "2")
     assert "counts:" in out and "ingolstadt1" in out, out
+
+
+@pytest.mark.slow
+def test_bench_env_prints_the_floor_of_exact_metrics_beside_the_env():
+    out = run("bench_env.py", "--repeats", "1")
+    floors = [float(x) for x in re.findall(r"the floor: (\d+\.\d+)x", out)]
+    ratios = [float(x) for x in re.findall(r"env / plain static program\(s\)\s+: (\d+\.\d+)x", out)]
+    assert len(floors) == 2 and len(ratios) == 2 and all(f > 0 for f in floors), out
