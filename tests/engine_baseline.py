@@ -3,7 +3,7 @@
     python tests/engine_baseline.py --write   # record tests/data/engine_baseline.json (once, before a change)
     python tests/engine_baseline.py           # compare the engine now with it
 
-Every case is a deterministic episode (controllers, fixed action sequences), so it repeats exactly on
+Every case is a deterministic episode (controllers, fixed action sequences, saved checkpoints), so it repeats exactly on
 any machine: each controller on both mixes, the networks, sensing, RESCO route files, every reward.
 A fingerprint holds the episode's metrics as exact floats and a SHA-256 of its per-second series and
 of every signal's snapshots, observations and rewards. tests/test_engine_baseline.py keeps it.
@@ -27,6 +27,7 @@ from tsc_kit.rewards import REWARDS
 from tsc_kit.state import observe
 
 BASELINE = Path(__file__).parent / "data" / "engine_baseline.json"
+RESULTS = Path(__file__).parent.parent / "results"
 SEED = tsc_kit.EVAL_SEEDS[0]
 
 
@@ -52,6 +53,11 @@ CASES = {
     "max-pressure/ingolstadt7": ("max-pressure", None, {"resco": "ingolstadt7", "episode_s": 600}),
     "flicker/cologne3": (_flicker, None, {"resco": "cologne3", "episode_s": 600}),
     "static/grid4x4": ("static", None, {"resco": "grid4x4", "episode_s": 300}),
+    # saved checkpoints evaluated (deterministic on any CPU): the paper's DQN, RESCO's per-signal IDQN
+    "checkpoint/dqn-momentum": (RESULTS / "paper/checkpoints/heterogeneous/dqn-momentum_seed0.zip",
+                                "heterogeneous", {}),
+    "checkpoint/idqn-waiting-grid4x4": (RESULTS / "resco/checkpoints/grid4x4/idqn-waiting_seed0", None,
+                                        {"resco": "grid4x4", "episode_s": 300}),
 }
 
 
