@@ -26,12 +26,12 @@ Make one by name with :func:`make_controller` (``"max-pressure"``, ``"lqf"``, ``
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
 
+from .programs import actuated_program  # noqa: F401  (tsc_kit.controllers.actuated_program, as before)
 from .scenario import CAR_SPACE_M, DEMAND_RANGES, Intersection, vehicle_types
 from .state import Snapshot
 
@@ -339,30 +339,6 @@ def _eastbound(x: Intersection, net) -> tuple[float, float, int]:
     lane = net.getLane(x.in_lanes[eastward[0].in_lane])
     green = int(np.argmax([sum(x.greens[g][m.link] in "Gg" for m in eastward) for g in range(len(x.greens))]))
     return lane.getEdge().getToNode().getCoord()[0], lane.getSpeed(), green
-
-
-def actuated_program(intersections: Intersection | Sequence[Intersection], timing) -> str:
-    """SUMO's gap-based actuated logic on the greens of every signal of a net, as an additional file.
-
-    Every green in turn lasts ``min_green_s``-``max_green_s`` and is extended while the detectors
-    SUMO places on the incoming lanes see vehicles less than 3 s apart; between two greens the
-    program's own yellow (or the derived one) for ``yellow_s``.
-    """
-    if isinstance(intersections, Intersection):
-        intersections = [intersections]
-    lines = ["<additional>"]
-    for x in intersections:
-        n = len(x.greens)
-        lines += [f'    <tlLogic id="{x.tl_id}" type="actuated" programID="actuated" offset="0">',
-                  '        <param key="max-gap" value="3.0"/>', '        <param key="detector-gap" value="2.0"/>',
-                  '        <param key="passing-time" value="2.0"/>']
-        for g, state in enumerate(x.greens):
-            lines.append(f'        <phase duration="30" minDur="{timing.min_green_s}" '
-                         f'maxDur="{timing.max_green_s}" state="{state}"/>')
-            if timing.yellow_s:
-                lines.append(f'        <phase duration="{timing.yellow_s}" state="{x.yellow(g, (g + 1) % n)}"/>')
-        lines.append("    </tlLogic>")
-    return "\n".join([*lines, "</additional>", ""])
 
 
 class Actuated(Controller):

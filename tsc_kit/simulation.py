@@ -16,10 +16,10 @@ from collections.abc import Callable
 from pathlib import Path
 
 from . import sumo
-from .controllers import actuated_program
 from .junction import Junction
 from .metrics import EpisodeRecorder
 from .options import SimOptions, checked_begin_s
+from .programs import actuated_program
 from .rewards import get_reward, reward_key
 from .routes import check_route_files, read_sumocfg
 from .scenario import DEMAND_RANGES, read_net, resolve_mix, write_demand
