@@ -4,6 +4,10 @@ The environment feeds one record per simulation second; :meth:`EpisodeRecorder.m
 episode's numbers under the column names that evaluation tables use, :meth:`EpisodeRecorder.series`
 the per-second curves behind the paper's Figs. 3-7. Introduced in notebook 02.
 
+:data:`METRIC_INFO` is what every table, figure and sentence of the kit knows of a column (a
+:class:`Metric`: label, unit, header, decimals, direction), the derived ``co2_per_trip_g`` too, which
+:func:`with_derived` adds to a table of rows.
+
 | column           | paper            | definition here                                                   |
 |------------------|------------------|-------------------------------------------------------------------|
 | waiting_time_s   | Average Waiting  | mean, over all vehicles that entered the network during the        |
@@ -30,11 +34,62 @@ the per-second curves behind the paper's Figs. 3-7. Introduced in notebook 02.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 import numpy as np
 import pandas as pd
 
 METRICS = ("waiting_time_s", "queue_length", "throughput", "travel_time_s", "co2_g",
            "phase_switches", "backlog", "delay_s")
+
+
+# ----------------------------------------------------------------------------- what the kit knows of each column
+@dataclass(frozen=True)
+class Metric:
+    """Everything the tables, figures and sentences of the kit know of one metric column."""
+
+    name: str  # the column
+    label: str  # its name in a sentence ("waiting time")
+    unit: str = ""  # its unit in a sentence ("s", "vehicles")
+    header: str | None = None  # its header in the kit's Tables I/II; None: not a column of them
+    decimals: int = 1  # as tables and sentences print it
+    larger_better: bool = False
+    backlog_blind: bool = False  # a backlog can flatter it: vehicles kept out of the network count for nothing
+    figure: tuple[str, str] | None = None  # (the paper's figure, y-axis label) of its per-second curve
+    derive: Callable[[pd.DataFrame], pd.Series] | None = None  # a column computed from a row's others
+
+
+def _per_trip(rows: pd.DataFrame) -> pd.Series:
+    """CO2 per completed trip; NaN where no trip completed."""
+    return rows["co2_g"] / rows["throughput"].where(rows["throughput"] > 0)
+
+
+METRIC_INFO: dict[str, Metric] = {m.name: m for m in (  # the order of the tables' columns
+    Metric("waiting_time_s", "waiting time", "s", "Waiting (s)", figure=("Fig. 3", "average waiting time (s)")),
+    Metric("queue_length", "queue", "vehicles", "Queue", figure=("Fig. 4", "queue length (halting vehicles)")),
+    Metric("throughput", "throughput", "vehicles", "Throughput", 0, larger_better=True, backlog_blind=True,
+           figure=("Fig. 5", "cumulative throughput (vehicles)")),
+    Metric("travel_time_s", "travel time", "s", "Travel (s)", figure=("Fig. 6", "average travel time (s)")),
+    Metric("co2_g", "CO2", "g", "CO2 (g)", backlog_blind=True, figure=("Fig. 7", "cumulative CO2 (g)")),
+    Metric("delay_s", "delay", "s", "Delay (s)"),  # not in the paper; shown when the rows have it
+    Metric("co2_per_trip_g", "CO2 per completed trip", "g", backlog_blind=True, derive=_per_trip),
+    Metric("backlog", "backlog", "vehicles"),
+    Metric("phase_switches", "phase_switches"),  # the reports name it by its column
+)}
+PAPER_METRICS = tuple(m.name for m in METRIC_INFO.values() if m.figure)  # the paper's five: its tables, Figs. 3-7
+
+
+def info(name: str) -> Metric:
+    """The :class:`Metric` of column `name`; a column the kit does not know: named by itself, 1 decimal,
+    smaller is better."""
+    return METRIC_INFO.get(name) or Metric(name, name)
+
+
+def with_derived(rows: pd.DataFrame) -> pd.DataFrame:
+    """`rows` with the derived columns (``co2_per_trip_g``: under a backlog the total CO2 favours
+    whoever keeps vehicles out)."""
+    return rows.assign(**{m.name: m.derive(rows) for m in METRIC_INFO.values() if m.derive})
 
 
 class EpisodeRecorder:

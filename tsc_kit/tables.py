@@ -23,18 +23,10 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .metrics import METRICS
+from .metrics import METRIC_INFO, METRICS, PAPER_METRICS
 
-# Table I: (metric column, header in the paper, decimals, True if larger is better)
-TABLE_COLUMNS = (
-    ("waiting_time_s", "Waiting (s)", 1, False),
-    ("queue_length", "Queue", 1, False),
-    ("throughput", "Throughput", 0, True),
-    ("travel_time_s", "Travel (s)", 1, False),
-    ("co2_g", "CO2 (g)", 1, False),
-    ("delay_s", "Delay (s)", 1, False),  # not in the paper; shown when the rows have it
-)
-PAPER_METRICS = tuple(column for column, *_ in TABLE_COLUMNS[:5])  # the five columns of the paper's tables
+TABLE_METRICS = tuple(m for m in METRIC_INFO.values() if m.header)  # the columns of Tables I/II, in order
+TABLE_COLUMNS = tuple((m.name, m.header, m.decimals, m.larger_better) for m in TABLE_METRICS)  # for the lessons
 LABELS = {  # method -> row name in the tables (the paper's, where the paper has the method)
     "dqn-waiting": "DQN-Wait",
     "dqn-queue": "DQN-Queue",
@@ -103,7 +95,7 @@ def summary_stats(results, labels: Mapping[str, str] | None = None) -> pd.DataFr
     """
     df = _as_rows(results)
     order = list(dict.fromkeys(df["method"]))
-    metrics = [c for c, *_ in TABLE_COLUMNS if c in df]
+    metrics = [m.name for m in TABLE_METRICS if m.name in df]
     grouped = df.groupby("method", sort=False)[metrics]
     stats = pd.concat({"mean": grouped.mean(), "std": grouped.std(ddof=1)}, axis=1)
     stats = stats.swaplevel(axis=1)[[(m, s) for m in metrics for s in ("mean", "std")]]
@@ -117,17 +109,17 @@ def format_stats(stats: pd.DataFrame, bold: bool = True) -> pd.DataFrame:
     """Stats as the paper prints them: "mean ± std" cells, the best of each column in ``**`` bold
     (markdown's; ``bold=False`` for plain text)."""
     table = pd.DataFrame(index=stats.index)
-    for column, header, decimals, larger_better in TABLE_COLUMNS:
-        if (column, "mean") not in stats:
+    for metric in TABLE_METRICS:
+        if (metric.name, "mean") not in stats:
             continue
-        mean, std = stats[(column, "mean")], stats[(column, "std")]
+        mean, std, decimals = stats[(metric.name, "mean")], stats[(metric.name, "std")], metric.decimals
         shown = mean.round(decimals)
-        best = shown.max() if larger_better else shown.min()
+        best = shown.max() if metric.larger_better else shown.min()
         cells = []
         for m, s, r in zip(mean, std, shown):
             text = f"{m:.{decimals}f}" if pd.isna(s) else f"{m:.{decimals}f} ± {s:.{decimals}f}"
             cells.append(f"**{text}**" if bold and r == best and len(mean) > 1 else text)
-        table[header] = cells
+        table[metric.header] = cells
     return table
 
 
@@ -207,14 +199,14 @@ def interval_table(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) 
 
     methods = list(dict.fromkeys(rows["method"]))
     table = pd.DataFrame(index=pd.Index([label(m, labels) for m in methods], name="Method"))
-    for column, header, decimals, _ in TABLE_COLUMNS:
-        if column not in rows:
+    for metric in TABLE_METRICS:
+        if metric.name not in rows:
             continue
-        cells = []
+        cells, d = [], metric.decimals
         for m in methods:
-            ci = mean_interval(rows, m, column)
-            cells.append(f"{ci['mean']:.{decimals}f} [{ci['low']:.{decimals}f}, {ci['high']:.{decimals}f}]")
-        table[header] = cells
+            ci = mean_interval(rows, m, metric.name)
+            cells.append(f"{ci['mean']:.{d}f} [{ci['low']:.{d}f}, {ci['high']:.{d}f}]")
+        table[metric.header] = cells
     return table
 
 
@@ -228,7 +220,7 @@ def markdown_table(table: pd.DataFrame) -> str:
 
 
 # ----------------------------------------------------------------------------- the paper's numbers
-PAPER = {  # Tables I (homogeneous) and II (heterogeneous): row -> (mean, std) per TABLE_COLUMNS
+PAPER = {  # Tables I (homogeneous) and II (heterogeneous): row -> (mean, std) per PAPER_METRICS
     "homogeneous": {
         WAIT: [(320.1, 0.2), (79.8, 0.0), (381, 1), (22.6, 0.2), (28362.1, 78.7)],
         QUEUE: [(9.3, 3.6), (13.6, 2.1), (654, 5), (49.5, 3.7), (16818.4, 1040.4)],
@@ -255,7 +247,7 @@ def paper_stats(traffic: str = "homogeneous") -> pd.DataFrame:
     rows = {}
     for method, values in PAPER[traffic].items():
         row = {("episodes", ""): 3}
-        for (column, *_), (mean, std) in zip(TABLE_COLUMNS, values):
+        for column, (mean, std) in zip(PAPER_METRICS, values):
             row[(column, "mean")], row[(column, "std")] = mean, std
         rows[method] = row
     stats = pd.DataFrame.from_dict(rows, orient="index")
