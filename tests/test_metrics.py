@@ -88,3 +88,32 @@ def test_delay_counts_every_vehicle_due_and_matches_tripinfo(tmp_path):
     lost = sum(float(t.get("timeLoss")) + float(t.get("departDelay")) for t in trips) + pending_delay
     assert info["delay_s"] == pytest.approx(lost / (len(trips) + len(pending)), rel=1e-3)
     assert info["delay_s"] > info["waiting_time_s"]  # waiting time leaves the backlog out
+
+
+# ----------------------------------------------------------------------------- the registry
+def test_every_metric_column_has_one_entry_and_the_old_constants_follow_it():
+    from tsc_kit import plots, regimes, report, tables
+    from tsc_kit.metrics import METRIC_INFO, PAPER_METRICS, info
+
+    assert set(tsc_kit.METRICS) | {"co2_per_trip_g"} == set(METRIC_INFO)
+    assert all(name == m.name for name, m in METRIC_INFO.items())
+    assert PAPER_METRICS == tables.PAPER_METRICS == tuple(plots.FIGURES) == (
+        "waiting_time_s", "queue_length", "throughput", "travel_time_s", "co2_g")
+    assert tables.TABLE_COLUMNS[2] == ("throughput", "Throughput", 0, True)
+    assert [c for c, *_ in tables.TABLE_COLUMNS] == [*PAPER_METRICS, "delay_s"]
+    assert [m for m in METRIC_INFO if METRIC_INFO[m].larger_better] == ["throughput"]
+    assert {m for m in METRIC_INFO if METRIC_INFO[m].backlog_blind} == {"co2_g", "co2_per_trip_g", "throughput"}
+    assert regimes.MAP_METRICS["throughput"] == ("throughput (vehicles)", True)
+    assert set(report.COLUMNS) <= set(METRIC_INFO) and report.with_per_trip is tsc_kit.metrics.with_derived
+    assert info("unknown") == tsc_kit.metrics.Metric("unknown", "unknown")  # named by itself, 1 decimal, smaller
+
+
+def test_co2_per_trip_is_derived_once_and_none_without_a_completed_trip():
+    import pandas as pd
+
+    from tsc_kit.metrics import with_derived
+
+    rows = pd.DataFrame({"co2_g": [1000.0, 500.0], "throughput": [10, 0]})
+    out = with_derived(rows)
+    assert out["co2_per_trip_g"].iloc[0] == 100.0 and np.isnan(out["co2_per_trip_g"].iloc[1])
+    assert list(rows.columns) == ["co2_g", "throughput"]  # the rows given are left as they were

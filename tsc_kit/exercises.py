@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .tables import PAPER_METRICS, TABLE_COLUMNS
+from .metrics import METRIC_INFO, PAPER_METRICS, with_derived
 
 
 def report(ok: bool, found: str, hint: str) -> bool:
@@ -36,8 +36,7 @@ def _check(fn):
 
 def _worse(metric: str, mine: float, other: float) -> bool:
     """True if `mine` is worse than `other` on a Table I metric (throughput: larger is better)."""
-    larger_better = {c: up for c, _, _, up in TABLE_COLUMNS}[metric]
-    return mine < other if larger_better else mine > other
+    return mine < other if METRIC_INFO[metric].larger_better else mine > other
 
 
 def _is_number(value) -> bool:
@@ -650,7 +649,7 @@ def lesson09_co2_per_trip(co2_per_trip, result) -> bool:
     if (result["throughput"] <= 0).any():
         return report(False, "", "an episode completed no trip: run a longer episode (episode_s)")
     co2, trips, backlog = (result[c].astype(float) for c in ("co2_g", "throughput", "backlog"))
-    expected = float((co2 / trips).mean())
+    expected = float(with_derived(result)["co2_per_trip_g"].mean())  # as summary.csv derives it
     if co2_per_trip is None:
         return report(False, "", "divide the run's total CO2 (the co2_g column, in grams) by its completed trips")
     problem = _number(co2_per_trip, "co2_per_trip", low=0.0, low_open=True, high=1e6)

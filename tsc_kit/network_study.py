@@ -20,7 +20,8 @@ import pandas as pd
 
 from .engine import run_study
 from .env import EVAL_SEEDS
-from .report import usable, with_per_trip
+from .metrics import with_derived
+from .report import usable
 from .study import Study, grid
 from .tables import label, markdown_table
 
@@ -62,7 +63,7 @@ def write_tables(out: str | Path) -> Path:
     run_json = json.loads((out / "run.json").read_text())
     study = run_json["study"]
     labels = dict(map(tuple, study["labels"]))
-    rows = with_per_trip(usable(pd.read_csv(out / "network.csv").astype({"train_seed": "Int64",
+    rows = with_derived(usable(pd.read_csv(out / "network.csv").astype({"train_seed": "Int64",
                                                                          "learned": "boolean"})))
     signals = pd.read_csv(out / "intersections.csv").astype({"train_seed": "Int64"})
     kept = rows[["method", "traffic", "train_seed"]].drop_duplicates()

@@ -19,16 +19,11 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .tables import TABLE_COLUMNS, paired_difference, style
+from .metrics import METRIC_INFO, info
+from .tables import TABLE_METRICS, paired_difference, style
 from .tables import label as method_label
 
-FIGURES = {  # column of the curves -> (the paper's figure, y-axis label)
-    "waiting_time_s": ("Fig. 3", "average waiting time (s)"),
-    "queue_length": ("Fig. 4", "queue length (halting vehicles)"),
-    "throughput": ("Fig. 5", "cumulative throughput (vehicles)"),
-    "travel_time_s": ("Fig. 6", "average travel time (s)"),
-    "co2_g": ("Fig. 7", "cumulative CO2 (g)"),
-}
+FIGURES = {m.name: m.figure for m in METRIC_INFO.values() if m.figure}  # column -> (the paper's figure, y label)
 BAND = "line: mean over seeds; band: ±1 std, clipped at 0"
 
 
@@ -136,7 +131,7 @@ def paired_differences(rows: pd.DataFrame, reference: str = "max-pressure",
     shared demand seeds, :mod:`tsc_kit.stats`). ``relative``: in % of
     the reference's mean. One row per (method, metric): ``mean``, ``low``, ``high`` and ``seeds``.
     """
-    metrics = [c for c, *_ in TABLE_COLUMNS if c in rows] if metrics is None else list(metrics)
+    metrics = [m.name for m in TABLE_METRICS if m.name in rows] if metrics is None else list(metrics)
     methods = list(dict.fromkeys(rows["method"]))
     if reference not in methods:
         raise ValueError(f"reference {reference!r} is not among the methods {methods}.")
@@ -160,7 +155,6 @@ def plot_differences(rows: pd.DataFrame, reference: str = "max-pressure", metric
 
     diffs = paired_differences(rows, reference, metrics, relative)
     metrics = list(dict.fromkeys(diffs["metric"]))
-    headers = {c: h for c, h, *_ in TABLE_COLUMNS}
     methods = list(dict.fromkeys(diffs["method"]))
     fig, axes = plt.subplots(1, len(metrics), figsize=(2.6 * len(metrics) + 2, 0.45 * len(methods) + 1.4),
                              sharey=True, squeeze=False, layout="constrained")
@@ -172,7 +166,7 @@ def plot_differences(rows: pd.DataFrame, reference: str = "max-pressure", metric
             ax.errorbar(mean, y[k], xerr=[[mean - low], [high - mean]], fmt="o", capsize=3,
                         color=style(method).get("color"))
         ax.axvline(0, color="black", linewidth=0.8)
-        ax.set_title(headers.get(metric, metric), fontsize=10)
+        ax.set_title(info(metric).header or metric, fontsize=10)
         ax.grid(alpha=0.3, axis="x")
     same = diffs.groupby("method", sort=False).apply(lambda d: bool((d[["mean", "low", "high"]] == 0).all().all()))
     names = [method_label(m, labels) + (f"\n(= {method_label(reference, labels)})" if same[m] else "") for m in methods]

@@ -22,8 +22,9 @@ import pandas as pd
 
 from .engine import run_study
 from .env import EVAL_SEEDS
+from .metrics import METRIC_INFO, with_derived
 from .paths import SHIPPED_REGIMES
-from .report import usable, with_per_trip
+from .report import usable
 from .stats import difference_interval
 from .study import Method, Study, grid
 from .tables import label, style
@@ -35,11 +36,9 @@ PAIRS = (("dqn-momentum", "dqn-co2"), ("ppo-momentum", "ppo-co2"),  # momentum o
          ("dqn-momentum", "ppo-momentum"), ("dqn-co2", "ppo-co2"),  # DQN or PPO
          ("dqn-momentum", "max-pressure"))  # the best agent's reward against the best controller
 NORMALIZED = (("normalize_reward", True),)
-MAP_METRICS = {  # regime map: metric -> (title, larger is better)
-    "co2_per_trip_g": ("CO2 per completed trip (g)", False),
-    "delay_s": ("delay per vehicle due (s)", False),
-    "throughput": ("throughput (vehicles)", True),
-}
+MAP_METRICS = {m: (title, METRIC_INFO[m].larger_better) for m, title in (  # regime map: metric -> (title, larger?)
+    ("co2_per_trip_g", "CO2 per completed trip (g)"), ("delay_s", "delay per vehicle due (s)"),
+    ("throughput", "throughput (vehicles)"))}
 
 
 def regime_study(name: str, levels, train_seeds, n_eval: int, steps: int, episode_s: int = 1000,
@@ -111,7 +110,7 @@ def load_regimes(results: str | Path | None = None) -> pd.DataFrame:
 def ranking(rows: pd.DataFrame, metric: str, larger_better: bool) -> pd.DataFrame:
     """Methods of one (level, traffic) ordered best first on `metric` (learned agents only), with the
     95 % interval of each method's difference to the best (over training seeds and demands)."""
-    rows = with_per_trip(usable(rows))
+    rows = with_derived(usable(rows))
     means = rows.groupby("method", sort=False)[metric].mean().sort_values(ascending=not larger_better)
     best, out = means.index[0], []
     for method, value in means.items():

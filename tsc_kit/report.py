@@ -13,7 +13,8 @@ The rules, in one place:
   (:func:`tsc_kit.stats.difference_interval`); "separated" means that interval excludes 0;
 * under a backlog, totals and per-trip figures favour a policy that keeps vehicles out of the
   network: when either method left vehicles waiting to enter (:data:`BACKLOG_VEHICLES`), a winner on
-  CO2 or throughput is declared only if it also left fewer outside, and the backlog is printed beside it.
+  CO2 or throughput (``backlog_blind`` in :mod:`tsc_kit.metrics`) is declared only if it also left
+  fewer outside, and the backlog is printed beside it.
 """
 
 from __future__ import annotations
@@ -25,22 +26,13 @@ import numpy as np
 import pandas as pd
 
 from . import stats
+from .metrics import METRIC_INFO, info, with_derived
 from .study import KEYS, Study, from_declaration, learned_counts
-from .tables import TABLE_COLUMNS, markdown_table
+from .tables import TABLE_METRICS, markdown_table
 
 BACKLOG_VEHICLES = 1.0  # a mean backlog at or above this many vehicles makes totals unlike
-LARGER_BETTER = {"throughput"}
-BACKLOG_BLIND = {"co2_g", "co2_per_trip_g", "throughput"}  # the metrics a backlog flatters
-NAMES = {"waiting_time_s": ("waiting time", "s"), "queue_length": ("queue", "vehicles"),
-         "throughput": ("throughput", "vehicles"), "travel_time_s": ("travel time", "s"),
-         "co2_g": ("CO2", "g"), "co2_per_trip_g": ("CO2 per completed trip", "g"), "delay_s": ("delay", "s"),
-         "backlog": ("backlog", "vehicles")}
-COLUMNS = (*(c for c, *_ in TABLE_COLUMNS), "co2_per_trip_g", "backlog")
-
-
-def with_per_trip(rows: pd.DataFrame) -> pd.DataFrame:
-    """Add ``co2_per_trip_g``: under a backlog the total CO2 favours whoever keeps vehicles out."""
-    return rows.assign(co2_per_trip_g=rows["co2_g"] / rows["throughput"].where(rows["throughput"] > 0))
+COLUMNS = (*(m.name for m in TABLE_METRICS), "co2_per_trip_g", "backlog")  # the columns of a scenario table
+with_per_trip = with_derived  # the name lesson 07 uses
 
 
 def usable(rows: pd.DataFrame) -> pd.DataFrame:
@@ -58,16 +50,12 @@ def load(out: str | Path) -> tuple[Study, pd.DataFrame, pd.DataFrame]:
     out = Path(out)
     study = from_declaration(json.loads((out / "run.json").read_text())["study"])
     rows = pd.read_csv(out / f"{study.name}.csv", dtype={"net": str})
-    rows = with_per_trip(rows.astype({"train_seed": "Int64", "learned": "boolean"}))
+    rows = with_derived(rows.astype({"train_seed": "Int64", "learned": "boolean"}))
     agents = pd.read_csv(out / "agents.csv", dtype={"net": str}).astype({"train_seed": "Int64"})
     return study, rows, agents
 
 
 # ----------------------------------------------------------------------------- tables
-def _decimals(metric: str) -> int:
-    return {c: d for c, _, d, _ in TABLE_COLUMNS}.get(metric, 1)
-
-
 def scenario_table(study: Study, rows: pd.DataFrame, agents: pd.DataFrame) -> pd.DataFrame:
     """One scenario: a row per method, "mean [95 % interval]" per metric over the learned agents'
     seeds and the demands (controllers: the demands), with "k of n" agents learned."""
@@ -77,15 +65,14 @@ def scenario_table(study: Study, rows: pd.DataFrame, agents: pd.DataFrame) -> pd
         mine = usable(rows[rows["method"] == name])
         n = counts.loc[name] if name in counts.index else None
         cells = {"agents learned": "-" if n is None else f"{int(n['learned'])} of {int(n['agents'])}"}
-        for metric in COLUMNS:
-            if metric not in rows:
+        for column in (m for m in COLUMNS if m in rows):
+            about = METRIC_INFO[column]
+            if mine[column].isna().all():  # no agent learned, or no trip completed
+                cells[about.label] = "-"
                 continue
-            if mine[metric].isna().all():  # no agent learned, or no trip completed
-                cells[NAMES[metric][0]] = "-"
-                continue
-            ci = stats.mean_interval(mine, name, metric)
-            d = _decimals(metric)
-            cells[NAMES[metric][0]] = f"{ci['mean']:.{d}f} [{ci['low']:.{d}f}, {ci['high']:.{d}f}]"
+            ci = stats.mean_interval(mine, name, column)
+            d = about.decimals
+            cells[about.label] = f"{ci['mean']:.{d}f} [{ci['low']:.{d}f}, {ci['high']:.{d}f}]"
         table[study.label(name)] = cells
     frame = pd.DataFrame.from_dict(table, orient="index")
     frame.index.name = "Method"
@@ -119,21 +106,21 @@ def _agents(rows: pd.DataFrame, name: str) -> int:
 
 def verdict(p: dict, label=str) -> str:
     """The sentence of one comparison, from its numbers (the only place such sentences are made)."""
-    a, b, metric = label(p["a"]), label(p["b"]), p["metric"]
-    what, unit = NAMES.get(metric, (metric, ""))
+    a, b, about = label(p["a"]), label(p["b"]), info(p["metric"])
+    what, unit = about.label, about.unit
     if np.isnan(p["difference"]):
         gone = [x for x, n, k in ((a, p["seeds_a"], p["agents_a"]), (b, p["seeds_b"], p["agents_b"])) if k and not n]
         why = f"no agent of {' or '.join(gone)} learned" if gone else f"no {what} to compare"
         return f"{a} vs {b}, {what}: not compared ({why})."
-    d = _decimals(metric) + 1
+    d = about.decimals + 1
     numbers = f"{p['difference']:+.{d}f} {unit} [{p['low']:+.{d}f}, {p['high']:+.{d}f}]"
     if not p["separated"]:
         return f"{a} and {b} cannot be told apart on {what}: {a} - {b} = {numbers}."
-    better = (p["difference"] > 0) == (metric in LARGER_BETTER)
+    better = (p["difference"] > 0) == about.larger_better
     winner, loser = (a, b) if better else (b, a)
     kept_out = {a: p["backlog_a"], b: p["backlog_b"]}
-    word = "higher" if metric in LARGER_BETTER else "lower"
-    if metric in BACKLOG_BLIND and max(kept_out.values()) >= BACKLOG_VEHICLES:
+    word = "higher" if about.larger_better else "lower"
+    if about.backlog_blind and max(kept_out.values()) >= BACKLOG_VEHICLES:
         if kept_out[winner] > kept_out[loser]:  # the backlog may be what makes it look better
             return (f"{a} - {b} on {what} = {numbers}, but {winner} left more vehicles outside ({a} "
                     f"{p['backlog_a']:.1f}, {b} {p['backlog_b']:.1f} never entered): no like-for-like "
