@@ -89,3 +89,17 @@ def test_check_claims_on_every_claim_runs_on_partial_results():
     assert set(table["here"].map(repr)) <= {"True", "False", "None"}
     assert table.loc[table.claim == "MBRF has the highest throughput", "here"].iloc[0] is True
     assert table.loc[table.traffic == "heterogeneous", "here"].isna().all()
+
+
+def test_each_kind_of_test_is_one_class_behind_one_interface():
+    made = [claims.best("throughput", MBRF), claims.worst("throughput", WAIT), claims.beats("throughput", MBRF, MP),
+            claims.less_variable("co2_g", MBRF, QUEUE), claims.ratio_between("co2_g", MBRF, WAIT, 0.4, 0.6),
+            claims.within_spread("co2_g", QUEUE, MP)]
+    kinds = [type(t) for t in made]
+    assert kinds == [claims.Best, claims.Worst, claims.Beats, claims.LessVariable, claims.Ratio, claims.WithinSpread]
+    assert all(isinstance(t, claims.Test) for t in made) and len({t.kind for t in made}) == len(made)
+    assert [t.per_seed for t in made] == [True, True, True, False, True, False]  # the spread needs several seeds
+    table = paper_stats("homogeneous")
+    assert all(isinstance(t(table), bool) and t.evidence(table) for t in made)
+    with pytest.raises(AttributeError):  # frozen, as the claims declaring them
+        made[0].metrics = ("co2_g",)

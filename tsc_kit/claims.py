@@ -18,10 +18,12 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
 
+from .metrics import info
 from .tables import (
     DIFF,
     LQF,
@@ -30,17 +32,12 @@ from .tables import (
     PAPER_METHODS,
     QUEUE,
     SPEED,
-    TABLE_COLUMNS,
     WAIT,
     label,
     paired_difference,
     paper_stats,
     seed_stats,
 )
-
-_LARGER_BETTER = {column: larger for column, _, _, larger in TABLE_COLUMNS}
-_DECIMALS = {column: decimals for column, _, decimals, _ in TABLE_COLUMNS}
-_HEADERS = {column: header for column, header, *_ in TABLE_COLUMNS}
 
 
 class NotRun(KeyError):
@@ -55,126 +52,195 @@ def _mean(stats: pd.DataFrame, method: str, metric: str, what: str = "mean") -> 
 
 def _shown(stats: pd.DataFrame, method: str, metric: str) -> float:
     """The mean as the table prints it (rankings compare printed values, as the paper's bold does)."""
-    return round(_mean(stats, method, metric), _DECIMALS.get(metric, 1))
+    return round(_mean(stats, method, metric), info(metric).decimals)
 
 
 def _fmt(metric: str, value: float) -> str:
-    return f"{value:.{_DECIMALS.get(metric, 1)}f}"
+    return f"{value:.{info(metric).decimals}f}"
+
+
+def _header(metric: str) -> str:
+    return info(metric).header or metric
 
 
 def _better(metric: str, a: float, b: float) -> bool:
     """True if value `a` is strictly better than `b` on `metric`."""
-    return a > b if _LARGER_BETTER.get(metric, False) else a < b
+    return a > b if info(metric).larger_better else a < b
 
 
 def _list(x) -> list[str]:
     return [x] if isinstance(x, str) else list(x)
 
 
+def _candidates(stats: pd.DataFrame) -> list[str]:
+    """The methods a ranking is taken among: the paper's, where the stats have them."""
+    return [m for m in PAPER_METHODS if m in stats.index]
+
+
 @dataclass(frozen=True)
 class Test:
-    """A test of a stats table: ``test(stats) -> bool`` and ``test.evidence(stats) -> str``."""
+    """A test of a stats table: ``test(stats) -> bool`` and ``test.evidence(stats) -> str``; one subclass
+    per kind of test says, metric by metric, whether it holds (:meth:`holds`) and on what numbers (:meth:`shows`)."""
 
-    kind: str
     metrics: tuple[str, ...]
     methods: tuple[str, ...]
     others: tuple[str, ...] = ()
-    bounds: tuple[float, float] = (np.nan, np.nan)
-    per_seed: bool = True  # False for claims about the spread over seeds: one seed has none
-
-    def candidates(self, stats: pd.DataFrame) -> list[str]:
-        return [m for m in PAPER_METHODS if m in stats.index]
+    kind: ClassVar[str]
+    per_seed: ClassVar[bool] = True  # False for claims about the spread over seeds: one seed has none
 
     def __call__(self, stats: pd.DataFrame) -> bool:
-        return bool(all(self._holds(stats, metric) for metric in self.metrics))
-
-    def _holds(self, stats: pd.DataFrame, metric: str) -> bool:
-        (method, *_), values = self.methods, {}
-        if self.kind in ("best", "worst"):
-            _mean(stats, method, metric)
-            values = {m: _shown(stats, m, metric) for m in self.candidates(stats)}
-            mine = values.pop(method)
-            if self.kind == "best":  # ties count as best
-                return not any(_better(metric, v, mine) for v in values.values())
-            return not any(_better(metric, mine, v) for v in values.values())
-        if self.kind == "beats":
-            return all(_better(metric, _shown(stats, a, metric), _shown(stats, b, metric))
-                       for a in self.methods for b in self.others)
-        if self.kind == "less_variable":
-            return all(_mean(stats, a, metric, "std") < _mean(stats, b, metric, "std")
-                       for a in self.methods for b in self.others)
-        if self.kind == "ratio":
-            low, high = self.bounds
-            return low <= _mean(stats, method, metric) / _mean(stats, self.others[0], metric) <= high
-        if self.kind == "within_spread":
-            a, b = _mean(stats, method, metric), _mean(stats, self.others[0], metric)
-            spread = max(_mean(stats, method, metric, "std"), _mean(stats, self.others[0], metric, "std"))
-            return abs(a - b) < spread
-        raise ValueError(f"unknown kind of test {self.kind!r}")
+        return bool(all(self.holds(stats, metric) for metric in self.metrics))
 
     def evidence(self, stats: pd.DataFrame) -> str:
         """The numbers the verdict rests on, e.g. ``Throughput: Proposed (MBRF) 664; best other DQN-Diff 656``."""
+        return "; ".join(self.shows(stats, metric) for metric in self.metrics)
+
+    def holds(self, stats: pd.DataFrame, metric: str) -> bool:
+        raise NotImplementedError
+
+    def shows(self, stats: pd.DataFrame, metric: str) -> str:
+        raise NotImplementedError
+
+
+class Best(Test):
+    """`methods[0]` has the best mean (printed) among the paper's methods; ties count."""
+
+    kind = "best"
+
+    def _ahead(self, metric: str, a: float, b: float) -> bool:
+        """True if `a` ranks strictly before `b` (best: better)."""
+        return _better(metric, a, b)
+
+    def holds(self, stats: pd.DataFrame, metric: str) -> bool:
+        method = self.methods[0]
+        _mean(stats, method, metric)
+        values = {m: _shown(stats, m, metric) for m in _candidates(stats)}
+        mine = values.pop(method)
+        return not any(self._ahead(metric, v, mine) for v in values.values())
+
+    def shows(self, stats: pd.DataFrame, metric: str) -> str:
+        method = self.methods[0]
+        mine = f"{_header(metric)}: {method} {_fmt(metric, _mean(stats, method, metric))}"
+        values = {m: _mean(stats, m, metric) for m in _candidates(stats) if m != method}
+        if not values:  # e.g. no agent of the other methods learned
+            return f"{mine}; no other method"
+        pick = max if (self.kind == "best") == info(metric).larger_better else min
+        other = pick(values, key=values.get)
+        return f"{mine}; {self.kind} other {other} {_fmt(metric, values[other])}"
+
+
+class Worst(Best):
+    """`methods[0]` has the worst mean (printed) among the paper's methods; ties count."""
+
+    kind = "worst"
+
+    def _ahead(self, metric: str, a: float, b: float) -> bool:
+        return _better(metric, b, a)
+
+
+class Beats(Test):
+    """Every one of `methods` has a strictly better mean (printed) than every one of `others`."""
+
+    kind = "beats"
+
+    def holds(self, stats: pd.DataFrame, metric: str) -> bool:
+        return all(_better(metric, _shown(stats, a, metric), _shown(stats, b, metric))
+                   for a in self.methods for b in self.others)
+
+    def shows(self, stats: pd.DataFrame, metric: str) -> str:
+        return f"{_header(metric)}: " + ", ".join(f"{m} {_fmt(metric, _mean(stats, m, metric))}"
+                                                 for m in [*self.methods, *self.others])
+
+    def intervals(self, rows: pd.DataFrame, labels: dict | None) -> str:
+        """Paired 95 % intervals of winner - loser on the rows' evaluation demands."""
+        method_of = {label(m, labels): m for m in dict.fromkeys(rows["method"])}
         parts = []
         for metric in self.metrics:
-            head = _HEADERS.get(metric, metric)
-            if self.kind in ("best", "worst"):
-                method = self.methods[0]
-                values = {m: _mean(stats, m, metric) for m in self.candidates(stats) if m != method}
-                pick = max if (self.kind == "best") == _LARGER_BETTER.get(metric, False) else min
-                if not values:  # e.g. no agent of the other methods learned
-                    parts.append(f"{head}: {method} {_fmt(metric, _mean(stats, method, metric))}; no other method")
-                    continue
-                other = pick(values, key=values.get)
-                word = "best" if self.kind == "best" else "worst"
-                parts.append(f"{head}: {method} {_fmt(metric, _mean(stats, method, metric))}; "
-                             f"{word} other {other} {_fmt(metric, values[other])}")
-            elif self.kind == "less_variable":
-                shown = ", ".join(f"{m} ± {_fmt(metric, _mean(stats, m, metric, 'std'))}"
-                                  for m in [*self.methods, *self.others])
-                parts.append(f"{head} std: {shown}")
-            elif self.kind == "ratio":
-                a, b = _mean(stats, self.methods[0], metric), _mean(stats, self.others[0], metric)
-                parts.append(f"{head}: {self.methods[0]} / {self.others[0]} = {a / b:.2f}")
-            elif self.kind == "within_spread":
-                shown = ", ".join(f"{m} {_fmt(metric, _mean(stats, m, metric))} ± "
-                                  f"{_fmt(metric, _mean(stats, m, metric, 'std'))}"
-                                  for m in [*self.methods, *self.others])
-                parts.append(f"{head}: {shown}")
-            else:
-                shown = ", ".join(f"{m} {_fmt(metric, _mean(stats, m, metric))}"
-                                  for m in [*self.methods, *self.others])
-                parts.append(f"{head}: {shown}")
+            for a in self.methods:
+                for b in self.others:
+                    gap = paired_difference(rows, method_of[a], method_of[b], metric)
+                    shown = f"{a} - {b} {_header(metric)}: {_fmt(metric, gap['difference'])} " \
+                            f"[{_fmt(metric, gap['low'])}, {_fmt(metric, gap['high'])}]"
+                    parts.append(shown + (" separated" if gap["low"] > 0 or gap["high"] < 0 else ""))
         return "; ".join(parts)
+
+
+class LessVariable(Test):
+    """Each of `methods` has a smaller standard deviation over seeds than each of `others`."""
+
+    kind = "less_variable"
+    per_seed = False
+
+    def holds(self, stats: pd.DataFrame, metric: str) -> bool:
+        return all(_mean(stats, a, metric, "std") < _mean(stats, b, metric, "std")
+                   for a in self.methods for b in self.others)
+
+    def shows(self, stats: pd.DataFrame, metric: str) -> str:
+        return f"{_header(metric)} std: " + ", ".join(f"{m} ± {_fmt(metric, _mean(stats, m, metric, 'std'))}"
+                                                     for m in [*self.methods, *self.others])
+
+
+@dataclass(frozen=True)
+class Ratio(Test):
+    """low <= mean(methods[0]) / mean(others[0]) <= high."""
+
+    bounds: tuple[float, float] = (np.nan, np.nan)
+    kind = "ratio"
+
+    def holds(self, stats: pd.DataFrame, metric: str) -> bool:
+        low, high = self.bounds
+        return low <= _mean(stats, self.methods[0], metric) / _mean(stats, self.others[0], metric) <= high
+
+    def shows(self, stats: pd.DataFrame, metric: str) -> str:
+        a, b = _mean(stats, self.methods[0], metric), _mean(stats, self.others[0], metric)
+        return f"{_header(metric)}: {self.methods[0]} / {self.others[0]} = {a / b:.2f}"
+
+
+class WithinSpread(Test):
+    """The two means differ by less than the larger of the two standard deviations."""
+
+    kind = "within_spread"
+    per_seed = False
+
+    def holds(self, stats: pd.DataFrame, metric: str) -> bool:
+        (a, *_), (b, *_) = self.methods, self.others
+        spread = max(_mean(stats, a, metric, "std"), _mean(stats, b, metric, "std"))
+        return abs(_mean(stats, a, metric) - _mean(stats, b, metric)) < spread
+
+    def shows(self, stats: pd.DataFrame, metric: str) -> str:
+        return f"{_header(metric)}: " + ", ".join(f"{m} {_fmt(metric, _mean(stats, m, metric))} ± "
+                                                 f"{_fmt(metric, _mean(stats, m, metric, 'std'))}"
+                                                 for m in [*self.methods, *self.others])
 
 
 def best(metric: str, method: str) -> Test:
     """`method` has the best mean of `metric` (largest throughput, smallest otherwise); ties count."""
-    return Test("best", (metric,), (method,))
+    return Best((metric,), (method,))
 
 
 def worst(metric: str, method: str) -> Test:
     """`method` has the worst mean of `metric` among the paper's methods."""
-    return Test("worst", (metric,), (method,))
+    return Worst((metric,), (method,))
 
 
 def beats(metrics: str | Sequence[str], winners: str | Sequence[str], losers: str | Sequence[str]) -> Test:
     """Every one of `winners` has a strictly better mean than every one of `losers`, on every metric."""
-    return Test("beats", tuple(_list(metrics)), tuple(_list(winners)), tuple(_list(losers)))
+    return Beats(tuple(_list(metrics)), tuple(_list(winners)), tuple(_list(losers)))
 
 
 def less_variable(metrics: str | Sequence[str], method: str, others: str | Sequence[str]) -> Test:
     """`method`'s standard deviation over seeds is smaller than each of `others`' (not per seed)."""
-    return Test("less_variable", tuple(_list(metrics)), (method,), tuple(_list(others)), per_seed=False)
+    return LessVariable(tuple(_list(metrics)), (method,), tuple(_list(others)))
 
 
 def ratio_between(metric: str, method: str, other: str, low: float, high: float) -> Test:
     """low <= mean(method) / mean(other) <= high."""
-    return Test("ratio", (metric,), (method,), (other,), (float(low), float(high)))
+    return Ratio((metric,), (method,), (other,), (float(low), float(high)))
 
 
 def within_spread(metric: str, method: str, other: str) -> Test:
     """The two means differ by less than the larger of the two standard deviations (not per seed)."""
-    return Test("within_spread", (metric,), (method,), (other,), per_seed=False)
+    return WithinSpread((metric,), (method,), (other,))
 
 
 @dataclass(frozen=True)
@@ -231,19 +297,8 @@ def _verdict(test, stats: pd.DataFrame) -> tuple[bool | None, str]:
 
 
 def _intervals(test, rows: pd.DataFrame, labels: dict | None) -> str:
-    """Paired 95 % intervals of winner - loser for a `beats` test; empty for other tests."""
-    if getattr(test, "kind", None) != "beats":
-        return ""
-    method_of = {label(m, labels): m for m in dict.fromkeys(rows["method"])}
-    parts = []
-    for metric in test.metrics:
-        for a in test.methods:
-            for b in test.others:
-                gap = paired_difference(rows, method_of[a], method_of[b], metric)
-                shown = f"{a} - {b} {_HEADERS.get(metric, metric)}: {_fmt(metric, gap['difference'])} " \
-                        f"[{_fmt(metric, gap['low'])}, {_fmt(metric, gap['high'])}]"
-                parts.append(shown + (" separated" if gap["low"] > 0 or gap["high"] < 0 else ""))
-    return "; ".join(parts)
+    """Paired 95 % intervals of winner - loser for a :class:`Beats` test; empty for other tests."""
+    return test.intervals(rows, labels) if hasattr(test, "intervals") else ""
 
 
 def check_claims(rows: Mapping[str, pd.DataFrame], claims: Sequence[Claim] = CLAIMS,
