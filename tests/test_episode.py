@@ -5,7 +5,7 @@ import pytest
 
 import tsc_kit
 from tsc_kit import sumo
-from tsc_kit.episode import as_policy
+from tsc_kit.episode import ControllerPolicy, FunctionPolicy, ModelPolicy, Policy, as_policy
 from tsc_kit.render import FrameRecorder
 
 SHORT = {"episode_s": 60}
@@ -41,8 +41,11 @@ def test_controllers_models_and_functions_are_one_kind_of_thing():
             assert obs.shape == (19,) and deterministic
             return np.array([1]), None
 
-    assert as_policy("lqf").kind == "controller" and as_policy(tsc_kit.make_controller("lqf")).kind == "controller"
-    assert as_policy(Model()).kind == "model" and as_policy(lambda s: 0).kind == "function"
+    lqf = tsc_kit.make_controller("lqf")
+    assert type(as_policy("lqf")) is type(as_policy(lqf)) is ControllerPolicy and as_policy(lqf).controller is lqf
+    assert type(as_policy(Model())) is ModelPolicy and type(as_policy(lambda s: 0)) is FunctionPolicy
+    assert isinstance(as_policy("lqf"), Policy) and as_policy(as_policy("lqf")).name == "lqf"
+    assert as_policy("actuated").env_options == {"tls_program": "actuated"}
     env = tsc_kit.make_env(seed=1, **SHORT)
     tsc_kit.run_episode(env, Model(), seed=1)
     assert set(env.actions) == {1}

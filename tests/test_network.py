@@ -156,9 +156,9 @@ def test_green_wave_offsets_follow_distance_over_speed():
     policies = per_signal(as_policy("green-wave"), env.possible_agents)
     for agent, policy in policies.items():
         policy.reset(env.agent_view(agent))
-    offsets = {a: p._impl.offset_s for a, p in policies.items()}
+    offsets = {a: p.controller.offset_s for a, p in policies.items()}
     assert offsets == {"A1": 0, "A2": 20, "A3": 45}  # 300 m and 600 m at 13.89 m/s, on the 5 s grid
-    assert {p._impl.wave_green for p in policies.values()} == {1}  # the east-west green
+    assert {p.controller.wave_green for p in policies.values()} == {1}  # the east-west green
     env.close()
     green = lambda rows: rows.set_index("eval_seed")
     wave = tsc_kit.evaluate("green-wave", net="arterial3", seeds=SEEDS[:1], episode_s=200)

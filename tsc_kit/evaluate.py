@@ -14,7 +14,6 @@ from __future__ import annotations
 import os
 import tempfile
 from collections.abc import Sequence
-from pathlib import Path
 
 import pandas as pd
 
@@ -63,7 +62,7 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
     check_keywords("evaluate()", env_options, ("net", *EPISODE_KEYWORDS, *NETWORK_KEYWORDS),
                    {"seed": "evaluate() takes seeds=[...], one episode each"})
     pol = as_policy(policy, name)
-    if pol.env_options.get("shared_spaces") is False and not is_network(env_options):
+    if pol.needs_network and not is_network(env_options):
         raise ValueError(f"{pol.name!r} holds one model per signal of a network; this scenario has one signal. "
                          "Pass the network (net=... or its net_file/sumocfg), or evaluate one of its models.")
     seeds = [int(s) for s in (EVAL_SEEDS if seeds is None else seeds)]
@@ -105,13 +104,7 @@ def _run_parallel(pol: Policy, seeds, traffic, series, env_options, jobs, per_in
 
     chunks = [seeds[k::jobs] for k in range(jobs)]
     with tempfile.TemporaryDirectory(prefix="tsc_kit_eval_") as tmp:
-        if pol.kind == "model" and not isinstance(pol.source, (str, Path)):
-            per_signal = pol.env_options.get("shared_spaces") is False  # a folder of one model per signal
-            path = Path(tmp) / ("models" if per_signal else "model.zip")  # workers load the weights, not the model
-            pol.source.save(path)
-            pol = Policy(pol.name, str(path), "model", pol.env_options, model_class=type(pol.source))
-        else:
-            pol = Policy(pol.name, pol.source, pol.kind, pol.env_options, model_class=pol.model_class)
+        pol = pol.portable(tmp)  # what the workers rebuild it from
         done = Parallel(n_jobs=jobs, backend="loky")(
             delayed(_run_chunk)(pol, chunk, traffic, series, env_options, per_intersection) for chunk in chunks)
     by_seed = {row["eval_seed"]: (row, curves, signals) for part in done for row, curves, signals in part}

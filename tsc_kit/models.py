@@ -8,6 +8,7 @@ runs both as policies.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import re
 import zipfile
@@ -101,7 +102,18 @@ def is_models_folder(path: str | Path) -> bool:
     return Path(path).is_dir() and (Path(path) / MANIFEST).is_file()
 
 
-# ----------------------------------------------------------------------------- the lockstep loop
+@contextlib.contextmanager
+def torch_threads(n: int | None):
+    """Run the block with `n` torch threads (None: leave torch alone), then restore the number."""
+    import torch
+
+    before = torch.get_num_threads()
+    if n is not None:
+        torch.set_num_threads(int(n))
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
 
 
 def load_model(path: str | Path, model_class=None):

@@ -33,7 +33,6 @@ during training would give, without a second process. Introduced in notebook 03.
 
 from __future__ import annotations
 
-import contextlib
 import inspect
 import time
 from collections.abc import Callable, Sequence
@@ -45,6 +44,7 @@ from .env import EPISODE_KEYWORDS, EVAL_SEEDS, NETWORK_KEYWORDS, check_keywords,
 from .episode import is_network
 from .metrics import METRICS
 from .models import NOT_SAVED
+from .models import torch_threads as _torch_threads  # (independent and engine import it from here)
 
 TABLE_I = {
     "learning_rate": 1e-3,
@@ -81,20 +81,6 @@ NET_ARCH = (64, 64)  # every algorithm: two hidden layers of 64, ReLU (PPO and A
 EVAL_FREQ = 10_000  # Table I: evaluation every 10,000 steps
 CURVE_SEEDS = EVAL_SEEDS[:3]  # held-out demand seeds of the learning curve
 _SET_BY_TRAIN_DQN = ("self", "policy", "env", "device", "_init_setup_model", "env_options", "algo_options", "algo")
-
-
-@contextlib.contextmanager
-def _torch_threads(n: int | None):
-    """Run the block with `n` torch threads (None: leave torch alone), then restore the number."""
-    import torch
-
-    before = torch.get_num_threads()
-    if n is not None:
-        torch.set_num_threads(int(n))
-    try:
-        yield
-    finally:
-        torch.set_num_threads(before)
 
 
 def _recorder(eval_freq: int, checkpoint_dir: Path | None, name: str):
