@@ -28,7 +28,7 @@ def test_the_vehicles_add_up_to_the_episode_metrics(episode):
 
 def test_the_same_episode_as_evaluate(episode):
     metrics, _ = episode
-    row = tsc_kit.evaluate("fixed-time", "heterogeneous", seeds=[1_000_003], **SHORT).iloc[0]
+    row = tsc_kit.evaluate("fixed-time", "heterogeneous", seeds=[1_000_003], **SHORT).rows.iloc[0]
     assert {k: row[k] for k in metrics} == metrics
 
 
@@ -48,7 +48,7 @@ def test_co2_by_class_and_summary():
                           for p in ("max-pressure", "fixed-time")], ignore_index=True)
     assert list(by_class.columns) == list(CLASS_COLUMNS) and len(by_class) == 2 * 2 * 4
     totals = by_class.groupby(["method", "eval_seed"])["co2_g"].sum()
-    rows = tsc_kit.evaluate("max-pressure", "heterogeneous", seeds=[1_000_000, 1_000_001], **SHORT)
+    rows = tsc_kit.evaluate("max-pressure", "heterogeneous", seeds=[1_000_000, 1_000_001], **SHORT).rows
     assert totals["max-pressure"].to_numpy() == pytest.approx(rows["co2_g"].to_numpy(), rel=1e-9)
     summary = emissions.class_summary(by_class)
     assert summary.loc["max-pressure", "vehicle_share"].sum() == pytest.approx(1.0)
@@ -71,8 +71,8 @@ def test_a_custom_mix_and_a_model():
 def test_the_mass_changes_the_reward_but_not_the_traffic():
     """SUMO's traffic ignores the vType mass; HBEFA's CO2 moves by about a percent."""
     heavy = {**tsc_kit.MIXES["heterogeneous"], "truck": (0.2, 20000.0)}
-    light = tsc_kit.evaluate("fixed-time", "heterogeneous", seeds=[1_000_000], **SHORT).iloc[0]
-    heavier = tsc_kit.evaluate("fixed-time", heavy, seeds=[1_000_000], **SHORT).iloc[0]
+    light = tsc_kit.evaluate("fixed-time", "heterogeneous", seeds=[1_000_000], **SHORT).rows.iloc[0]
+    heavier = tsc_kit.evaluate("fixed-time", heavy, seeds=[1_000_000], **SHORT).rows.iloc[0]
     for metric in ("throughput", "waiting_time_s", "queue_length", "travel_time_s"):
         assert light[metric] == heavier[metric], metric
     assert heavier["co2_g"] != light["co2_g"] and abs(heavier["co2_g"] / light["co2_g"] - 1) < 0.05

@@ -70,7 +70,7 @@ def test_the_same_episode_as_evaluate():
     env = tsc_kit.make_env(traffic="heterogeneous", seed=1_000_001, **SHORT)
     info = tsc_kit.run_episode(env, "fixed-time", seed=1_000_001)
     env.close()
-    row = tsc_kit.evaluate("fixed-time", "heterogeneous", seeds=[1_000_001], **SHORT).iloc[0]
+    row = tsc_kit.evaluate("fixed-time", "heterogeneous", seeds=[1_000_001], **SHORT).rows.iloc[0]
     assert {k: row[k] for k in tsc_kit.METRICS} == {k: info[k] for k in tsc_kit.METRICS}
 
 

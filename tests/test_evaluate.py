@@ -17,7 +17,10 @@ SHORT = {"episode_s": 150}  # short episodes keep the file fast
 
 
 def test_one_row_per_episode_with_the_metric_columns():
-    results = evaluate("max-pressure", seeds=SEEDS, **SHORT)
+    evaluation = evaluate("max-pressure", seeds=SEEDS, **SHORT)
+    assert evaluation.series is None and evaluation.by_signal is None  # not asked for
+    assert repr(evaluation) == "Evaluation(rows: 2 rows)"
+    results = evaluation.rows
     assert list(results.columns) == ["method", "traffic", "eval_seed", *METRICS]
     assert results["eval_seed"].tolist() == list(SEEDS)
     assert (results["method"] == "max-pressure").all() and (results["traffic"] == "homogeneous").all()
@@ -25,14 +28,14 @@ def test_one_row_per_episode_with_the_metric_columns():
 
 
 def test_default_seeds_are_the_evaluation_seeds_disjoint_from_training():
-    results = evaluate("fixed-time", episode_s=20)
+    results = evaluate("fixed-time", episode_s=20).rows
     assert results["eval_seed"].tolist() == list(tsc_kit.EVAL_SEEDS)
     assert min(tsc_kit.EVAL_SEEDS) >= 1_000_000  # training seeds are below
 
 
 def test_evaluation_is_deterministic_and_seeds_differ():
-    first = evaluate("lqf", traffic="heterogeneous", seeds=SEEDS, **SHORT)
-    again = evaluate("lqf", traffic="heterogeneous", seeds=SEEDS, **SHORT)
+    first = evaluate("lqf", traffic="heterogeneous", seeds=SEEDS, **SHORT).rows
+    again = evaluate("lqf", traffic="heterogeneous", seeds=SEEDS, **SHORT).rows
     pd.testing.assert_frame_equal(first, again)
     assert first.loc[0, "co2_g"] != first.loc[1, "co2_g"]
 
@@ -40,23 +43,24 @@ def test_evaluation_is_deterministic_and_seeds_differ():
 @pytest.mark.slow  # worker processes each import torch and SUMO: seconds; CI runs it
 def test_parallel_jobs_give_exactly_the_serial_results_and_curves():
     seeds = tsc_kit.EVAL_SEEDS[:3]
-    serial, serial_curves = evaluate("max-pressure", seeds=seeds, jobs=1, series=True, **SHORT)
-    parallel, parallel_curves = evaluate("max-pressure", seeds=seeds, jobs=2, series=True, **SHORT)
-    pd.testing.assert_frame_equal(serial, parallel)
-    pd.testing.assert_frame_equal(serial_curves, parallel_curves)
+    serial = evaluate("max-pressure", seeds=seeds, jobs=1, series=True, **SHORT)
+    parallel = evaluate("max-pressure", seeds=seeds, jobs=2, series=True, **SHORT)
+    pd.testing.assert_frame_equal(serial.rows, parallel.rows)
+    pd.testing.assert_frame_equal(serial.series, parallel.series)
 
 
 def test_series_hold_per_second_curves_ending_at_the_metrics():
-    results, curves = evaluate("fixed-time", seeds=SEEDS[:1], series=True, **SHORT)
-    assert len(curves) == SHORT["episode_s"]
-    last = curves.iloc[-1]
+    evaluation = evaluate("fixed-time", seeds=SEEDS[:1], series=True, **SHORT)
+    assert isinstance(evaluation, tsc_kit.Evaluation) and evaluation.by_signal is None  # one signal
+    assert len(evaluation.series) == SHORT["episode_s"]
+    last = evaluation.series.iloc[-1]
     for column in ("waiting_time_s", "throughput", "travel_time_s", "co2_g"):
-        assert last[column] == pytest.approx(results.loc[0, column])
+        assert last[column] == pytest.approx(evaluation.rows.loc[0, column])
 
 
 def test_every_controller_runs_and_the_actuated_one_is_sumos_program():
     for name in tsc_kit.CONTROLLERS:
-        row = evaluate(name, seeds=SEEDS[:1], episode_s=100).iloc[0]
+        row = evaluate(name, seeds=SEEDS[:1], episode_s=100).rows.iloc[0]
         assert row["throughput"] > 0 and row["phase_switches"] >= 1, name
 
 
@@ -67,11 +71,11 @@ def test_a_function_of_the_snapshot_and_a_controller_object_are_policies():
         seen.append(snapshot)
         return 0
 
-    starved = evaluate(always_north_south, seeds=SEEDS[:1], **SHORT).iloc[0]
+    starved = evaluate(always_north_south, seeds=SEEDS[:1], **SHORT).rows.iloc[0]
     assert starved["method"] == "always_north_south"
     assert all(isinstance(s, tsc_kit.Snapshot) for s in seen) and len(seen) == SHORT["episode_s"] // 5
     assert starved["phase_switches"] > 0  # the env ends a green at max_green_s, whatever is asked
-    mp = evaluate(tsc_kit.make_controller("max-pressure"), seeds=SEEDS[:1], name="MP", **SHORT)
+    mp = evaluate(tsc_kit.make_controller("max-pressure"), seeds=SEEDS[:1], name="MP", **SHORT).rows
     assert mp.loc[0, "method"] == "MP"
     assert mp.loc[0, "queue_length"] < starved["queue_length"]
 
@@ -82,9 +86,9 @@ def test_a_model_and_its_saved_file_act_greedily_and_alike(tmp_path):
     env = tsc_kit.make_env(episode_s=50)
     model = DQN("MlpPolicy", env, buffer_size=100, learning_starts=0, seed=0)
     env.close()
-    live = evaluate(model, seeds=SEEDS[:1], episode_s=50)
+    live = evaluate(model, seeds=SEEDS[:1], episode_s=50).rows
     model.save(tmp_path / "agent.zip")
-    saved = evaluate(tmp_path / "agent", seeds=SEEDS[:1], episode_s=50)  # the .zip is found
+    saved = evaluate(tmp_path / "agent", seeds=SEEDS[:1], episode_s=50).rows  # the .zip is found
     assert live.loc[0, "method"] == "DQN" and saved.loc[0, "method"] == "agent"
     pd.testing.assert_frame_equal(live.drop(columns="method"), saved.drop(columns="method"))
 

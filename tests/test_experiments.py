@@ -137,6 +137,6 @@ def test_a_shipped_checkpoint_gives_its_committed_row_exactly():
     rows = pd.read_csv(SHIPPED / "homogeneous.csv")  # pandas 3 reads floats back exactly
     row = rows[(rows["method"] == "dqn-momentum") & (rows["train_seed"] == 0)].iloc[0]
     again = tsc_kit.evaluate(checkpoint_path(SHIPPED, "homogeneous", "momentum", 0), "homogeneous",
-                             seeds=[int(row["eval_seed"])], episode_s=preset["episode_s"]).iloc[0]
+                             seeds=[int(row["eval_seed"])], episode_s=preset["episode_s"]).rows.iloc[0]
     for metric in (m for m in tsc_kit.METRICS if m in row):  # delay_s came after the shipped run
         assert again[metric] == row[metric], metric

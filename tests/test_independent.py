@@ -104,16 +104,16 @@ def test_the_learning_curve_is_the_networks_metrics_at_each_point(arterial):
     final = arterial.weights()
     arterial.set_weights(arterial.untrained_weights)  # the curve's first point is the untrained models
     try:
-        start = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS[:1], **SHORT)
+        start = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS[:1], **SHORT).rows
     finally:
         arterial.set_weights(final)
     assert start["delay_s"].iloc[0] == pytest.approx(curve["delay_s"].iloc[0], rel=1e-12)
-    end = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS[:1], **SHORT)
+    end = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS[:1], **SHORT).rows
     assert end["delay_s"].iloc[0] == pytest.approx(curve["delay_s"].iloc[-1], rel=1e-12)
 
 
 def test_evaluate_runs_one_model_per_signal_and_saved_folders_give_the_same_actions(arterial, tmp_path):
-    rows = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS, **SHORT)
+    rows = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS, **SHORT).rows
     assert list(rows.columns) == ["method", "traffic", "eval_seed", *METRICS]
     assert list(rows["method"]) == ["idqn-queue"] * 2 and (rows["throughput"] > 0).all()
     folder = arterial.save(tmp_path / "idqn")
@@ -125,7 +125,7 @@ def test_evaluate_runs_one_model_per_signal_and_saved_folders_give_the_same_acti
         obs = {a: rng.random(m.observation_space.shape, dtype=np.float32) for a, m in arterial.items()}
         assert loaded.act(obs) == arterial.act(obs)
     for policy in (folder, str(folder), dict(arterial.models)):  # the folder, its name, a plain dict
-        again = tsc_kit.evaluate(policy, net="arterial3", seeds=SEEDS, name="idqn-queue", **SHORT)
+        again = tsc_kit.evaluate(policy, net="arterial3", seeds=SEEDS, name="idqn-queue", **SHORT).rows
         pd.testing.assert_frame_equal(again, rows)
 
 
@@ -140,8 +140,8 @@ def test_saved_file_names_are_safe_for_any_traffic_light_id(arterial, tmp_path):
 
 def test_a_constant_action_runs_on_signals_with_different_greens():
     """Past a signal's own greens a constant keeps its green, as shared_spaces=True does: the same episodes."""
-    own = tsc_kit.evaluate(ConstantAction(3), seeds=[1], **cologne3(120))
-    shared = tsc_kit.evaluate(ConstantAction(3), seeds=[1], shared_spaces=True, **cologne3(120))
+    own = tsc_kit.evaluate(ConstantAction(3), seeds=[1], **cologne3(120)).rows
+    shared = tsc_kit.evaluate(ConstantAction(3), seeds=[1], shared_spaces=True, **cologne3(120)).rows
     pd.testing.assert_frame_equal(own, shared)
 
 
@@ -193,13 +193,13 @@ def test_the_study_engine_trains_checks_and_checkpoints_an_idqn(tmp_path):
     assert list(pd.read_csv(tmp_path / "learning_curves.csv")["timesteps"].unique()) == [0, 24, 48]
     folder = checkpoint_path(tmp_path, study.scenarios[0], "idqn-queue", 0)
     assert (folder / "signals.json").is_file() and len(list(folder.glob("*.zip"))) == 3
-    again = tsc_kit.evaluate(folder, seeds=SEEDS, name="idqn-queue", **study.scenarios[0].env_options)
+    again = tsc_kit.evaluate(folder, seeds=SEEDS, name="idqn-queue", **study.scenarios[0].env_options).rows
     for metric in METRICS:
         assert np.allclose(again[metric], agent[metric]), metric
 
 
 @pytest.mark.slow  # two processes
 def test_parallel_evaluation_gives_the_serial_rows(arterial):
-    serial = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS, **SHORT)
-    parallel = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS, jobs=2, **SHORT)
+    serial = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS, **SHORT).rows
+    parallel = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS, jobs=2, **SHORT).rows
     pd.testing.assert_frame_equal(parallel, serial)

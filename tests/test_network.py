@@ -128,8 +128,9 @@ def test_bad_input_is_a_clear_error_before_sumo_starts(tmp_path):
 
 
 def test_evaluate_runs_a_controller_per_signal_and_shares_functions(tmp_path):
-    rows, signals = tsc_kit.evaluate("max-pressure", net="arterial3", seeds=SEEDS, per_intersection=True,
-                                     episode_s=300)
+    result = tsc_kit.evaluate("max-pressure", net="arterial3", seeds=SEEDS, per_intersection=True, episode_s=300)
+    rows, signals = result.rows, result.by_signal
+    assert result.series is None
     assert list(rows.columns[:3]) == ["method", "traffic", "eval_seed"] and len(rows) == 2
     assert list(signals["intersection"]) == ["A1", "A2", "A3"] * 2
     for seed, group in signals.groupby("eval_seed"):  # the network's queue is the sum of the signals'
@@ -146,8 +147,8 @@ def test_evaluate_runs_a_controller_per_signal_and_shares_functions(tmp_path):
 
 @slow  # worker processes each import torch and SUMO: seconds; CI runs it
 def test_parallel_network_evaluation_gives_exactly_the_serial_rows():
-    serial = tsc_kit.evaluate("max-pressure", net="arterial3", seeds=SEEDS, episode_s=300)
-    assert serial.equals(tsc_kit.evaluate("max-pressure", net="arterial3", seeds=SEEDS, jobs=2, episode_s=300))
+    serial = tsc_kit.evaluate("max-pressure", net="arterial3", seeds=SEEDS, episode_s=300).rows
+    assert serial.equals(tsc_kit.evaluate("max-pressure", net="arterial3", seeds=SEEDS, jobs=2, episode_s=300).rows)
 
 
 def test_green_wave_offsets_follow_distance_over_speed():
@@ -161,8 +162,8 @@ def test_green_wave_offsets_follow_distance_over_speed():
     assert {p.controller.wave_green for p in policies.values()} == {1}  # the east-west green
     env.close()
     green = lambda rows: rows.set_index("eval_seed")
-    wave = tsc_kit.evaluate("green-wave", net="arterial3", seeds=SEEDS[:1], episode_s=200)
-    fixed = tsc_kit.evaluate("fixed-time", net="arterial3", seeds=SEEDS[:1], episode_s=200)
+    wave = tsc_kit.evaluate("green-wave", net="arterial3", seeds=SEEDS[:1], episode_s=200).rows
+    fixed = tsc_kit.evaluate("fixed-time", net="arterial3", seeds=SEEDS[:1], episode_s=200).rows
     assert not green(wave).drop(columns="method").equals(green(fixed).drop(columns="method"))
 
 
@@ -173,7 +174,7 @@ def test_shared_policy_training_runs_and_evaluates_on_the_network():
     assert list(model.learning_curve["timesteps"]) == [0, 120, 240]
     assert model.learning_curve["method"].unique().tolist() == ["ppo-queue"]
     assert len(model.training_episodes) == 240 // (3 * 8)
-    rows = tsc_kit.evaluate(model, net="arterial3", seeds=SEEDS[:1], episode_s=40)
+    rows = tsc_kit.evaluate(model, net="arterial3", seeds=SEEDS[:1], episode_s=40).rows
     assert rows["throughput"].iloc[0] > 0
     with pytest.raises(ValueError, match="train_agent"):
         tsc_kit.train_network(net=None, total_timesteps=10)
@@ -245,7 +246,7 @@ def test_a_users_network_from_its_sumocfg_with_its_begin_time(tmp_path):
         <time><begin value="7200"/></time></configuration>""")
     env = make_network_env(sumocfg=tmp_path / "city.sumocfg", episode_s=300)
     assert env.begin_s == 7200 and env.traffic == "route file" and env.possible_agents == list(network.tl_ids)
-    rows = tsc_kit.evaluate("max-pressure", sumocfg=tmp_path / "city.sumocfg", seeds=SEEDS[:1], episode_s=300)
+    rows = tsc_kit.evaluate("max-pressure", sumocfg=tmp_path / "city.sumocfg", seeds=SEEDS[:1], episode_s=300).rows
     assert rows["throughput"].iloc[0] > 0 and rows["traffic"].iloc[0] == "route file"
     with pytest.raises(ValueError, match=r"first departs at 72\d\d s. Pass begin_s="):
         make_network_env(net_file=NETWORKS["grid2x2"], route_file=tmp_path / "city.rou.xml", episode_s=300)
@@ -295,7 +296,8 @@ def test_a_shipped_shared_agent_re_evaluates_exactly_or_is_retrained_within_the_
     path = tsc_kit.study.checkpoint_path(folder, agent.scenario, agent.method.name, agent.train_seed)
     mine = rows[(rows["method"] == "dqn-momentum") & (rows["traffic"] == "homogeneous")]
     if path.is_file():
-        fresh = tsc_kit.evaluate(path, "homogeneous", seeds=list(study.eval_seeds[:2]), **agent.scenario.env_options)
+        fresh = tsc_kit.evaluate(path, "homogeneous", seeds=list(study.eval_seeds[:2]),
+                                 **agent.scenario.env_options).rows
         same_rows(fresh, mine[mine["train_seed"] == agent.train_seed].iloc[:2])
     elif not __import__("os").environ.get("TSC_KIT_RETRAIN"):
         pytest.skip(f"{net}: no shipped checkpoints; TSC_KIT_RETRAIN=1 retrains one agent (slow) and checks its range")

@@ -56,7 +56,8 @@ def test_explicit_keywords_override_the_config(tmp_path):
 
 
 def test_every_controller_runs_on_four_greens_and_the_actuated_one_uses_them_all():
-    rows = {c: tsc_kit.evaluate(c, sumocfg=CFG, seeds=[1_000_000], episode_s=600).iloc[0] for c in tsc_kit.CONTROLLERS}
+    rows = {c: tsc_kit.evaluate(c, sumocfg=CFG, seeds=[1_000_000], episode_s=600).rows.iloc[0]
+            for c in tsc_kit.CONTROLLERS}
     for name, row in rows.items():
         assert row["throughput"] > 250 and row["backlog"] < 20, name
     env = tsc_kit.make_env(sumocfg=CFG, tls_program="actuated", episode_s=600)

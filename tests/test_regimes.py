@@ -82,7 +82,7 @@ def test_a_shipped_checkpoint_re_evaluates_to_its_rows_exactly(folder, episodes)
     path = tsc_kit.study.checkpoint_path(folder, scenario, agent["method"], int(agent["train_seed"]))
     mine = rows[(rows["method"] == agent["method"]) & (rows["train_seed"] == agent["train_seed"])
                 & np.isclose(rows["demand_scale"], agent["demand_scale"])].iloc[:episodes]
-    again = tsc_kit.evaluate(path, scenario.traffic, seeds=list(mine["eval_seed"]), **scenario.env_options)
+    again = tsc_kit.evaluate(path, scenario.traffic, seeds=list(mine["eval_seed"]), **scenario.env_options).rows
     assert len(again) == len(mine) == episodes
     for metric in tsc_kit.METRICS:
         assert np.array_equal(again[metric].to_numpy(float), mine[metric].to_numpy(float)), metric

@@ -52,7 +52,7 @@ def test_webster_without_measured_flow_or_under_oversaturation_gives_a_plan_and_
 
 def test_every_controller_runs_on_a_map_with_different_greens_per_signal():
     options = {**tsc_kit.resco_scenario("cologne3"), "episode_s": SHORT}
-    rows = pd.concat([tsc_kit.evaluate(c, seeds=[1], **options) for c in resco.CONTROLLERS], ignore_index=True)
+    rows = pd.concat([tsc_kit.evaluate(c, seeds=[1], **options).rows for c in resco.CONTROLLERS], ignore_index=True)
     assert list(rows["method"]) == list(resco.CONTROLLERS)
     assert (rows["throughput"] > 0).all() and rows["delay_s"].notna().all()
     assert rows["delay_s"].nunique() == len(rows)  # four different policies, four different episodes
@@ -63,7 +63,7 @@ def test_every_controller_runs_on_every_map():
     for name in resco.MAPS:
         options = {**tsc_kit.resco_scenario(name), "episode_s": SHORT}
         for controller in resco.CONTROLLERS:
-            row = tsc_kit.evaluate(controller, seeds=[1], **options).iloc[0]
+            row = tsc_kit.evaluate(controller, seeds=[1], **options).rows.iloc[0]
             assert np.isfinite(row["delay_s"]) and row["delay_s"] > 0, (name, controller)
 
 
@@ -147,7 +147,7 @@ def test_a_shipped_controller_row_is_regenerated_exactly():
     rows = pd.read_csv(SHIPPED_RESCO / "resco.csv")
     row = rows[(rows["net"] == "ingolstadt1") & (rows["method"] == "max-pressure")].iloc[0]
     seeds = [int(row["eval_seed"])]
-    again = tsc_kit.evaluate("max-pressure", seeds=seeds, **tsc_kit.resco_scenario("ingolstadt1")).iloc[0]
+    again = tsc_kit.evaluate("max-pressure", seeds=seeds, **tsc_kit.resco_scenario("ingolstadt1")).rows.iloc[0]
     for metric in ("delay_s", "throughput", "co2_g", "waiting_time_s"):
         assert again[metric] == pytest.approx(row[metric], rel=1e-9), metric
 
@@ -157,7 +157,7 @@ def test_a_shipped_agent_is_regenerated_from_its_checkpoint():
     rows = pd.read_csv(SHIPPED_RESCO / "resco.csv").astype({"train_seed": "Int64"})
     row = rows[(rows["net"] == "ingolstadt1") & (rows["method"] == "dqn-waiting") & (rows["train_seed"] == 0)].iloc[0]
     path = SHIPPED_RESCO / "checkpoints" / "ingolstadt1" / "dqn-waiting_seed0.zip"
-    again = tsc_kit.evaluate(path, seeds=[int(row["eval_seed"])], **tsc_kit.resco_scenario("ingolstadt1")).iloc[0]
+    again = tsc_kit.evaluate(path, seeds=[int(row["eval_seed"])], **tsc_kit.resco_scenario("ingolstadt1")).rows.iloc[0]
     for metric in ("delay_s", "throughput", "co2_g"):
         assert again[metric] == pytest.approx(row[metric], rel=1e-9), metric
 
@@ -168,7 +168,7 @@ def test_a_shipped_idqn_is_regenerated_from_its_folder_of_per_signal_models():
     rows = pd.read_csv(SHIPPED_RESCO / "cologne3.csv").astype({"train_seed": "Int64"})
     row = rows[(rows["method"] == "idqn-waiting") & (rows["train_seed"] == 0)].iloc[0]
     folder = SHIPPED_RESCO / "checkpoints" / "cologne3" / "idqn-waiting_seed0"
-    again = tsc_kit.evaluate(folder, seeds=[int(row["eval_seed"])], **tsc_kit.resco_scenario("cologne3")).iloc[0]
+    again = tsc_kit.evaluate(folder, seeds=[int(row["eval_seed"])], **tsc_kit.resco_scenario("cologne3")).rows.iloc[0]
     for metric in ("delay_s", "throughput", "co2_g"):
         assert again[metric] == pytest.approx(row[metric], rel=1e-9), metric
 
@@ -180,5 +180,5 @@ def test_max_pressure_sees_short_lanes_approaches_and_serves_ingolstadt7():
         assert sum(len(a) for j in x.network.intersections for a in j.approaches) > 100  # lanes of a few metres
     finally:
         x.close()
-    row = tsc_kit.evaluate("max-pressure", seeds=[1_000_000], **tsc_kit.resco_scenario("ingolstadt7")).iloc[0]
+    row = tsc_kit.evaluate("max-pressure", seeds=[1_000_000], **tsc_kit.resco_scenario("ingolstadt7")).rows.iloc[0]
     assert row["backlog"] == 0 and row["delay_s"] < 60

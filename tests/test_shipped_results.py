@@ -47,7 +47,7 @@ def test_a_shipped_checkpoint_re_evaluates_to_its_shipped_rows(run, episode, epi
     seeds, train_seed = run["eval_seeds"], run["preset"]["train_seeds"][0]
     seeds = seeds[-1:] if episodes == "last" else seeds
     path = shipped.checkpoint("homogeneous", "momentum", train_seed)
-    again = tsc_kit.evaluate(path, "homogeneous", seeds=seeds, name="dqn-momentum", **episode)
+    again = tsc_kit.evaluate(path, "homogeneous", seeds=seeds, name="dqn-momentum", **episode).rows
     committed = shipped_rows("homogeneous", "dqn-momentum", train_seed, seeds)
     assert list(again["eval_seed"]) == list(committed["eval_seed"])
     pd.testing.assert_frame_equal(again[METRICS], committed[METRICS], check_dtype=False, check_exact=True)
@@ -76,7 +76,7 @@ def test_every_method_of_the_grid_re_evaluates_to_the_shipped_csv(run, episode, 
     mine, theirs = [], []
     for method, train_seed in runs:
         policy = method if train_seed is None else shipped.checkpoint(traffic, method.removeprefix("dqn-"), train_seed)
-        mine.append(tsc_kit.evaluate(policy, traffic, seeds=seeds, name=method, **episode)
+        mine.append(tsc_kit.evaluate(policy, traffic, seeds=seeds, name=method, **episode).rows
                     .assign(train_seed=train_seed))
         theirs.append(shipped_rows(traffic, method, train_seed, seeds))
     mine = pd.concat(mine, ignore_index=True).astype({"train_seed": "Int64"}).set_index(KEY)[METRICS]

@@ -140,6 +140,6 @@ def test_an_agent_flagged_as_learned_does_not_play_one_action(ran):
 
 
 def test_a_constant_action_is_a_policy_of_its_own():
-    rows = tsc_kit.evaluate(ConstantAction(1), "homogeneous", seeds=SEEDS[:1], episode_s=40)
+    rows = tsc_kit.evaluate(ConstantAction(1), "homogeneous", seeds=SEEDS[:1], episode_s=40).rows
     assert rows["method"].iloc[0] == "constant-1"
     assert Method("constant") == declared.CONSTANT

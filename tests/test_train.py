@@ -62,7 +62,7 @@ def test_learning_curve_checkpoints_and_the_saved_model(tmp_path):
     assert sorted(p.name for p in (tmp_path / "ck").iterdir()) == [
         f"dqn-momentum_seed0_{n}_steps.zip" for n in (0, 20, 40, 50)]
     # the last point of the curve is the saved model, evaluated again from its file
-    again = tsc_kit.evaluate(tmp_path / "final.zip", seeds=seeds, **SHORT)
+    again = tsc_kit.evaluate(tmp_path / "final.zip", seeds=seeds, **SHORT).rows
     last = curve[curve["timesteps"] == 50].reset_index(drop=True)
     pd.testing.assert_frame_equal(again[list(METRICS)], last[list(METRICS)])
 
@@ -143,8 +143,8 @@ def test_ppo_and_a2c_train_and_their_saved_files_evaluate(algo, rollouts, tmp_pa
     assert isinstance(model, getattr(stable_baselines3, algo.upper()))
     assert set(model.learning_curve["method"]) == {f"{algo}-co2"}
     assert sorted(model.learning_curve["timesteps"].unique())[-1] >= 60
-    again = tsc_kit.evaluate(tmp_path / "agent.zip", "heterogeneous", seeds=tsc_kit.EVAL_SEEDS[:1], **SHORT)
-    live = tsc_kit.evaluate(model, "heterogeneous", seeds=tsc_kit.EVAL_SEEDS[:1], **SHORT)
+    again = tsc_kit.evaluate(tmp_path / "agent.zip", "heterogeneous", seeds=tsc_kit.EVAL_SEEDS[:1], **SHORT).rows
+    live = tsc_kit.evaluate(model, "heterogeneous", seeds=tsc_kit.EVAL_SEEDS[:1], **SHORT).rows
     pd.testing.assert_frame_equal(again.drop(columns="method"), live.drop(columns="method"))
 
 

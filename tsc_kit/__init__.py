@@ -8,7 +8,7 @@ import gymnasium as gym
 from .controllers import CONTROLLERS, Controller, make_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
 from .episode import as_policy, load_model, run_episode
-from .evaluate import evaluate
+from .evaluate import Evaluation, evaluate
 from .experiments import PRESETS, reproduce
 from .independent import IndependentModels, train_independent
 from .metrics import METRICS
@@ -26,7 +26,7 @@ from .train import ALGO_DEFAULTS, TABLE_I, plot_learning_curves, train_agent, tr
 
 __all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "SimOptions", "Snapshot",
            "Timing", "TrafficSignalEnv", "combine", "make_env", "observe", "score", "score_table"]
-__all__ += ["CONTROLLERS", "Controller", "as_policy", "evaluate", "make_controller", "run_episode"]
+__all__ += ["CONTROLLERS", "Controller", "Evaluation", "as_policy", "evaluate", "make_controller", "run_episode"]
 __all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_differences", "plot_series",
             "seed_table", "summary_stats", "summary_table"]
 __all__ += ["ALGO_DEFAULTS", "PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_agent", "train_dqn"]

@@ -154,7 +154,7 @@ def run_evaluate(args: argparse.Namespace) -> int:
     where = check_evaluate(args)  # every name is checked before any simulation starts
     if args.episode_s is not None or "episode_s" not in where:
         where["episode_s"] = args.episode_s or 1000
-    results = pd.concat([evaluate(policy, seeds=args.seeds, jobs=args.jobs, **where)
+    results = pd.concat([evaluate(policy, seeds=args.seeds, jobs=args.jobs, **where).rows
                          for policy in args.policies], ignore_index=True)
     with pd.option_context("display.width", 200, "display.max_columns", 20):
         print(results.to_string(index=False, float_format=lambda v: f"{v:.2f}"))

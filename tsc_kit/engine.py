@@ -57,15 +57,15 @@ def run_cell(cell: Cell, study: Study) -> dict:
 
     def episodes(policy, name):
         result = evaluate(policy, sc.env_traffic, seeds=study.eval_seeds, name=name, **extra, **options)
-        result = result if isinstance(result, tuple) else (result,)
-        return result[0], (result[1] if study.series else None), (result[-1] if extra["per_intersection"] else None)
+        return result.rows, result.series, result.by_signal
 
     start = time.perf_counter()
     with _ONE_SIMULATION, _torch_threads(1), tempfile.TemporaryDirectory(prefix="tsc_kit_cell_") as tmp:
         if m is CONSTANT or m.name == CONSTANT.name:
             n = _actions(sc)
             out["checks"] = pd.concat([evaluate(ConstantAction(k), sc.env_traffic, seeds=study.eval_seeds,
-                                                name=f"constant-{k}", **options) for k in range(n)], ignore_index=True)
+                                                name=f"constant-{k}", **options).rows for k in range(n)],
+                                      ignore_index=True)
         elif m.trained:
             steps = sc.train_steps or study.total_timesteps
             keywords = dict(eval_freq=study.curve_every, eval_seeds=study.curve_seeds, progress_bar=False,
@@ -88,7 +88,7 @@ def run_cell(cell: Cell, study: Study) -> dict:
             else:
                 model.policy.load_state_dict(model.untrained_weights)
             out["checks"] = evaluate(model, sc.env_traffic, seeds=study.eval_seeds, name=f"untrained {m.name}",
-                                     **options)
+                                     **options).rows
         else:
             out["rows"], out["series"], out["signals"] = episodes(m.name, m.name)
     out["wall_s"] = time.perf_counter() - start

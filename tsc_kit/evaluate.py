@@ -1,12 +1,14 @@
 """Evaluate any policy over seeds: one row per episode, in the kit's one column vocabulary.
 
-:func:`evaluate` runs one episode per seed with :func:`tsc_kit.run_episode` and returns a tidy
-DataFrame: ``method``, ``traffic``, ``eval_seed`` and the metrics (see :mod:`tsc_kit.tables` for
-the vocabulary and the Table I summaries). The policy is any of :mod:`tsc_kit.episode`'s kinds: a
-controller name or object, a function of the Snapshot, a stable-baselines3 model or the path of a
-saved one (both act greedily). Every episode starts a fresh environment with the episode's seed, so
-results depend on the seed only: ``jobs=N`` runs the episodes in N processes (libsumo runs one
-simulation per process) and gives exactly the serial results. Introduced in notebook 03.
+:func:`evaluate` runs one episode per seed with :func:`tsc_kit.run_episode` and returns an
+:class:`Evaluation`: its ``rows`` are a tidy DataFrame, ``method``, ``traffic``, ``eval_seed`` and the
+metrics (see :mod:`tsc_kit.tables` for the vocabulary and the Table I summaries); ``series`` and
+``by_signal`` hold the per-second curves and each signal's metrics when asked for. The policy is
+anything :func:`tsc_kit.as_policy` takes: a controller name or object, a function of the Snapshot, a
+stable-baselines3 model or the path of a saved one (both act greedily). Every episode starts a
+fresh environment with the episode's seed, so results depend on the seed only: ``jobs=N`` runs the
+episodes in N processes (libsumo runs one simulation per process) and gives exactly the serial results.
+Introduced in notebook 03.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from __future__ import annotations
 import os
 import tempfile
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import pandas as pd
 
@@ -22,6 +25,20 @@ from .episode import Policy, as_policy, is_network, policy_env, run_episode, sce
 from .metrics import METRICS
 
 SERIES_COLUMNS = ("time_s", "queue_length", "waiting_time_s", "throughput", "travel_time_s", "co2_g")
+
+
+@dataclass(frozen=True, eq=False)
+class Evaluation:
+    """What :func:`evaluate` returns: ``rows`` (one per episode), and when asked for, the per-second
+    curves ``series`` (``series=True``) and each signal's metrics ``by_signal`` (``per_intersection=True``)."""
+
+    rows: pd.DataFrame
+    series: pd.DataFrame | None = None
+    by_signal: pd.DataFrame | None = None
+
+    def __repr__(self) -> str:
+        tables = {k: getattr(self, k) for k in ("rows", "series", "by_signal")}
+        return "Evaluation(" + ", ".join(f"{k}: {len(t)} rows" for k, t in tables.items() if t is not None) + ")"
 
 
 # ----------------------------------------------------------------------------- episodes
@@ -39,24 +56,24 @@ def _run_chunk(policy: Policy, seeds, traffic, series, env_options, per_intersec
 
 def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | None = None,
              jobs: int = 1, *, series: bool = False, name: str | None = None, per_intersection: bool = False,
-             **env_options):
-    """Evaluate `policy` on one episode per seed; a DataFrame with one row per episode.
+             **env_options) -> Evaluation:
+    """Evaluate `policy` on one episode per seed; an :class:`Evaluation` whose ``rows`` hold one row per episode.
 
-    Columns: ``method`` (`name`, else the policy's own name), ``traffic``, ``eval_seed`` and the
+    Columns of ``rows``: ``method`` (`name`, else the policy's own name), ``traffic``, ``eval_seed`` and the
     metrics of :data:`tsc_kit.METRICS`. `seeds` default to :data:`tsc_kit.EVAL_SEEDS`, disjoint
     from the training seeds. ``jobs=N`` runs the episodes in N processes with the same results as
     ``jobs=1`` (which runs SUMO in this process, replacing any simulation you have open here).
     Other keywords (``episode_s=200``, ``net_file=...``) go to :func:`tsc_kit.make_env`.
 
-    With ``series=True`` returns ``(results, curves)``: `curves` holds the per-second curves of
-    every episode (``method``, ``traffic``, ``eval_seed``, ``time_s``, ``queue_length``, running
-    mean ``waiting_time_s`` and ``travel_time_s``, cumulative ``throughput`` and ``co2_g``), for
-    :func:`tsc_kit.plot_series`. A policy must not carry memory from one episode to the next.
+    With ``series=True`` its ``series`` holds the per-second curves of every episode (``method``,
+    ``traffic``, ``eval_seed``, ``time_s``, ``queue_length``, running mean ``waiting_time_s`` and
+    ``travel_time_s``, cumulative ``throughput`` and ``co2_g``), for :func:`tsc_kit.plot_series`.
+    A policy must not carry memory from one episode to the next.
 
     A scenario with several signals (``net="arterial3"``, or a net file or .sumocfg with more than
     one traffic light) runs as a network (:func:`tsc_kit.make_network_env`): a controller name runs
     one controller per signal, a function or model is shared by every signal; the metrics are the
-    network's. ``per_intersection=True`` adds a last returned table, one row per (eval_seed,
+    network's. ``per_intersection=True`` fills ``by_signal``, one row per (eval_seed,
     intersection) (:meth:`tsc_kit.NetworkEnv.intersection_metrics`).
     """
     check_keywords("evaluate()", env_options, ("net", *EPISODE_KEYWORDS, *NETWORK_KEYWORDS),
@@ -88,15 +105,15 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
         episodes = _run_parallel(pol, seeds, traffic, series, env_options, jobs, per_intersection)
 
     label = {"method": pol.name, "traffic": traffic_name}
-    results = pd.DataFrame([{**label, **row} for row, _, _ in episodes])
-    out = [results]
+    rows = pd.DataFrame([{**label, **row} for row, _, _ in episodes])
+    curves = signals = None
     if series:
         curves = pd.concat([c for _, c, _ in episodes], ignore_index=True).assign(**label)
-        out.append(curves[["method", "traffic", "eval_seed", *SERIES_COLUMNS]])
+        curves = curves[["method", "traffic", "eval_seed", *SERIES_COLUMNS]]
     if per_intersection:
         signals = pd.concat([s for _, _, s in episodes], ignore_index=True).assign(**label)
-        out.append(signals[["method", "traffic", "eval_seed", *signals.columns[:-3]]])
-    return out[0] if len(out) == 1 else tuple(out)
+        signals = signals[["method", "traffic", "eval_seed", *signals.columns[:-3]]]
+    return Evaluation(rows, curves, signals)
 
 
 def _run_parallel(pol: Policy, seeds, traffic, series, env_options, jobs, per_intersection=False):

@@ -269,7 +269,7 @@ def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", ne
             final = result.weights()
             for steps, weights in snapshots:
                 result.set_weights(weights)
-                rows = evaluate(result, traffic, seeds=eval_seeds, name=method, **env_options)
+                rows = evaluate(result, traffic, seeds=eval_seeds, name=method, **env_options).rows
                 curves.append(rows.assign(timesteps=steps))
             result.set_weights(final)
     result.learning_curve = _tidy(curves, seed)

@@ -246,7 +246,7 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
             final = model.policy.state_dict()
             for steps, state in recorder.snapshots:
                 model.policy.load_state_dict(state)
-                rows = evaluate(model, traffic, seeds=eval_seeds, name=method, **env_options)
+                rows = evaluate(model, traffic, seeds=eval_seeds, name=method, **env_options).rows
                 curves.append(rows.assign(timesteps=steps))
             model.policy.load_state_dict(final)
     model.learning_curve = _tidy(curves, seed)
