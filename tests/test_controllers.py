@@ -16,6 +16,7 @@ from tsc_kit.controllers import (
     mean_pcu,
     webster_plan,
 )
+from tsc_kit.options import SimOptions
 from tsc_kit.scenario import MIXES, Intersection, Movement
 from tsc_kit.state import empty_snapshot
 
@@ -128,8 +129,7 @@ def test_fixed_time_follows_the_clock():
 
 def test_fixed_time_reset_computes_the_plan_of_the_env_and_checks_the_slots():
     env = SimpleNamespace(intersection=KIT, demand_ranges={"s": (300, 500), "l": (50, 150), "r": (50, 150)},
-                          mix=MIXES["homogeneous"], route_files=(), yellow_s=2, delta_t=5, min_green_s=5,
-                          max_green_s=50)
+                          mix=MIXES["homogeneous"], route_files=(), options=SimOptions())  # the env's scenario
     ft = FixedTime()
     ft.reset(env)
     assert ft.plan.cycle_s == pytest.approx(25.5)
@@ -137,6 +137,9 @@ def test_fixed_time_reset_computes_the_plan_of_the_env_and_checks_the_slots():
         FixedTime(slots_s=(10, 10, 10)).reset(env)
     with pytest.raises(ValueError, match="positive"):
         FixedTime(slots_s=(10, 0))
+    slow = SimpleNamespace(**{**vars(env), "options": SimOptions(delta_t=10, yellow_s=3, min_green_s=10)})
+    ft.reset(slow)  # the timing rules come from the env's options
+    assert ft.plan == webster_plan(KIT, env.demand_ranges, yellow_s=3, delta_t=10, min_green_s=10)
 
 
 # ----------------------------------------------------------------------------- actuated, registry
@@ -145,7 +148,7 @@ def test_actuated_asks_for_sumos_program_and_checks_the_env():
     assert act.env_options == {"tls_program": "actuated"}
     assert act.act(empty_snapshot(green=1)) == 1
     with pytest.raises(ValueError, match="tls_program='actuated'"):
-        act.reset(SimpleNamespace(tls_program=None))
+        act.reset(SimpleNamespace(options=SimOptions()))
 
 
 def test_make_controller_by_name_and_unknown_names_list_the_valid_ones():

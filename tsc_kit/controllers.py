@@ -9,7 +9,7 @@ agents and any function of the observation obey the same rules. Introduced in no
 Every controller shares one small interface, :class:`Controller`:
 
 * ``reset(env)`` is called at the start of every episode with the environment (the controller
-  reads the intersection, the timings or the demand it needs);
+  reads what it needs of the scenario: ``env.intersection``, the options ``env.options``, the demand);
 * ``act(snapshot) -> int`` is a pure function of the snapshot, so it can be tested on hand-built
   snapshots (:func:`tsc_kit.state.empty_snapshot`) without SUMO;
 * ``env_options`` are keywords that :func:`tsc_kit.evaluate` passes to :func:`tsc_kit.make_env`.
@@ -32,7 +32,8 @@ from typing import ClassVar
 import numpy as np
 
 from .programs import actuated_program  # noqa: F401  (tsc_kit.controllers.actuated_program, as before)
-from .scenario import CAR_SPACE_M, DEMAND_RANGES, Intersection, vehicle_types
+from .routes import read_streams, stream_rates
+from .scenario import CAR_SPACE_M, DEMAND_RANGES, Intersection, read_net, vehicle_types
 from .state import Snapshot
 
 SATURATION_FLOW = 1800.0  # veh/h of green per lane, the textbook passenger-car value
@@ -264,14 +265,7 @@ class FixedTime(Controller):
                 raise ValueError(f"slots_s has {len(self.slots_s)} durations but the signal has "
                                  f"{len(env.intersection.greens)} green phases.")
             return
-        rates = None
-        if env.route_files:  # a user's demand: the rates of its route files during the episode
-            from .routes import read_streams, stream_rates
-
-            pairs = {(a, b) for a, b, _ in env.intersection.routes}
-            rates = stream_rates(read_streams(env.route_files), pairs, env.begin_s, env.episode_s)
-        self.plan = webster_plan(env.intersection, env.demand_ranges, mean_pcu(env.mix), env.yellow_s,
-                                 env.delta_t, env.min_green_s, env.max_green_s, rates=rates, strict=False)
+        self.plan = scenario_plan(env, env.intersection, route_streams(env))
 
     def slots(self) -> tuple[int, ...]:
         """The seconds of each phase in the cycle (Webster's for the kit's defaults before reset)."""
@@ -290,6 +284,26 @@ class FixedTime(Controller):
         return int(np.searchsorted(ends, t, side="right"))
 
 
+def route_streams(env):
+    """The streams of the env's route files (None: the kit's generated demand, read from its ranges).
+
+    The one place a controller reads route files; the simulation parses them too (to check them), and
+    could hold its streams for the controllers instead.
+    """
+    return read_streams(env.route_files) if env.route_files else None
+
+
+def scenario_plan(env, intersection: Intersection, streams=None) -> WebsterPlan:
+    """Webster's plan at `intersection` for the env's demand (its `streams`, else its demand ranges), vehicle
+    mix and timing rules; an oversaturated demand gets a plan too (``strict=False``)."""
+    timing = env.options.timing
+    rates = None
+    if streams is not None:  # a user's demand: the rates of its route files during the episode
+        rates = stream_rates(streams, {(a, b) for a, b, _ in intersection.routes}, env.begin_s, timing.episode_s)
+    return webster_plan(intersection, env.demand_ranges, mean_pcu(env.mix), timing.yellow_s, timing.delta_t,
+                        timing.min_green_s, timing.max_green_s, rates=rates, strict=False)
+
+
 class GreenWave(FixedTime):
     """Fixed time with green-wave offsets: eastbound traffic meets green after green. Notebook 08.
 
@@ -305,24 +319,20 @@ class GreenWave(FixedTime):
 
     def reset(self, env) -> None:
         super().reset(env)
-        network = getattr(env, "network", None)
-        self.offset_s = 0
-        if network is None:
+        self.offset_s, scene = 0, env.scene
+        if len(scene.intersections) == 1:
             return
-        from .scenario import read_net
-
-        net = read_net(network.net_file)
-        cycles = set()
-        for tl_id in network.tl_ids:  # the plan every signal runs
-            plan = FixedTime(self.slots_s)
-            plan.reset(env.agent_view(tl_id))
-            cycles.add(sum(plan.slots()))
+        streams = route_streams(env)
+        cycles = {sum(self.slots_s) if self.slots_s else scenario_plan(env, x, streams).run_cycle_s
+                  for x in scene.intersections}  # the plan every signal runs
         if len(cycles) > 1:
             raise ValueError(f"a green wave needs one cycle at every signal; Webster gives {sorted(cycles)} s "
                              "here. Pass slots_s=(...) for one plan at all signals.")
-        x0 = min(_eastbound(x, net)[0] for x in network.intersections)
+        net = read_net(scene.net_file)
+        x0 = min(_eastbound(x, net)[0] for x in scene.intersections)
         x, speed, self.wave_green = _eastbound(env.intersection, net)
-        self.offset_s = int(round((x - x0) / speed / env.delta_t) * env.delta_t)
+        delta_t = env.options.delta_t
+        self.offset_s = int(round((x - x0) / speed / delta_t) * delta_t)
 
 
 def _eastbound(x: Intersection, net) -> tuple[float, float, int]:
@@ -355,7 +365,7 @@ class Actuated(Controller):
 
     def reset(self, env) -> None:
         program = self.env_options["tls_program"]  # the SUMO program this controller leaves in charge
-        if getattr(env, "tls_program", None) != program:
+        if env.options.tls_program != program:
             raise ValueError(f"the {self.name} controller needs an environment made with "
                              f"make_env(..., tls_program='{program}'); tsc_kit.evaluate does this for you.")
 
