@@ -46,7 +46,7 @@ class Policy:
     name = "policy"
     env_options: Mapping = {}
     uses_torch = False  # run with one torch thread: the same results in workers and here
-    needs_network = False
+    needs_network = False  # only a network env runs it (one model per signal)
 
     def load(self) -> Policy:
         return self

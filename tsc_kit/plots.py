@@ -1,7 +1,7 @@
 """Figures of evaluation results: the per-second curves behind the paper's Figs. 3-7, and the view
 a reader needs to compare methods that end within 1 % of each other.
 
-The input of the curves is the `curves` DataFrame of ``tsc_kit.evaluate(policy, series=True)``
+The input of the curves is the `curves` DataFrame ``tsc_kit.evaluate(policy, series=True).series``
 (several methods concatenated with ``pd.concat``). Each figure draws one line per method, the mean
 over seeds at every second, and a band of +- one standard deviation over seeds, clipped at 0 (no
 metric is negative). Every method has one colour and line style in every figure
@@ -92,8 +92,8 @@ def plot_series(curves: pd.DataFrame, metric: str = "throughput", ax=None, band:
         raise ValueError(f"unknown metric {metric!r}; choose one of {list(FIGURES)}.")
     missing = {"method", "eval_seed", "time_s", metric} - set(curves.columns)
     if missing:
-        raise ValueError(f"curves lack the columns {sorted(missing)}: pass the second result of "
-                         "tsc_kit.evaluate(policy, series=True).")
+        raise ValueError(f"curves lack the columns {sorted(missing)}: pass the per-second curves "
+                         "tsc_kit.evaluate(policy, series=True).series.")
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 3.5))
     means, stds = _mean_std(curves, metric)
