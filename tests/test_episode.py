@@ -11,6 +11,11 @@ from tsc_kit.render import FrameRecorder
 SHORT = {"episode_s": 60}
 
 
+class ConstantModel:  # what stable-baselines3 offers: predict(obs) -> (action, state)
+    def predict(self, obs, deterministic=True):
+        return np.array([1]), None
+
+
 def test_a_plain_function_gets_the_snapshot_and_runs_to_the_end():
     env = tsc_kit.make_env(seed=4, **SHORT)
     seen = []
@@ -53,6 +58,17 @@ def test_controllers_models_and_functions_are_one_kind_of_thing():
     tsc_kit.run_episode(env, mp, seed=1)  # the runner calls controller.reset(env)
     assert mp.intersection is env.intersection
     env.close()
+
+
+def test_on_a_network_each_signal_gets_its_own_controller_and_shares_a_function_or_model():
+    controllers = as_policy("max-pressure").for_signals(["A1", "A2"])
+    assert controllers["A1"].controller is not controllers["A2"].controller  # a controller keeps state
+    hold = as_policy(lambda s: 0)
+    assert all(p is hold for p in hold.for_signals(["A1", "A2"]).values())
+    one_per_signal = as_policy({"A1": ConstantModel()})
+    assert one_per_signal.needs_network and one_per_signal.env_options == {"shared_spaces": False}
+    with pytest.raises(ValueError, match=r"no model for \['A2'\]"):
+        one_per_signal.for_signals(["A1", "A2"])
 
 
 def test_hooks_record_from_the_reset_on_and_detach_at_the_end():

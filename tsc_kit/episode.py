@@ -67,7 +67,7 @@ class Policy:
         return f"{type(self).__name__}({self.name!r})"
 
 
-def green(action) -> int:
+def _green(action) -> int:
     """An action as the int of a green phase (a model's predict gives an array)."""
     return int(np.asarray(action).reshape(-1)[0])
 
@@ -83,7 +83,7 @@ class ControllerPolicy(Policy):
         self.controller.reset(env)
 
     def act(self, obs, snapshot) -> int:
-        return green(self.controller.act(snapshot))
+        return _green(self.controller.act(snapshot))
 
     def for_signals(self, agents) -> dict[str, Policy]:  # a controller keeps state: one of its own per signal
         return {a: ControllerPolicy(copy.deepcopy(self.controller), self.name) for a in agents}
@@ -96,7 +96,7 @@ class FunctionPolicy(Policy):
         self.function, self.name = function, name or getattr(function, "__name__", "custom")
 
     def act(self, obs, snapshot) -> int:
-        return green(self.function(snapshot))
+        return _green(self.function(snapshot))
 
 
 class ModelPolicy(Policy):
@@ -125,7 +125,7 @@ class ModelPolicy(Policy):
                                  f"{env.action_space.n}: was it trained on another intersection?")
 
     def act(self, obs, snapshot) -> int:
-        return green(self.model.predict(obs, deterministic=True)[0])
+        return _green(self.model.predict(obs, deterministic=True)[0])
 
     def portable(self, folder: Path) -> Policy:  # workers load the weights, not the pickled model
         if self.path is None:
@@ -186,7 +186,7 @@ def as_policy(policy, name: str | None = None) -> Policy:
         if not path.is_file() and path.with_suffix(".zip").is_file():
             path = path.with_suffix(".zip")
         if path.is_file():
-            return ModelPolicy(path.resolve(), name or path.stem)
+            return ModelPolicy(path.resolve(), name)
         raise ValueError(f"unknown policy {str(policy)!r}: not a controller name (choose one of "
                          f"{sorted(CONTROLLERS)}) nor the path of a saved model (or of a folder of per-signal "
                          "models).")
