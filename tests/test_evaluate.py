@@ -19,7 +19,7 @@ SHORT = {"episode_s": 150}  # short episodes keep the file fast
 def test_one_row_per_episode_with_the_metric_columns():
     evaluation = evaluate("max-pressure", seeds=SEEDS, **SHORT)
     assert evaluation.series is None and evaluation.by_signal is None  # not asked for
-    assert repr(evaluation) == "Evaluation(rows: 2 rows)"
+    assert repr(evaluation) == "Evaluation(rows=<2 rows>, series=None, by_signal=None)"
     results = evaluation.rows
     assert list(results.columns) == ["method", "traffic", "eval_seed", *METRICS]
     assert results["eval_seed"].tolist() == list(SEEDS)

@@ -36,9 +36,10 @@ class Evaluation:
     series: pd.DataFrame | None = None
     by_signal: pd.DataFrame | None = None
 
-    def __repr__(self) -> str:
+    def __repr__(self) -> str:  # the tables' sizes, not the tables
         tables = {k: getattr(self, k) for k in ("rows", "series", "by_signal")}
-        return "Evaluation(" + ", ".join(f"{k}: {len(t)} rows" for k, t in tables.items() if t is not None) + ")"
+        return "Evaluation(" + ", ".join(f"{k}={'None' if t is None else f'<{len(t)} rows>'}"
+                                         for k, t in tables.items()) + ")"
 
 
 # ----------------------------------------------------------------------------- episodes
