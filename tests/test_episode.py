@@ -5,10 +5,15 @@ import pytest
 
 import tsc_kit
 from tsc_kit import sumo
-from tsc_kit.episode import as_policy
+from tsc_kit.episode import ControllerPolicy, FunctionPolicy, ModelPolicy, Policy, as_policy
 from tsc_kit.render import FrameRecorder
 
 SHORT = {"episode_s": 60}
+
+
+class ConstantModel:  # what stable-baselines3 offers: predict(obs) -> (action, state)
+    def predict(self, obs, deterministic=True):
+        return np.array([1]), None
 
 
 def test_a_plain_function_gets_the_snapshot_and_runs_to_the_end():
@@ -41,8 +46,11 @@ def test_controllers_models_and_functions_are_one_kind_of_thing():
             assert obs.shape == (19,) and deterministic
             return np.array([1]), None
 
-    assert as_policy("lqf").kind == "controller" and as_policy(tsc_kit.make_controller("lqf")).kind == "controller"
-    assert as_policy(Model()).kind == "model" and as_policy(lambda s: 0).kind == "function"
+    lqf = tsc_kit.make_controller("lqf")
+    assert type(as_policy("lqf")) is type(as_policy(lqf)) is ControllerPolicy and as_policy(lqf).controller is lqf
+    assert type(as_policy(Model())) is ModelPolicy and type(as_policy(lambda s: 0)) is FunctionPolicy
+    assert isinstance(as_policy("lqf"), Policy) and as_policy(as_policy("lqf")).name == "lqf"
+    assert as_policy("actuated").env_options == {"tls_program": "actuated"}
     env = tsc_kit.make_env(seed=1, **SHORT)
     tsc_kit.run_episode(env, Model(), seed=1)
     assert set(env.actions) == {1}
@@ -50,6 +58,17 @@ def test_controllers_models_and_functions_are_one_kind_of_thing():
     tsc_kit.run_episode(env, mp, seed=1)  # the runner calls controller.reset(env)
     assert mp.intersection is env.intersection
     env.close()
+
+
+def test_on_a_network_each_signal_gets_its_own_controller_and_shares_a_function_or_model():
+    controllers = as_policy("max-pressure").for_signals(["A1", "A2"])
+    assert controllers["A1"].controller is not controllers["A2"].controller  # a controller keeps state
+    hold = as_policy(lambda s: 0)
+    assert all(p is hold for p in hold.for_signals(["A1", "A2"]).values())
+    one_per_signal = as_policy({"A1": ConstantModel()})
+    assert one_per_signal.needs_network and one_per_signal.env_options == {"shared_spaces": False}
+    with pytest.raises(ValueError, match=r"no model for \['A2'\]"):
+        one_per_signal.for_signals(["A1", "A2"])
 
 
 def test_hooks_record_from_the_reset_on_and_detach_at_the_end():
@@ -67,7 +86,7 @@ def test_the_same_episode_as_evaluate():
     env = tsc_kit.make_env(traffic="heterogeneous", seed=1_000_001, **SHORT)
     info = tsc_kit.run_episode(env, "fixed-time", seed=1_000_001)
     env.close()
-    row = tsc_kit.evaluate("fixed-time", "heterogeneous", seeds=[1_000_001], **SHORT).iloc[0]
+    row = tsc_kit.evaluate("fixed-time", "heterogeneous", seeds=[1_000_001], **SHORT).rows.iloc[0]
     assert {k: row[k] for k in tsc_kit.METRICS} == {k: info[k] for k in tsc_kit.METRICS}
 
 
