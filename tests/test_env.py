@@ -15,6 +15,7 @@ from gymnasium.utils.env_checker import check_env
 import tsc_kit
 from tsc_kit import sumo
 from tsc_kit.scenario import NET_FILE, Intersection
+from tsc_kit.state import observation_space
 
 
 def rollout(env, actions, seed):
@@ -37,6 +38,15 @@ def green_runs(signal, x):
 def test_passes_gymnasium_env_checker():
     env = tsc_kit.make_env(episode_s=100)
     check_env(env, skip_render_check=True)
+    env.close()
+
+
+def test_the_observation_space_is_the_one_of_observe():
+    env = tsc_kit.make_env(episode_s=20)
+    obs, _ = env.reset(seed=1)
+    space = observation_space(env.intersection)  # what both envs build their spaces from
+    assert env.observation_space == space and space.contains(obs)
+    assert np.array_equal(obs, tsc_kit.observe(env.snapshots[0]))
     env.close()
 
 

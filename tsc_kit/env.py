@@ -16,12 +16,11 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import gymnasium as gym
-import numpy as np
 
 from .options import OPTION_KEYWORDS, SimOptions, check_keywords, sim_options
 from .scenario import NET_FILE, Intersection
 from .simulation import TRAIN_SEEDS_BELOW, SignalSimulation
-from .state import Snapshot, observe
+from .state import observation_space
 
 EVAL_SEEDS = tuple(range(TRAIN_SEEDS_BELOW, TRAIN_SEEDS_BELOW + 10))  # disjoint from training
 
@@ -36,8 +35,9 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
     the end, ``info`` holds the episode metrics; ``env.series()`` gives per-second curves.
     The scenario's options are keywords (``delta_t=10``) or one :class:`tsc_kit.SimOptions`
     (``options=SimOptions(delta_t=10)``; keywords given too replace its fields), kept as ``env.options``.
-    SUMO's start and the per-second loop are :class:`tsc_kit.simulation.SignalSimulation`'s,
-    shared with the network env; the signal itself is a :class:`tsc_kit.junction.Junction`.
+    SUMO's start, the per-second loop and the decision step are :class:`tsc_kit.simulation.SignalSimulation`'s,
+    shared with the network env (this env is its one-signal case); the signal
+    itself is a :class:`tsc_kit.junction.Junction`.
     """
 
     metadata = {"render_modes": []}
@@ -48,40 +48,27 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
         super().__init__(reward, traffic, seed, options, lambda path: Intersection.from_net(path or NET_FILE))
         self.junction = self.junctions[0]
         self.intersection, self.clock = self.scene, self.junction.clock
-        n_green, n_lanes = len(self.intersection.greens), len(self.intersection.in_lanes)
-        self.action_space = gym.spaces.Discrete(n_green)
-        self.observation_space = gym.spaces.Box(0.0, 1.0, (n_green + 1 + 2 * n_lanes,), np.float32)
-        self.snapshots: list[Snapshot] = []
+        self.action_space = gym.spaces.Discrete(len(self.intersection.greens))
+        self.observation_space = observation_space(self.intersection)
+
+    # the episode so far, the engine's record of the one junction: its Snapshots (the reset one first), rewards
+    snapshots = property(lambda self: self._snapshots[0])
+    rewards = property(lambda self: self._rewards[0])
 
     # ------------------------------------------------------------------ gymnasium API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         seed = self._take_seed(seed)
         super().reset(seed=seed)
-        self._start(seed, self.np_random)
-        self.snapshots = [self.junction.snapshot(0.0)]
-        self.actions: list[int] = []
-        self.rewards: list[float] = []
-        return observe(self.snapshots[-1]), {"time_s": 0.0, "episode_seed": self.episode_seed}
+        (obs,), (info,) = self._start(seed, self.np_random)
+        return obs, info
 
     def step(self, action):
         self._check_running()
         if not self.action_space.contains(action):
             raise ValueError(f"action {action!r} is not a green phase; choose 0..{self.action_space.n - 1}.")
-        action = int(action)
-        refused = self.junction.request(action)
-        for _ in range(self.delta_t):
-            self._second()
-        self.recorder.phase_switches = self.clock.switches
-        before, now = self.snapshots[-1], self.junction.snapshot(self._time - self.begin_s)
-        reward = float(self.reward_fn(now, before))
-        self.snapshots.append(now)
-        self.actions.append(action)
-        self.rewards.append(reward)
-        truncated = now.time_s >= self.episode_s
-        info = {"time_s": now.time_s, "green": now.green, "refused": refused}
-        if truncated:
-            info.update(self._finish())
-        return observe(now), reward, False, truncated, info
+        (obs,), (reward,), (info,), truncated = self._decide([int(action)])
+        self.actions.append(int(action))
+        return obs, reward, False, truncated, info
 
 
 EPISODE_KEYWORDS = OPTION_KEYWORDS  # SimOptions' fields: what evaluate(), train_dqn(env_options=) and runners pass on

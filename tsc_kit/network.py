@@ -6,7 +6,8 @@ agents are the traffic-light ids. Each agent sees, does and earns what the singl
 would on its own intersection: a :class:`~tsc_kit.state.Snapshot` per signal, the same observation,
 the same rewards, the same timing rules (one :class:`~tsc_kit.timing.SignalClock` per signal) and
 the same options (timings, demand, mixes, ``penetration_rate``, ``sensing_range_m``). Both
-environments run on one engine, :class:`tsc_kit.simulation.SignalSimulation`.
+environments run on one engine, :class:`tsc_kit.simulation.SignalSimulation`, whose decision step this
+env takes for all its signals at once (the single env takes it for one).
 
 At the last step every agent's info holds the network-wide metrics under the single env's names
 (:mod:`tsc_kit.metrics`; ``queue_length`` counts the halting vehicles on the incoming lanes of all
@@ -29,7 +30,7 @@ from .env import ENV_KEYWORDS, NETWORK_KEYWORDS
 from .options import SimOptions, check_keywords, sim_options
 from .scenario import NETS, Network, read_net
 from .simulation import SignalSimulation
-from .state import Snapshot, observe
+from .state import Snapshot, observation_space, observe
 
 NETWORKS = {name: NETS[name] / f"{name}.net.xml" for name in ("arterial3", "grid2x2")}  # the shipped networks
 
@@ -86,12 +87,8 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
         self.agents: list[str] = []
         self.render_mode = None
         self.by_agent = dict(zip(self.possible_agents, self.junctions))
-        self._observation_spaces, self._action_spaces = {}, {}
-        for agent, junction in self.by_agent.items():
-            x = junction.intersection
-            n_green, n_lanes = len(x.greens), len(x.in_lanes)
-            self._observation_spaces[agent] = gym.spaces.Box(0.0, 1.0, (n_green + 1 + 2 * n_lanes,), np.float32)
-            self._action_spaces[agent] = gym.spaces.Discrete(n_green)
+        self._observation_spaces = {a: observation_space(j.intersection) for a, j in self.by_agent.items()}
+        self._action_spaces = {a: gym.spaces.Discrete(len(j.intersection.greens)) for a, j in self.by_agent.items()}
         self.greens = {a: s.n for a, s in self._action_spaces.items()}  # each signal's own number of greens
         self.shared_spaces = bool(shared_spaces)
         if self.shared_spaces:  # one space for all: padded observations + the signal's one-hot, the most greens
@@ -99,18 +96,20 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
             most = max(self.greens.values())
             self._observation_spaces = dict.fromkeys(self.by_agent, gym.spaces.Box(0.0, 1.0, (size,), np.float32))
             self._action_spaces = dict.fromkeys(self.by_agent, gym.spaces.Discrete(most))
-        self.snapshots: dict[str, list[Snapshot]] = {a: [] for a in self.possible_agents}
-        self.actions: list[dict[str, int]] = []
-        self.rewards: dict[str, list[float]] = {a: [] for a in self.possible_agents}
         self._rng = np.random.default_rng()
 
-    def _observe(self, agent: str, snapshot: Snapshot) -> np.ndarray:
+    # the episode so far, the engine's records by agent: each signal's Snapshots (the reset one first), rewards
+    snapshots = property(lambda self: dict(zip(self.possible_agents, self._snapshots)))
+    rewards = property(lambda self: dict(zip(self.possible_agents, self._rewards)))
+
+    def _observe(self, k: int, snapshot: Snapshot) -> np.ndarray:
+        """Signal k's observation; with shared spaces zero-padded, ending with the signal's one-hot."""
         obs = observe(snapshot)
         if not self.shared_spaces:
             return obs
-        shared = np.zeros(self._observation_spaces[agent].shape, np.float32)
+        shared = np.zeros(self._observation_spaces[self.possible_agents[k]].shape, np.float32)
         shared[:obs.size] = obs
-        shared[-len(self.possible_agents) + self.possible_agents.index(agent)] = 1.0
+        shared[-len(self.possible_agents) + k] = 1.0
         return shared
 
     def observation_space(self, agent: str) -> gym.spaces.Box:
@@ -130,13 +129,9 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
         seed = self._take_seed(seed)
         if seed is not None:
             self._rng = np.random.default_rng(seed)
-        self._start(seed, self._rng)
+        observations, infos = self._start(seed, self._rng)
         self.agents = list(self.possible_agents)
-        self.snapshots = {a: [j.snapshot(0.0)] for a, j in self.by_agent.items()}
-        self.actions = []
-        self.rewards = {a: [] for a in self.possible_agents}
-        observations = {a: self._observe(a, s[-1]) for a, s in self.snapshots.items()}
-        return observations, {a: {"time_s": 0.0, "episode_seed": self.episode_seed} for a in self.agents}
+        return self._by_agent(observations), self._by_agent(infos)
 
     def step(self, actions: dict):
         if not self.agents:
@@ -144,30 +139,19 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
         self._check_running()
         actions = checked_actions(actions, self.agents, {a: s.n for a, s in self._action_spaces.items()})
         if self.shared_spaces:  # an action past a signal's own greens keeps its green
-            actions = {a: g if g < self.greens[a] else self.snapshots[a][-1].green for a, g in actions.items()}
-        refused = {a: self.by_agent[a].request(g) for a, g in actions.items()}
-        for _ in range(self.delta_t):
-            self._second()
-        self.recorder.phase_switches = sum(j.clock.switches for j in self.junctions)
-        time_s = self._time - self.begin_s
-        observations, rewards, infos = {}, {}, {}
-        for agent, junction in self.by_agent.items():
-            before, now = self.snapshots[agent][-1], junction.snapshot(time_s)
-            self.snapshots[agent].append(now)
-            rewards[agent] = float(self.reward_fn(now, before))
-            self.rewards[agent].append(rewards[agent])
-            observations[agent] = self._observe(agent, now)
-            infos[agent] = {"time_s": now.time_s, "green": now.green, "refused": refused[agent]}
+            snapshots = self.snapshots
+            actions = {a: g if g < self.greens[a] else snapshots[a][-1].green for a, g in actions.items()}
+        observations, rewards, infos, done = self._decide([actions[a] for a in self.possible_agents])
         self.actions.append(actions)
-        done = time_s >= self.episode_s
         if done:
-            metrics = self._finish()
-            for info in infos.values():
-                info.update(metrics)
             self.agents = []
-        terminations = dict.fromkeys(observations, False)
-        truncations = dict.fromkeys(observations, done)
-        return observations, rewards, terminations, truncations, infos
+        terminations = dict.fromkeys(self.possible_agents, False)
+        truncations = dict.fromkeys(self.possible_agents, done)
+        return self._by_agent(observations), self._by_agent(rewards), terminations, truncations, self._by_agent(infos)
+
+    def _by_agent(self, values: list) -> dict:
+        """The engine's values by junction as a dict by agent."""
+        return dict(zip(self.possible_agents, values))
 
     def render(self):
         raise NotImplementedError("draw a network with tsc_kit.draw_network(env=env) or animate its frames.")

@@ -4,7 +4,9 @@
 :class:`tsc_kit.NetworkEnv` (several): it checks the scenario's keywords before SUMO starts, writes
 the episode's demand, starts libsumo, and then runs one simulated second at a time: every
 :class:`~tsc_kit.junction.Junction` shows its state, SUMO steps, and the network-wide metrics get
-their record (:mod:`tsc_kit.metrics`). The environments add the decision steps on top.
+their record (:mod:`tsc_kit.metrics`). Its decision step is both environments': every junction's green
+asked for under the timing rules, ``delta_t`` seconds run, then every junction's Snapshot, reward and
+observation; the single env is its one-junction case.
 """
 
 from __future__ import annotations
@@ -12,8 +14,10 @@ from __future__ import annotations
 import shutil
 import tempfile
 import weakref
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
+
+import numpy as np
 
 from . import sumo
 from .junction import Junction
@@ -23,12 +27,14 @@ from .programs import actuated_program
 from .rewards import get_reward, reward_key
 from .routes import check_route_files, read_sumocfg
 from .scenario import DEMAND_RANGES, read_net, resolve_mix, write_demand
+from .state import Snapshot, observe
 
 TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)
 
 
 class SignalSimulation:
-    """Options, SUMO and the per-second loop for one or several signals (``self.junctions``)."""
+    """Options, SUMO, the per-second loop and the decision step for one or several signals
+    (``self.junctions``); each junction's Snapshots and rewards of the episode, in junction order."""
 
     def __init__(self, reward, traffic, seed, options: SimOptions, read_scene: Callable) -> None:
         """Resolve the scenario's files and check what needs them (a ValueError names the problem and
@@ -70,6 +76,9 @@ class SignalSimulation:
         self._running = False
         self.episode_seed: int | None = None
         self.recorder: EpisodeRecorder | None = None
+        self._snapshots: list[list[Snapshot]] = [[] for _ in self.junctions]  # by junction: the reset one first
+        self._rewards: list[list[float]] = [[] for _ in self.junctions]
+        self.actions: list = []  # the env's actions, one per step (resume() replays them)
 
     # the options, read from self.options (the one source); the timing rules from its Timing
     timing = property(lambda self: self.options.timing)
@@ -91,9 +100,10 @@ class SignalSimulation:
             seed, self._first_seed = self._first_seed, None
         return seed
 
-    def _start(self, seed: int | None, rng) -> None:
+    def _start(self, seed: int | None, rng) -> tuple[list[np.ndarray], list[dict]]:
         """Write the episode's files and start SUMO with them; every junction reset. Without a
-        seed, the demand's seed is drawn from `rng` (the env's np_random)."""
+        seed, the demand's seed is drawn from `rng` (the env's np_random). Returns every junction's
+        first observation and info."""
         self.episode_seed = int(seed) if seed is not None else int(rng.integers(TRAIN_SEEDS_BELOW))
         self._workdir.mkdir(exist_ok=True)  # again, after a close()
         route_files = list(self.route_files)
@@ -128,6 +138,41 @@ class SignalSimulation:
             junction.reset(raw, self.episode_seed)
         self._time = int(self.begin_s)
         self._running = True
+        self._snapshots = [[junction.snapshot(0.0)] for junction in self.junctions]
+        self._rewards = [[] for _ in self.junctions]
+        self.actions = []
+        observations = [self._observe(k, snapshots[0]) for k, snapshots in enumerate(self._snapshots)]
+        return observations, [{"time_s": 0.0, "episode_seed": self.episode_seed} for _ in self.junctions]
+
+    # ------------------------------------------------------------------ one decision
+    def _decide(self, greens: Sequence[int]) -> tuple[list[np.ndarray], list[float], list[dict], bool]:
+        """One decision step: each junction asked for its green of `greens` (the timing rules decide),
+        ``delta_t`` seconds run, then each junction's Snapshot, reward and observation. Returns the
+        observations, rewards and infos, by junction, and whether the episode is over (the infos then
+        hold its metrics)."""
+        refused = [junction.request(green) for junction, green in zip(self.junctions, greens)]
+        for _ in range(self.delta_t):
+            self._second()
+        self.recorder.phase_switches = sum(junction.clock.switches for junction in self.junctions)
+        time_s = self._time - self.begin_s
+        observations, rewards, infos = [], [], []
+        for k, junction in enumerate(self.junctions):
+            before, now = self._snapshots[k][-1], junction.snapshot(time_s)
+            self._snapshots[k].append(now)
+            rewards.append(float(self.reward_fn(now, before)))
+            self._rewards[k].append(rewards[-1])
+            observations.append(self._observe(k, now))
+            infos.append({"time_s": now.time_s, "green": now.green, "refused": refused[k]})
+        done = time_s >= self.episode_s
+        if done:
+            metrics = self._finish()
+            for info in infos:
+                info.update(metrics)
+        return observations, rewards, infos, done
+
+    def _observe(self, k: int, snapshot: Snapshot) -> np.ndarray:
+        """Junction k's observation of `snapshot` (a network with shared spaces pads it)."""
+        return observe(snapshot)
 
     # ------------------------------------------------------------------ one second
     def _second(self) -> None:

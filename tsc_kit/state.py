@@ -10,9 +10,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
+import gymnasium as gym
 import numpy as np
 
-from .scenario import HALTING_SPEED
+from .scenario import HALTING_SPEED, Intersection
 
 
 @dataclass(frozen=True)
@@ -86,6 +87,12 @@ def observe(snapshot: Snapshot) -> np.ndarray:
     obs[n_green + 1:n_green + 1 + n_lanes] = np.minimum(snapshot.lane_vehicles / snapshot.lane_capacity, 1.0)
     obs[n_green + 1 + n_lanes:] = np.minimum(snapshot.lane_halting / snapshot.lane_capacity, 1.0)  # (both >= 0)
     return obs
+
+
+def observation_space(intersection: Intersection) -> gym.spaces.Box:
+    """The space of :func:`observe`'s observations at `intersection` (both environments build theirs here)."""
+    n_green, n_lanes = len(intersection.greens), len(intersection.in_lanes)
+    return gym.spaces.Box(0.0, 1.0, (n_green + 1 + 2 * n_lanes,), np.float32)
 
 
 def empty_snapshot(n_lanes: int = 8, n_out: int = 8, n_green: int = 2, **fields) -> Snapshot:
