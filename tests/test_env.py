@@ -45,7 +45,7 @@ def test_the_observation_space_is_the_one_of_observe():
     env = tsc_kit.make_env(episode_s=20)
     obs, _ = env.reset(seed=1)
     space = observation_space(env.intersection)  # what both envs build their spaces from
-    assert env.observation_space == space and space.contains(obs)
+    assert env.observation_space == space and space.contains(obs) and not env.is_network
     assert np.array_equal(obs, tsc_kit.observe(env.snapshots[0]))
     env.close()
 

@@ -52,6 +52,22 @@ def test_controllers_models_and_functions_are_one_kind_of_thing():
     env.close()
 
 
+def test_one_loop_runs_a_single_env_and_a_network_alike():
+    seen = []
+    hold = lambda snapshot: seen.append(snapshot) or snapshot.green
+    single = tsc_kit.make_env(seed=3, **SHORT)
+    info = tsc_kit.run_episode(single, hold, steps=4)
+    assert info["time_s"] == 20 and seen == single.snapshots[:-1] and single.actions == [0] * 4
+    single.close()
+    network = tsc_kit.make_network_env("arterial3", seed=3, **SHORT)
+    seen.clear()
+    info = tsc_kit.run_episode(network, hold)
+    assert info == {**info, **network.metrics()} and set(tsc_kit.METRICS) <= set(info)
+    assert len(seen) == 3 * 12 and network.agents == [] and len(network.actions) == 12
+    assert seen[:3] == [network.snapshots[a][0] for a in network.possible_agents]  # signal by signal
+    network.close()
+
+
 def test_hooks_record_from_the_reset_on_and_detach_at_the_end():
     env = tsc_kit.make_env(seed=2, **SHORT)
     frames = FrameRecorder(every_s=10)

@@ -36,7 +36,7 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
     The scenario's options are keywords (``delta_t=10``) or one :class:`tsc_kit.SimOptions`
     (``options=SimOptions(delta_t=10)``; keywords given too replace its fields), kept as ``env.options``.
     SUMO's start, the per-second loop and the decision step are :class:`tsc_kit.simulation.SignalSimulation`'s,
-    shared with the network env (this env is its one-signal case); the signal
+    shared with the network env (this env is its one-signal case, ``env.is_network`` False); the signal
     itself is a :class:`tsc_kit.junction.Junction`.
     """
 

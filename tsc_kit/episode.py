@@ -165,35 +165,29 @@ def run_episode(env, policy, *, seed: int | None = None, steps: int | None = Non
     ``metrics()``. SUMO runs in this process (replacing any simulation open here).
     """
     pol = as_policy(policy).load()
-    if hasattr(env, "possible_agents"):
-        return _run_network_episode(env, pol, seed, steps, hooks)
+    # one loop: a network's signals each act on their own Snapshot (see per_signal); a single env is the
+    # case of one signal, its results taken by agent
+    if env.is_network:
+        agents, reset, step = env.possible_agents, env.reset, env.step
+        views, policies = {a: env.agent_view(a) for a in agents}, per_signal(pol, agents)
+    else:
+        agents = [env.intersection.tl_id]
+        by_agent = lambda result: tuple({agents[0]: value} for value in result)
+        reset = lambda seed: by_agent(env.reset(seed=seed))
+        step = lambda actions: by_agent(env.step(actions[agents[0]]))
+        views, policies = {agents[0]: env}, {agents[0]: pol}
     with one_torch_thread(pol), contextlib.ExitStack() as recording:
-        obs, info = env.reset(seed=seed)
-        pol.reset(env)
-        for hook in hooks:
-            recording.enter_context(hook)
-        for _ in itertools.count() if steps is None else range(steps):
-            obs, _, terminated, truncated, info = env.step(pol.act(obs, env.snapshots[-1]))
-            if terminated or truncated:
-                break
-    return info
-
-
-def _run_network_episode(env, pol: Policy, seed, steps, hooks) -> dict:
-    """run_episode on a network env: every signal acts on its own Snapshot (see per_signal)."""
-    policies = per_signal(pol, env.possible_agents)
-    with one_torch_thread(pol), contextlib.ExitStack() as recording:
-        obs, infos = env.reset(seed=seed)
+        obs, infos = reset(seed=seed)
         for agent, agent_policy in policies.items():
-            agent_policy.reset(env.agent_view(agent))
+            agent_policy.reset(views[agent])
         for hook in hooks:
             recording.enter_context(hook)
         for _ in itertools.count() if steps is None else range(steps):
-            actions = {a: policies[a].act(obs[a], env.snapshots[a][-1]) for a in env.agents}
-            obs, _, _, _, infos = env.step(actions)
-            if not env.agents:
+            actions = {a: policies[a].act(obs[a], views[a].snapshots[-1]) for a in agents}
+            obs, _, terminations, truncations, infos = step(actions)
+            if any(terminations.values()) or any(truncations.values()):
                 break
-    return infos[env.possible_agents[0]]
+    return infos[agents[0]]
 
 
 def is_network(env_options: dict) -> bool:

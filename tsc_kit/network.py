@@ -7,7 +7,7 @@ would on its own intersection: a :class:`~tsc_kit.state.Snapshot` per signal, th
 the same rewards, the same timing rules (one :class:`~tsc_kit.timing.SignalClock` per signal) and
 the same options (timings, demand, mixes, ``penetration_rate``, ``sensing_range_m``). Both
 environments run on one engine, :class:`tsc_kit.simulation.SignalSimulation`, whose decision step this
-env takes for all its signals at once (the single env takes it for one).
+env takes for all its signals at once (``env.is_network`` True; the single env takes it for one).
 
 At the last step every agent's info holds the network-wide metrics under the single env's names
 (:mod:`tsc_kit.metrics`; ``queue_length`` counts the halting vehicles on the incoming lanes of all
@@ -69,6 +69,7 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
     """
 
     metadata = {"name": "tsc_kit_network_v0", "render_modes": []}
+    is_network = True
 
     def __init__(self, net: str | None = None, reward: str | Callable = "momentum",
                  traffic: str | dict | None = None, seed: int | None = None, *, options: SimOptions | None = None,
@@ -182,6 +183,8 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
 class AgentView:
     """One signal of a :class:`NetworkEnv`, with the attributes a controller or a policy reads from a
     single env (``intersection``, ``clock``, ``snapshots``, the spaces; the rest is the network's)."""
+
+    is_network = True
 
     def __init__(self, env: NetworkEnv, agent: str):
         self.network_env, self.agent = env, agent

@@ -110,11 +110,6 @@ def sumo_running() -> bool:
         return False
 
 
-def is_network(env) -> bool:
-    """True for a network env (:class:`tsc_kit.network.NetworkEnv`, one agent per signal)."""
-    return hasattr(env, "possible_agents")
-
-
 def capture_frame(tl_id: str | None = None, *, env=None) -> Frame:
     """The live simulation as a :class:`Frame`: every vehicle, the state of every signal, and
     ``signal``, the state of `tl_id` (the first traffic light if None). Needs a running simulation
@@ -124,10 +119,10 @@ def capture_frame(tl_id: str | None = None, *, env=None) -> Frame:
     since: if another simulation took libsumo over, the episode is replayed first
     (``env.resume()``); its time counts from the episode's start, as the env's snapshots do."""
     if env is not None:
-        if not (any(env.snapshots.values()) if is_network(env) else env.snapshots):
+        if not (any(env.snapshots.values()) if env.is_network else env.snapshots):
             raise RuntimeError("this environment has no episode to show yet; call env.reset() first.")
         env.resume()
-        frame = capture_frame(env.possible_agents[0] if is_network(env) else env.intersection.tl_id)
+        frame = capture_frame(env.possible_agents[0] if env.is_network else env.intersection.tl_id)
         return replace(frame, time_s=frame.time_s - env.begin_s)
     ls = libsumo()
     if not ls.simulation.isLoaded():
@@ -190,7 +185,7 @@ def record_episode(env, policy, *, seed: int | None = None, every_s: int = 1,
     decisions, default the whole episode) and return its frames, one every `every_s` seconds
     (notebook 00). `policy` is any kind the runner takes, e.g. ``lambda snapshot: 0``. On a network
     env every signal follows `policy` (notebook 08); the frames hold every signal's state."""
-    tl_id = env.possible_agents[0] if is_network(env) else env.intersection.tl_id
+    tl_id = env.possible_agents[0] if env.is_network else env.intersection.tl_id
     recorder = FrameRecorder(every_s=every_s, tl_id=tl_id)
     run_episode(env, policy, seed=seed, steps=steps, hooks=[recorder])
     return recorder.frames
@@ -485,7 +480,7 @@ def draw_intersection(frame: Frame | None = None, *, env=None, intersection: Int
 def _network_signals(env=None, net_file=None) -> tuple[Intersection, ...]:
     """Every signal of `env`'s net, or of `net_file`."""
     if env is not None:
-        return tuple(env.network.intersections) if is_network(env) else (env.intersection,)
+        return tuple(env.network.intersections) if env.is_network else (env.intersection,)
     if net_file is None:
         raise ValueError("which network? Pass env= (a network env) or net_file=, e.g. env.network.net_file or "
                          "tsc_kit.network.network_file('arterial3').")

@@ -6,7 +6,7 @@ the episode's demand, starts libsumo, and then runs one simulated second at a ti
 :class:`~tsc_kit.junction.Junction` shows its state, SUMO steps, and the network-wide metrics get
 their record (:mod:`tsc_kit.metrics`). Its decision step is both environments': every junction's green
 asked for under the timing rules, ``delta_t`` seconds run, then every junction's Snapshot, reward and
-observation; the single env is its one-junction case.
+observation; the single env is its one-junction case. ``env.is_network`` tells the two apart.
 """
 
 from __future__ import annotations
@@ -35,6 +35,8 @@ TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed fr
 class SignalSimulation:
     """Options, SUMO, the per-second loop and the decision step for one or several signals
     (``self.junctions``); each junction's Snapshots and rewards of the episode, in junction order."""
+
+    is_network = False  # the one way to ask: True for tsc_kit.NetworkEnv (PettingZoo's API, an agent per signal)
 
     def __init__(self, reward, traffic, seed, options: SimOptions, read_scene: Callable) -> None:
         """Resolve the scenario's files and check what needs them (a ValueError names the problem and
