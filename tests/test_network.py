@@ -166,6 +166,25 @@ def test_green_wave_offsets_follow_distance_over_speed():
     assert not green(wave).drop(columns="method").equals(green(fixed).drop(columns="method"))
 
 
+def test_an_agent_view_is_one_signal_as_a_single_env_shows_its_own():
+    env = make_network_env("grid2x2", episode_s=20, delta_t=10)
+    single = tsc_kit.make_env(episode_s=20)
+    assert env.is_network and not single.is_network  # the one way to ask
+    env.reset(seed=1)
+    env.step(dict.fromkeys(env.possible_agents, 1))
+    view = env.agent_view("G12")
+    assert view.is_network and view.network is env.network and view.agent_view("G21").agent == "G21"
+    assert view.intersection is env.by_agent["G12"].intersection and view.snapshots is env.snapshots["G12"]
+    assert view.observation_space == env.observation_space("G12") and view.action_space == env.action_space("G12")
+    for name in ("options", "timing", "delta_t", "yellow_s", "min_green_s", "max_green_s", "episode_s",
+                 "tls_program", "route_files", "begin_s", "mix", "demand_ranges"):
+        assert getattr(view, name) == getattr(env, name), name
+    with pytest.raises(AttributeError):  # the rest of the network env is not the signal's
+        view.step  # noqa: B018
+    env.close()
+    single.close()
+
+
 def test_shared_policy_training_runs_and_evaluates_on_the_network():
     model = tsc_kit.train_network("queue", "ppo", "arterial3", total_timesteps=240, eval_freq=120,
                                   eval_seeds=SEEDS[:1], env_options={"episode_s": 40}, progress_bar=False,

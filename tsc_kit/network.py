@@ -29,7 +29,7 @@ from pettingzoo import ParallelEnv
 from .env import ENV_KEYWORDS, NETWORK_KEYWORDS
 from .options import SimOptions, check_keywords, sim_options
 from .scenario import NETS, Network, read_net
-from .simulation import SignalSimulation
+from .simulation import ScenarioOptions, SignalSimulation
 from .state import Snapshot, observation_space, observe
 
 NETWORKS = {name: NETS[name] / f"{name}.net.xml" for name in ("arterial3", "grid2x2")}  # the shipped networks
@@ -180,9 +180,11 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
         return pd.DataFrame(rows)
 
 
-class AgentView:
-    """One signal of a :class:`NetworkEnv`, with the attributes a controller or a policy reads from a
-    single env (``intersection``, ``clock``, ``snapshots``, the spaces; the rest is the network's)."""
+class AgentView(ScenarioOptions):
+    """One signal of a :class:`NetworkEnv` with what a controller or a policy reads from a single env:
+    its ``intersection``, ``clock``, ``snapshots`` and spaces, the scenario's options (``delta_t``,
+    ``tls_program``, ...) and demand (``route_files``, ``begin_s``, ``mix``, ``demand_ranges``); and, as a
+    signal of a network (``is_network`` True), the ``network`` and ``agent_view`` of its other signals."""
 
     is_network = True
 
@@ -191,13 +193,13 @@ class AgentView:
         junction = env.by_agent[agent]
         self.intersection, self.clock = junction.intersection, junction.clock
         self.observation_space, self.action_space = env.observation_space(agent), env.action_space(agent)
+        self.options, self.route_files, self.begin_s = env.options, env.route_files, env.begin_s
+        self.mix, self.demand_ranges = env.mix, env.demand_ranges
+        self.network, self.agent_view = env.network, env.agent_view
 
     @property
     def snapshots(self) -> list[Snapshot]:
         return self.network_env.snapshots[self.agent]
-
-    def __getattr__(self, name: str):
-        return getattr(self.network_env, name)
 
 
 def checked_actions(actions, agents: Sequence[str], n_actions: dict[str, int]) -> dict[str, int]:

@@ -32,7 +32,24 @@ from .state import Snapshot, observe
 TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)
 
 
-class SignalSimulation:
+class ScenarioOptions:
+    """The scenario's options as attributes (``env.delta_t``, ``env.tls_program``, ...), read from
+    ``self.options`` (the one source); the timing rules from its Timing."""
+
+    timing = property(lambda self: self.options.timing)
+    tls_program = property(lambda self: self.options.tls_program)
+    penetration_rate = property(lambda self: self.options.penetration_rate)
+    sensing_range_m = property(lambda self: self.options.sensing_range_m)
+    demand_scale = property(lambda self: self.options.demand_scale)
+    sumo_args = property(lambda self: self.options.sumo_args)
+    delta_t = property(lambda self: self.timing.delta_t)
+    yellow_s = property(lambda self: self.timing.yellow_s)
+    min_green_s = property(lambda self: self.timing.min_green_s)
+    max_green_s = property(lambda self: self.timing.max_green_s)
+    episode_s = property(lambda self: self.timing.episode_s)
+
+
+class SignalSimulation(ScenarioOptions):
     """Options, SUMO, the per-second loop and the decision step for one or several signals
     (``self.junctions``); each junction's Snapshots and rewards of the episode, in junction order."""
 
@@ -81,19 +98,6 @@ class SignalSimulation:
         self._snapshots: list[list[Snapshot]] = [[] for _ in self.junctions]  # by junction: the reset one first
         self._rewards: list[list[float]] = [[] for _ in self.junctions]
         self.actions: list = []  # the env's actions, one per step (resume() replays them)
-
-    # the options, read from self.options (the one source); the timing rules from its Timing
-    timing = property(lambda self: self.options.timing)
-    tls_program = property(lambda self: self.options.tls_program)
-    penetration_rate = property(lambda self: self.options.penetration_rate)
-    sensing_range_m = property(lambda self: self.options.sensing_range_m)
-    demand_scale = property(lambda self: self.options.demand_scale)
-    sumo_args = property(lambda self: self.options.sumo_args)
-    delta_t = property(lambda self: self.timing.delta_t)
-    yellow_s = property(lambda self: self.timing.yellow_s)
-    min_green_s = property(lambda self: self.timing.min_green_s)
-    max_green_s = property(lambda self: self.timing.max_green_s)
-    episode_s = property(lambda self: self.timing.episode_s)
 
     # ------------------------------------------------------------------ the episode's start
     def _take_seed(self, seed: int | None) -> int | None:
