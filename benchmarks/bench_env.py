@@ -36,7 +36,7 @@ def plain_episode(env, route_file: str, signals: list[str] | None = None, seed: 
     `env` is a single or a network env (bench_network.py uses this too)."""
     import libsumo
 
-    tl_ids = list(getattr(env, "possible_agents", [])) or [env.intersection.tl_id]
+    tl_ids = list(env.possible_agents) if env.is_network else [env.intersection.tl_id]
     start = time.perf_counter()
     sumo.start(["-n", str(env.scene.net_file), "-r", route_file, "--begin", f"{env.begin_s:g}",
                 "--seed", str(seed), "--no-step-log", "--no-warnings", "--time-to-teleport", "-1"], owner="benchmark")
@@ -66,7 +66,7 @@ def env_episode(env, seed: int) -> float:
     rng = np.random.default_rng(seed)
     start = time.perf_counter()
     env.reset(seed=seed)
-    if hasattr(env, "possible_agents"):
+    if env.is_network:
         while env.agents:
             env.step({a: int(rng.integers(env.action_space(a).n)) for a in env.agents})
     else:

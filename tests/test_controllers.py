@@ -129,7 +129,7 @@ def test_fixed_time_follows_the_clock():
 
 def test_fixed_time_reset_computes_the_plan_of_the_env_and_checks_the_slots():
     env = SimpleNamespace(intersection=KIT, demand_ranges={"s": (300, 500), "l": (50, 150), "r": (50, 150)},
-                          mix=MIXES["homogeneous"], route_files=(), options=SimOptions())  # the env's scenario
+                          mix=MIXES["homogeneous"], streams=None, options=SimOptions())  # the env's scenario
     ft = FixedTime()
     ft.reset(env)
     assert ft.plan.cycle_s == pytest.approx(25.5)

@@ -32,7 +32,7 @@ from typing import ClassVar
 import numpy as np
 
 from .programs import actuated_program  # noqa: F401  (tsc_kit.controllers.actuated_program, as before)
-from .routes import read_streams, stream_rates
+from .routes import stream_rates
 from .scenario import CAR_SPACE_M, DEMAND_RANGES, Intersection, read_net, vehicle_types
 from .state import Snapshot
 
@@ -265,7 +265,7 @@ class FixedTime(Controller):
                 raise ValueError(f"slots_s has {len(self.slots_s)} durations but the signal has "
                                  f"{len(env.intersection.greens)} green phases.")
             return
-        self.plan = scenario_plan(env, env.intersection, route_streams(env))
+        self.plan = scenario_plan(env, env.intersection, env.streams)
 
     def slots(self) -> tuple[int, ...]:
         """The seconds of each phase in the cycle (Webster's for the kit's defaults before reset)."""
@@ -282,15 +282,6 @@ class FixedTime(Controller):
         t = (snapshot.time_s - self.offset_s) % sum(slots)
         ends = np.cumsum(slots)
         return int(np.searchsorted(ends, t, side="right"))
-
-
-def route_streams(env):
-    """The streams of the env's route files (None: the kit's generated demand, read from its ranges).
-
-    The one place a controller reads route files; the simulation parses them too (to check them), and
-    could hold its streams for the controllers instead.
-    """
-    return read_streams(env.route_files) if env.route_files else None
 
 
 def scenario_plan(env, intersection: Intersection, streams=None) -> WebsterPlan:
@@ -320,10 +311,9 @@ class GreenWave(FixedTime):
     def reset(self, env) -> None:
         super().reset(env)
         self.offset_s, scene = 0, env.scene
-        if len(scene.intersections) == 1:
+        if not env.is_network:  # one intersection: plain fixed time
             return
-        streams = route_streams(env)
-        cycles = {sum(self.slots_s) if self.slots_s else scenario_plan(env, x, streams).run_cycle_s
+        cycles = {sum(self.slots_s) if self.slots_s else scenario_plan(env, x, env.streams).run_cycle_s
                   for x in scene.intersections}  # the plan every signal runs
         if len(cycles) > 1:
             raise ValueError(f"a green wave needs one cycle at every signal; Webster gives {sorted(cycles)} s "

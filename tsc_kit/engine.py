@@ -101,7 +101,7 @@ def _actions(sc: Scenario) -> int:
 
     env = scenario_env(traffic=sc.env_traffic, **sc.env_options)
     try:
-        if not callable(env.action_space):
+        if not env.is_network:
             return int(env.action_space.n)
         return max(int(env.action_space(a).n) for a in env.possible_agents)  # the signal with the most greens
     finally:

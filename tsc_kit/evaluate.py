@@ -93,7 +93,7 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
         raise ValueError(f"jobs={jobs}: use a positive number of processes (or -1 for every core).")
     probe = scenario_env(traffic=traffic, **{**env_options, **pol.env_options})  # bad options fail here
     traffic_name = probe.traffic
-    if per_intersection and not hasattr(probe, "intersection_metrics"):
+    if per_intersection and not probe.is_network:
         probe.close()
         raise ValueError("per_intersection=True is for networks of signals (net=... or a net with several "
                          "traffic lights); this scenario has one signal, whose metrics are the table itself.")

@@ -183,8 +183,9 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
 class AgentView(ScenarioOptions):
     """One signal of a :class:`NetworkEnv` with what a controller or a policy reads from a single env:
     its ``intersection``, ``clock``, ``snapshots`` and spaces, the scenario's options (``delta_t``,
-    ``tls_program``, ...) and demand (``route_files``, ``begin_s``, ``mix``, ``demand_ranges``); and, as a
-    signal of a network (``is_network`` True), the ``network`` and ``agent_view`` of its other signals."""
+    ``tls_program``, ...), the ``scene`` and demand (``route_files``, ``streams``, ``begin_s``, ``mix``,
+    ``demand_ranges``); and, as a signal of a network (``is_network`` True), the ``network`` and
+    ``agent_view`` of its other signals."""
 
     is_network = True
 
@@ -193,7 +194,8 @@ class AgentView(ScenarioOptions):
         junction = env.by_agent[agent]
         self.intersection, self.clock = junction.intersection, junction.clock
         self.observation_space, self.action_space = env.observation_space(agent), env.action_space(agent)
-        self.options, self.route_files, self.begin_s = env.options, env.route_files, env.begin_s
+        self.options, self.scene, self.begin_s = env.options, env.scene, env.begin_s
+        self.route_files, self.streams = env.route_files, env.streams
         self.mix, self.demand_ranges = env.mix, env.demand_ranges
         self.network, self.agent_view = env.network, env.agent_view
 

@@ -122,8 +122,9 @@ def read_streams(route_files: Iterable[str | Path]) -> list[Stream]:
 
 
 def check_route_files(route_files: Sequence[str | Path], edges: set[str], begin_s: float,
-                      episode_s: float) -> None:
-    """Refuse route files that use unknown edges or send no vehicle during [begin_s, begin_s + episode_s)."""
+                      episode_s: float) -> list[Stream]:
+    """Refuse route files that use unknown edges or send no vehicle during [begin_s, begin_s + episode_s);
+    returns their streams (read once: the controllers that plan from the demand use them)."""
     streams = read_streams(route_files)
     names = ", ".join(Path(p).name for p in route_files)
     for stream in streams:
@@ -134,6 +135,7 @@ def check_route_files(route_files: Sequence[str | Path], edges: set[str], begin_
         first = min(s.begin for s in streams)
         raise ValueError(f"no vehicle of {names} departs during the episode [{begin_s:g}, {begin_s + episode_s:g}) s: "
                          f"the first departs at {first:g} s. Pass begin_s={first:g} (or a .sumocfg with its begin).")
+    return streams
 
 
 def stream_rates(streams: Sequence[Stream], pairs: Iterable[tuple[str, str]], begin_s: float,

@@ -80,9 +80,10 @@ class SignalSimulation(ScenarioOptions):
         self.mix = resolve_mix(traffic or "homogeneous")
         self.traffic = "route file" if self.route_files else traffic if isinstance(traffic, str) else \
             "homogeneous" if traffic is None else "custom"
+        self.streams = None  # the route files' demand, read once (None: the kit's generated demand)
         if self.route_files:
             edges = {e.getID() for e in read_net(self.scene.net_file).getEdges()}
-            check_route_files(self.route_files, edges, self.begin_s, self.timing.episode_s)
+            self.streams = check_route_files(self.route_files, edges, self.begin_s, self.timing.episode_s)
         self.demand_ranges = dict(options.demand_ranges or DEMAND_RANGES)
         missing = {d for _, _, d in self.scene.routes} - set(self.demand_ranges)
         if missing and not self.route_files:
