@@ -17,8 +17,8 @@ import zlib
 
 import numpy as np
 
-from .scenario import CAR_SPACE_M, HALTING_SPEED, Intersection
-from .state import Snapshot
+from .scenario import CAR_SPACE_M, Intersection
+from .state import HALTING_SPEED, Snapshot
 from .timing import SignalClock, Timing
 
 

@@ -36,7 +36,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 
 from .episode import run_episode
-from .scenario import HALTING_SPEED, NET_FILE, Intersection, read_net
+from .scenario import NET_FILE, Intersection, read_net
+from .state import HALTING_SPEED
 from .sumo import StepHook, libsumo
 
 SPEED_CMAP = "RdYlGn"  # red = stopped, green = at the speed limit

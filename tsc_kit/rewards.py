@@ -21,8 +21,9 @@ from collections.abc import Callable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .scenario import REFERENCE_MASS_KG
 from .state import Snapshot
+
+REFERENCE_MASS_KG = 1500.0  # the passenger car, the momentum reward's unit of mass
 
 Reward = Callable[[Snapshot, Snapshot], float]
 Rollouts = Mapping[str, Sequence[Snapshot]]  # rollout name -> its snapshots, the reset one first

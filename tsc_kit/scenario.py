@@ -34,8 +34,6 @@ NETS = {  # the shipped nets, each built by netconvert from plain XML sources <f
 NET_SOURCES = {"--node-files": "nod", "--edge-files": "edg", "--connection-files": "con", "--tllogic-files": "tll"}
 
 CAR_SPACE_M = 7.5  # a passenger car's length (5 m) plus its minimum gap (2.5 m)
-HALTING_SPEED = 0.1  # m/s; below it a vehicle counts as halting (SUMO's threshold)
-REFERENCE_MASS_KG = 1500.0  # the passenger car, the momentum reward's unit of mass
 
 # Arrival rate of each movement in vehicles per hour, drawn uniformly per episode, by the
 # movement's direction: s = through, l = left, r = right. Calibrated so that a good controller

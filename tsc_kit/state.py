@@ -9,11 +9,15 @@ Introduced in notebook 01.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
 import gymnasium as gym
 import numpy as np
 
-from .scenario import HALTING_SPEED, Intersection
+if TYPE_CHECKING:  # (a type only: the scenario layer sits above the Snapshot)
+    from .scenario import Intersection
+
+HALTING_SPEED = 0.1  # m/s; below it a vehicle counts as halting (SUMO's threshold)
 
 
 @dataclass(frozen=True)
