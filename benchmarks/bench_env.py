@@ -24,8 +24,8 @@ import time
 import numpy as np
 
 import tsc_kit
-from tsc_kit import sumo
-from tsc_kit.scenario import PROTECTED_LEFT
+from tsc_kit.sim import sumo
+from tsc_kit.sim.scenario import PROTECTED_LEFT
 
 
 def plain_episode(env, route_file: str, signals: list[str] | None = None, seed: int = 0,

@@ -26,7 +26,7 @@ from bench_env import env_episode, plain_episode
 from peer import available, sumo_rl_episode
 
 import tsc_kit
-from tsc_kit import sumo
+from tsc_kit.sim import sumo
 
 ROWS = ("intersection", "arterial3", "grid2x2", "netgrid4x4", "grid4x4")
 

@@ -20,8 +20,8 @@ from bench_env import env_episode, plain_episode
 from peer import sumo_rl_episode
 
 import tsc_kit
-from tsc_kit.resco_maps import MAPS
-from tsc_kit.routes import read_sumocfg
+from tsc_kit.sim.resco_maps import MAPS
+from tsc_kit.sim.routes import read_sumocfg
 
 
 def compare(name: str, repeats: int, episode_s: int) -> None:

@@ -22,9 +22,9 @@ from dataclasses import replace
 from joblib import Parallel, delayed
 
 import tsc_kit
-from tsc_kit.engine import run_cell
-from tsc_kit.experiments import PRESETS, reproduce
-from tsc_kit.study import Cell, Scenario, method
+from tsc_kit.studies.engine import run_cell
+from tsc_kit.studies.experiments import PRESETS, reproduce
+from tsc_kit.studies.study import Cell, Scenario, method
 
 
 def timed_tasks(cells: list[Cell], study, jobs: int) -> tuple[list[dict], float]:

@@ -15,7 +15,7 @@ import argparse
 from collections import Counter
 
 import tsc_kit
-from tsc_kit import sumo
+from tsc_kit.sim import sumo
 
 
 def hour(sumocfg: str, seed: int) -> str:

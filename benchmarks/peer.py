@@ -15,7 +15,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from tsc_kit import sumo
+from tsc_kit.sim import sumo
 
 
 def available() -> bool:

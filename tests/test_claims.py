@@ -1,12 +1,12 @@
-"""tsc_kit.claims: every claim holds on the paper's own tables, and the tests mean what they say."""
+"""tsc_kit.studies.claims: every claim holds on the paper's own tables, and the tests mean what they say."""
 
 import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import claims
-from tsc_kit.claims import CLAIMS, MBRF, MP, QUEUE, WAIT, check_claims
-from tsc_kit.tables import paper_stats
+from tsc_kit.reporting.tables import paper_stats
+from tsc_kit.studies import claims
+from tsc_kit.studies.claims import CLAIMS, MBRF, MP, QUEUE, WAIT, check_claims
 
 
 def stats(values: dict, metric="throughput", std=None) -> pd.DataFrame:

@@ -9,7 +9,7 @@ import pytest
 import tsc_kit.evaluate  # noqa: F401 (the module, which tsc_kit.evaluate the function hides)
 from tsc_kit import __main__ as cli
 from tsc_kit.__main__ import main
-from tsc_kit.scenario import NET_FILE, PROTECTED_LEFT
+from tsc_kit.sim.scenario import NET_FILE, PROTECTED_LEFT
 
 CFG = PROTECTED_LEFT / "protected_left.sumocfg"
 

@@ -1,12 +1,13 @@
-"""tsc_kit.emissions: per-vehicle CO2 adds up to the env's metric; CO2 per class; the mass hardly matters to SUMO."""
+"""tsc_kit.reporting.emissions: per-vehicle CO2 adds up to the env's metric; CO2 per class; the mass hardly
+matters to SUMO."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import emissions
-from tsc_kit.emissions import CLASS_COLUMNS, VehicleRecorder
+from tsc_kit.reporting import emissions
+from tsc_kit.reporting.emissions import CLASS_COLUMNS, VehicleRecorder
 
 SHORT = {"episode_s": 200}
 
@@ -81,7 +82,7 @@ def test_the_mass_changes_the_reward_but_not_the_traffic():
 def test_recorder_needs_a_simulation():
     import libsumo
 
-    from tsc_kit import sumo
+    from tsc_kit.sim import sumo
 
     sumo.close()
     assert not libsumo.simulation.isLoaded()

@@ -13,8 +13,8 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import tsc_kit
-from tsc_kit import sumo
-from tsc_kit.scenario import NET_FILE, Intersection
+from tsc_kit.sim import sumo
+from tsc_kit.sim.scenario import NET_FILE, Intersection
 from tsc_kit.state import observation_space
 
 
@@ -308,7 +308,7 @@ def test_the_libsumo_fast_path_is_in_use_and_agrees_with_the_public_api():
     import libsumo
 
     raw = sumo.fast()
-    assert raw is libsumo._libsumo, "libsumo changed: tsc_kit.sumo.fast() falls back to the slow public API"
+    assert raw is libsumo._libsumo, "libsumo changed: tsc_kit.sim.sumo.fast() falls back to the slow public API"
     env = tsc_kit.make_env(episode_s=50)
     env.reset(seed=1)
     for _ in range(6):

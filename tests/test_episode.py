@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 import tsc_kit
-from tsc_kit import sumo
 from tsc_kit.episode import ControllerPolicy, FunctionPolicy, ModelPolicy, Policy, as_policy
-from tsc_kit.render import FrameRecorder
+from tsc_kit.reporting.render import FrameRecorder
+from tsc_kit.sim import sumo
 
 SHORT = {"episode_s": 60}
 

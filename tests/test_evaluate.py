@@ -6,11 +6,11 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import sumo
 from tsc_kit.__main__ import main
 from tsc_kit.evaluate import evaluate
-from tsc_kit.metrics import METRICS
-from tsc_kit.tables import markdown_table, paper_table, summary_stats, summary_table
+from tsc_kit.reporting.tables import markdown_table, paper_table, summary_stats, summary_table
+from tsc_kit.sim import sumo
+from tsc_kit.sim.metrics import METRICS
 
 SEEDS = tsc_kit.EVAL_SEEDS[:2]
 SHORT = {"episode_s": 150}  # short episodes keep the file fast
@@ -175,7 +175,7 @@ def test_plot_all_series_has_the_papers_five_figures():
 
 
 def test_every_figure_has_one_legend_and_one_colour_per_method():
-    from tsc_kit.tables import STYLES
+    from tsc_kit.reporting.tables import STYLES
 
     fig = tsc_kit.plot_all_series(fake_curves())
     assert len(fig.legends) == 1 and not [ax for ax in fig.axes if ax.get_legend()]
@@ -201,7 +201,7 @@ def test_identical_curves_share_one_marked_line_and_bands_stay_above_zero():
 
 
 def test_paired_differences_to_a_reference():
-    from tsc_kit.plots import paired_differences, plot_differences
+    from tsc_kit.reporting.plots import paired_differences, plot_differences
 
     rows = pd.DataFrame({"method": ["max-pressure"] * 2 + ["dqn-momentum"] * 4, "eval_seed": [1, 2, 1, 2, 1, 2],
                          "train_seed": [None, None, 0, 0, 1, 1], "co2_g": [100.0, 200.0, 99.0, 198.0, 101.0, 196.0]})

@@ -7,9 +7,11 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import exercises as ex
-from tsc_kit import render, rewards, shipped
-from tsc_kit.tables import seed_stats
+from tsc_kit import rewards
+from tsc_kit.classroom import exercises as ex
+from tsc_kit.reporting import render
+from tsc_kit.reporting.tables import seed_stats
+from tsc_kit.studies import shipped
 
 
 def says(capsys, result, expected):
@@ -37,7 +39,7 @@ def rollouts():
 @pytest.fixture(scope="module")
 def resco_summary():
     """The shipped RESCO summary (lesson 09): the checks' answers are computed from it, whatever it holds."""
-    from tsc_kit.paths import SHIPPED_RESCO
+    from tsc_kit.sim.paths import SHIPPED_RESCO
 
     return pd.read_csv(SHIPPED_RESCO / "summary.csv")
 
@@ -180,7 +182,7 @@ class TestLessons:
         assert "0.05" not in capsys.readouterr().out
 
     def test_lesson06_heavier_demand(self, capsys):
-        from tsc_kit.scenario import DEMAND_RANGES
+        from tsc_kit.sim.scenario import DEMAND_RANGES
 
         differ = pd.DataFrame({"sensing": ["whole lane", 50], "waiting_time_s": [9.0, 11.0]})
         same = differ.assign(waiting_time_s=[9.0, 9.0])
@@ -197,7 +199,7 @@ class TestLessons:
         says(capsys, ex.lesson06_heavier_demand(heavy, same, False), True)
 
     def test_lesson06_heavier_demand_hints_do_not_give_the_answer(self, capsys):
-        from tsc_kit.scenario import DEMAND_RANGES
+        from tsc_kit.sim.scenario import DEMAND_RANGES
 
         table = pd.DataFrame({"sensing": ["whole lane", 50], "waiting_time_s": [9.0, 11.0]})
         ex.lesson06_heavier_demand(dict(DEMAND_RANGES), table, None)
@@ -206,7 +208,7 @@ class TestLessons:
         assert "(500, 700)" not in out and "matters = True" not in out
 
     def test_lesson06_own_config(self, capsys, tmp_path):
-        from tsc_kit.scenario import PROTECTED_LEFT
+        from tsc_kit.sim.scenario import PROTECTED_LEFT
 
         cfg = PROTECTED_LEFT / "protected_left.sumocfg"
         env = tsc_kit.make_env(sumocfg=cfg)
@@ -251,12 +253,12 @@ class TestLessons:
         assert "separated at x1.6" in capsys.readouterr().out
 
     def test_lesson07_own_sweep(self, capsys, tmp_path, monkeypatch):
-        import tsc_kit.paths
-        from tsc_kit.paths import SHIPPED_REGIMES
+        import tsc_kit.sim.paths
+        from tsc_kit.sim.paths import SHIPPED_REGIMES
 
         root, lessons = tmp_path / "kit", tmp_path / "kit" / "notebooks"
         lessons.mkdir(parents=True)
-        monkeypatch.setattr(tsc_kit.paths, "PACKAGE", root / "tsc_kit")  # the kit's root: tmp_path/kit
+        monkeypatch.setattr(tsc_kit.sim.paths, "PACKAGE", root / "tsc_kit")  # the kit's root: tmp_path/kit
         monkeypatch.chdir(lessons)  # the kernel runs where the lesson is
         says(capsys, ex.lesson07_own_sweep(None), False)
         says(capsys, ex.lesson07_own_sweep(42), False)
@@ -323,7 +325,7 @@ class TestLessons:
         says(capsys, ex.lesson08_grid_agent("GRID2x2", results, grid, np.False_), True)
 
     def test_lesson09_lowest_delay(self, capsys, resco_summary):
-        from tsc_kit.resco import CONTROLLERS
+        from tsc_kit.studies.resco import CONTROLLERS
 
         table = resco_summary
         for the_map in table["map"].unique():

@@ -9,7 +9,8 @@ import pytest
 
 import tsc_kit
 from tsc_kit.__main__ import main
-from tsc_kit.experiments import (
+from tsc_kit.reporting.tables import seed_table
+from tsc_kit.studies.experiments import (
     CSV_COLUMNS,
     GRID_CONTROLLERS,
     PRESETS,
@@ -18,7 +19,6 @@ from tsc_kit.experiments import (
     grid_methods,
     reproduce,
 )
-from tsc_kit.tables import seed_table
 
 SHIPPED = Path(__file__).resolve().parent.parent / "results" / "paper"
 
@@ -110,7 +110,7 @@ def test_unknown_names_list_the_valid_ones(capsys):
 
 
 def test_a_folder_with_a_reproduction_is_refused_unless_forced(tmp_path, capsys):
-    from tsc_kit.paths import SHIPPED_RESULTS
+    from tsc_kit.sim.paths import SHIPPED_RESULTS
 
     before = {p: p.stat().st_mtime for p in SHIPPED_RESULTS.iterdir()}
     with pytest.raises(FileExistsError, match="the results the kit ships.*--force"):

@@ -9,13 +9,13 @@ import pytest
 import torch
 
 import tsc_kit
-from tsc_kit import resco
-from tsc_kit.engine import run_study
 from tsc_kit.independent import IndependentModels, _Lockstep, _signal_env, run_lockstep, train_independent
-from tsc_kit.metrics import METRICS
 from tsc_kit.network import shared_policy_env
-from tsc_kit.scenario import NET_FILE
-from tsc_kit.study import ConstantAction, Scenario, Study, checkpoint_path
+from tsc_kit.sim.metrics import METRICS
+from tsc_kit.sim.scenario import NET_FILE
+from tsc_kit.studies import resco
+from tsc_kit.studies.engine import run_study
+from tsc_kit.studies.study import ConstantAction, Scenario, Study, checkpoint_path
 from tsc_kit.train import TABLE_I, _normalized
 
 SEEDS = tsc_kit.EVAL_SEEDS[:2]

@@ -21,7 +21,7 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import tables
+from tsc_kit.reporting import tables
 
 ROOT = Path(__file__).resolve().parent.parent
 LESSONS = sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))

@@ -92,8 +92,9 @@ def test_delay_counts_every_vehicle_due_and_matches_tripinfo(tmp_path):
 
 # ----------------------------------------------------------------------------- the registry
 def test_every_metric_column_has_one_entry_and_the_old_constants_follow_it():
-    from tsc_kit import plots, regimes, report, tables
-    from tsc_kit.metrics import METRIC_INFO, PAPER_METRICS, info
+    from tsc_kit.reporting import plots, tables
+    from tsc_kit.sim.metrics import METRIC_INFO, PAPER_METRICS, info
+    from tsc_kit.studies import regimes, report
 
     assert set(tsc_kit.METRICS) | {"co2_per_trip_g"} == set(METRIC_INFO)
     assert all(name == m.name for name, m in METRIC_INFO.items())
@@ -104,14 +105,14 @@ def test_every_metric_column_has_one_entry_and_the_old_constants_follow_it():
     assert [m for m in METRIC_INFO if METRIC_INFO[m].larger_better] == ["throughput"]
     assert {m for m in METRIC_INFO if METRIC_INFO[m].backlog_blind} == {"co2_g", "co2_per_trip_g", "throughput"}
     assert regimes.MAP_METRICS["throughput"] == ("throughput (vehicles)", True)
-    assert set(report.COLUMNS) <= set(METRIC_INFO) and report.with_per_trip is tsc_kit.metrics.with_derived
-    assert info("unknown") == tsc_kit.metrics.Metric("unknown", "unknown")  # named by itself, 1 decimal, smaller
+    assert set(report.COLUMNS) <= set(METRIC_INFO) and report.with_per_trip is tsc_kit.sim.metrics.with_derived
+    assert info("unknown") == tsc_kit.sim.metrics.Metric("unknown", "unknown")  # named by itself, 1 decimal, smaller
 
 
 def test_co2_per_trip_is_derived_once_and_none_without_a_completed_trip():
     import pandas as pd
 
-    from tsc_kit.metrics import with_derived
+    from tsc_kit.sim.metrics import with_derived
 
     rows = pd.DataFrame({"co2_g": [1000.0, 500.0], "throughput": [10, 0]})
     out = with_derived(rows)

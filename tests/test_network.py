@@ -10,15 +10,15 @@ import pytest
 from pettingzoo.test import parallel_api_test
 
 import tsc_kit
-from tsc_kit import paths, scenario
 from tsc_kit.__main__ import main
-from tsc_kit.engine import run_cell
 from tsc_kit.episode import as_policy, per_signal
 from tsc_kit.network import NETWORKS, make_network_env, shared_policy_env
-from tsc_kit.network_study import network_study, run, write_tables
-from tsc_kit.scenario import NET_FILE, Network, write_demand
-from tsc_kit.study import Cell, load_study
-from tsc_kit.sumo import binary
+from tsc_kit.sim import paths, scenario
+from tsc_kit.sim.scenario import NET_FILE, Network, write_demand
+from tsc_kit.sim.sumo import binary
+from tsc_kit.studies.engine import run_cell
+from tsc_kit.studies.network_study import network_study, run, write_tables
+from tsc_kit.studies.study import Cell, load_study
 
 SEEDS = [1_000_000, 1_000_001]
 slow = pytest.mark.slow
@@ -312,7 +312,7 @@ def test_a_shipped_shared_agent_re_evaluates_exactly_or_is_retrained_within_the_
     which differs from CPU to CPU: the retrained agent must learn and land within the shipped agents' range."""
     folder, study, rows = shipped(net)
     agent = next(c for c in study.cells() if c.method.name == "dqn-momentum" and c.scenario.traffic == "homogeneous")
-    path = tsc_kit.study.checkpoint_path(folder, agent.scenario, agent.method.name, agent.train_seed)
+    path = tsc_kit.studies.study.checkpoint_path(folder, agent.scenario, agent.method.name, agent.train_seed)
     mine = rows[(rows["method"] == "dqn-momentum") & (rows["traffic"] == "homogeneous")]
     if path.is_file():
         fresh = tsc_kit.evaluate(path, "homogeneous", seeds=list(study.eval_seeds[:2]),

@@ -75,6 +75,6 @@ def test_a_solution_notebook_has_a_title_links_its_lesson_and_asserts_its_checks
     lesson_code = "\n".join(c.source for c in nbformat.read(FOLDER / lesson, as_version=4).cells
                             if c.cell_type == "code")
     checks = sorted(set(re.findall(r"exercises\.(lesson\d\d_\w+)\(", lesson_code)))
-    assert checks, f"{lesson}: its exercise cells call no check of tsc_kit.exercises"
+    assert checks, f"{lesson}: its exercise cells call no check of tsc_kit.classroom.exercises"
     asserted = set(re.findall(r"assert exercises\.(lesson\d\d_\w+)\(", code))
     assert asserted == set(checks), f"{path.name}: assert every check of its lesson: {checks}"

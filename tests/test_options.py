@@ -10,10 +10,11 @@ import gymnasium as gym
 import pytest
 
 import tsc_kit
-from tsc_kit import SimOptions, sumo
+from tsc_kit import SimOptions
 from tsc_kit.env import ENV_KEYWORDS, EPISODE_KEYWORDS, NETWORK_KEYWORDS
-from tsc_kit.resco_maps import MAPS
-from tsc_kit.scenario import NET_FILE
+from tsc_kit.sim import sumo
+from tsc_kit.sim.resco_maps import MAPS
+from tsc_kit.sim.scenario import NET_FILE
 
 FIELDS = tuple(f.name for f in dataclasses.fields(SimOptions))
 
@@ -137,7 +138,7 @@ def test_the_env_reads_its_options_from_one_place():
     for name in ("tls_program", "penetration_rate", "sensing_range_m", "demand_scale", "sumo_args"):
         assert getattr(env, name) == getattr(env.options, name)
     assert all(j.tls_program == "actuated" and j.penetration_rate == 0.5 for j in env.junctions)
-    assert env.begin_s == 0.0 and env.route_files == () and env.demand_ranges == tsc_kit.scenario.DEMAND_RANGES
+    assert env.begin_s == 0.0 and env.route_files == () and env.demand_ranges == tsc_kit.sim.scenario.DEMAND_RANGES
 
 
 @pytest.mark.skipif(importlib.util.find_spec("sumo_rl") is None, reason="RESCO's maps come with the resco extra")

@@ -75,7 +75,7 @@ def unpacked(wheel, tmp_path_factory) -> Path:
 @slow
 def test_wheel_carries_assets_and_results_but_not_figures(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
-    for needed in ("tsc_kit/__init__.py", "tsc_kit/paths.py", "tsc_kit/sumo_assets/intersection.net.xml",
+    for needed in ("tsc_kit/__init__.py", "tsc_kit/sim/paths.py", "tsc_kit/sumo_assets/intersection.net.xml",
                    "tsc_kit/sumo_assets/vtypes.xml", "tsc_kit/sumo_assets/src/intersection.nod.xml",
                    "tsc_kit/results/paper/homogeneous.csv", "tsc_kit/results/paper/run.json",
                    "tsc_kit/results/paper/series_homogeneous.csv.gz", "tsc_kit/results/paper/tables.md",
@@ -109,7 +109,8 @@ def test_unpacked_wheel_runs_an_episode_and_reads_the_shipped_results(unpacked, 
         from pathlib import Path
 
         import tsc_kit
-        from tsc_kit import paths, shipped
+        from tsc_kit.sim import paths
+        from tsc_kit.studies import shipped
 
         inside = Path({str(unpacked)!r}).resolve()
         assert Path(tsc_kit.__file__).resolve().is_relative_to(inside), tsc_kit.__file__

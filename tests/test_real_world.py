@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 import tsc_kit
-from tsc_kit import sumo
-from tsc_kit.routes import Stream, read_streams, stream_rates
-from tsc_kit.scenario import NET_FILE, PROTECTED_LEFT
+from tsc_kit.sim import sumo
+from tsc_kit.sim.routes import Stream, read_streams, stream_rates
+from tsc_kit.sim.scenario import NET_FILE, PROTECTED_LEFT
 
 CFG = PROTECTED_LEFT / "protected_left.sumocfg"
 ROUTES = PROTECTED_LEFT / "protected_left.rou.xml"

@@ -7,13 +7,14 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-import tsc_kit.study
-from tsc_kit import regimes, tables
+import tsc_kit.studies.study
 from tsc_kit.__main__ import main
-from tsc_kit.regimes import SWEEP_PRESETS, collapse_study, load_regimes, sweep
+from tsc_kit.reporting import tables
+from tsc_kit.studies import regimes
+from tsc_kit.studies.regimes import SWEEP_PRESETS, collapse_study, load_regimes, sweep
 
-SHIPPED = tsc_kit.paths.SHIPPED_REGIMES
-COLLAPSE = tsc_kit.paths.SHIPPED_COLLAPSE
+SHIPPED = tsc_kit.sim.paths.SHIPPED_REGIMES
+COLLAPSE = tsc_kit.sim.paths.SHIPPED_COLLAPSE
 
 
 def test_the_full_preset_is_the_issues_study():
@@ -75,11 +76,11 @@ def test_the_regime_map_uses_learned_agents_only():
 ])
 def test_a_shipped_checkpoint_re_evaluates_to_its_rows_exactly(folder, episodes):
     """Evaluating a saved agent is deterministic on any CPU: exact regeneration is promised for it."""
-    study = tsc_kit.study.load_study(folder)
+    study = tsc_kit.studies.study.load_study(folder)
     rows = pd.read_csv(folder / f"{study.name}.csv").astype({"train_seed": "Int64"})
     agent = rows[rows["train_seed"].notna()].iloc[-1]
     scenario = next(s for s in study.scenarios if np.isclose(s.demand_scale, agent["demand_scale"]))
-    path = tsc_kit.study.checkpoint_path(folder, scenario, agent["method"], int(agent["train_seed"]))
+    path = tsc_kit.studies.study.checkpoint_path(folder, scenario, agent["method"], int(agent["train_seed"]))
     mine = rows[(rows["method"] == agent["method"]) & (rows["train_seed"] == agent["train_seed"])
                 & np.isclose(rows["demand_scale"], agent["demand_scale"])].iloc[:episodes]
     again = tsc_kit.evaluate(path, scenario.traffic, seeds=list(mine["eval_seed"]), **scenario.env_options).rows

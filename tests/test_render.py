@@ -1,4 +1,4 @@
-"""The drawing, the frame recorder, the animation and the signal timeline (tsc_kit.render)."""
+"""The drawing, the frame recorder, the animation and the signal timeline (tsc_kit.reporting.render)."""
 
 import re
 
@@ -11,9 +11,9 @@ from matplotlib.colors import to_hex
 from matplotlib.figure import Figure
 
 import tsc_kit
-from tsc_kit import render
 from tsc_kit.network import make_network_env, network_file
-from tsc_kit.scenario import Intersection
+from tsc_kit.reporting import render
+from tsc_kit.sim.scenario import Intersection
 
 matplotlib.use("Agg")
 X = Intersection.from_net()

@@ -8,8 +8,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tsc_kit import report, stats
-from tsc_kit.metrics import METRICS
+from tsc_kit.reporting import stats
+from tsc_kit.sim.metrics import METRICS
+from tsc_kit.studies import report
 
 ROOT = Path(__file__).resolve().parent.parent
 STUDIES = {  # every shipped study folder, written by the engine
@@ -101,7 +102,7 @@ def test_every_separated_pair_stays_separated_under_a_two_stage_bootstrap(name):
 
 @pytest.mark.parametrize("name", studies(SHIPPED, fast=[n for n in SHIPPED if n not in LARGE]))
 def test_no_agent_that_plays_a_constant_or_its_start_is_marked_learned(name):
-    """Independently of tsc_kit.engine.learned: match every agent's rows against the checks by merging."""
+    """Independently of tsc_kit.studies.engine.learned: match every agent's rows against the checks by merging."""
     folder = SHIPPED[name]
     study, rows, agents = report.load(folder)
     checks = pd.read_csv(folder / "checks.csv", dtype={"net": str}).astype({"train_seed": "Int64"})

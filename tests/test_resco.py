@@ -8,11 +8,11 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import resco
 from tsc_kit.controllers import webster_plan
 from tsc_kit.network import shared_policy_env
-from tsc_kit.paths import SHIPPED_RESCO
-from tsc_kit.scenario import Intersection
+from tsc_kit.sim.paths import SHIPPED_RESCO
+from tsc_kit.sim.scenario import Intersection
+from tsc_kit.studies import resco
 
 SHORT = 120  # seconds: enough for every controller to act on every map
 

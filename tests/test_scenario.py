@@ -6,8 +6,8 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from tsc_kit import scenario
-from tsc_kit.scenario import Intersection, draw_rates, resolve_mix, write_demand
+from tsc_kit.sim import scenario
+from tsc_kit.sim.scenario import Intersection, draw_rates, resolve_mix, write_demand
 
 
 def without_header(text: str) -> str:

@@ -1,4 +1,4 @@
-"""tsc_kit.shipped: the reproduction folder is found from the package, or from $TSC_KIT_RESULTS."""
+"""tsc_kit.studies.shipped: the reproduction folder is found from the package, or from $TSC_KIT_RESULTS."""
 
 import json
 
@@ -6,10 +6,10 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import shipped
-from tsc_kit.experiments import CSV_COLUMNS
-from tsc_kit.paths import PACKAGE
-from tsc_kit.tables import format_stats, seed_stats, seed_table
+from tsc_kit.reporting.tables import format_stats, seed_stats, seed_table
+from tsc_kit.sim.paths import PACKAGE
+from tsc_kit.studies import shipped
+from tsc_kit.studies.experiments import CSV_COLUMNS
 
 
 @pytest.fixture()
@@ -36,7 +36,7 @@ def test_default_is_the_repository_folder_not_the_working_directory(monkeypatch,
     monkeypatch.delenv(shipped.ENV_VAR, raising=False)
     monkeypatch.chdir(tmp_path)
     assert shipped.results_dir(check=False) == (PACKAGE.parent / "results" / "paper").resolve()
-    assert (PACKAGE.parent / "tsc_kit" / "shipped.py").is_file()
+    assert (PACKAGE.parent / "tsc_kit" / "studies" / "shipped.py").is_file()
 
 
 def test_environment_variable_and_argument_override(monkeypatch, fake, tmp_path):

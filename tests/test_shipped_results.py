@@ -3,7 +3,7 @@
 Regression checks that used to sit in lessons 03-05: the shipped checkpoints re-evaluate to the
 shipped CSVs row for row, their CO2 per vehicle class adds up to the shipped ``co2_g``, and the
 shipped ``tables.md`` is the tables made from the CSVs. Seeds, preset and files come from
-``run.json`` through :mod:`tsc_kit.shipped`.
+``run.json`` through :mod:`tsc_kit.studies.shipped`.
 """
 
 import numpy as np
@@ -11,9 +11,10 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import emissions, shipped
-from tsc_kit.experiments import GRID_CONTROLLERS, TRAFFICS, grid_methods
-from tsc_kit.tables import markdown_table, paper_table, seed_table, summary_table
+from tsc_kit.reporting import emissions
+from tsc_kit.reporting.tables import markdown_table, paper_table, seed_table, summary_table
+from tsc_kit.studies import shipped
+from tsc_kit.studies.experiments import GRID_CONTROLLERS, TRAFFICS, grid_methods
 
 SHIPPED_COLUMNS = pd.read_csv(shipped.results_dir() / "homogeneous.csv", nrows=0).columns
 METRICS = [m for m in tsc_kit.METRICS if m in SHIPPED_COLUMNS]  # the metrics the shipped run recorded
@@ -113,7 +114,7 @@ def test_the_shipped_intervals_are_made_from_the_shipped_csvs(tmp_path):
     """results/paper/intervals.md: Tables I and II with 95 % intervals, regenerated from the CSVs."""
     import shutil
 
-    from tsc_kit.experiments import write_intervals
+    from tsc_kit.studies.experiments import write_intervals
 
     for traffic in TRAFFICS:
         shutil.copy(shipped.results_dir() / f"{traffic}.csv", tmp_path)

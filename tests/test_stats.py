@@ -1,10 +1,10 @@
-"""tsc_kit.stats: intervals over training seeds and demands, and that they cover at the kit's sizes."""
+"""tsc_kit.reporting.stats: intervals over training seeds and demands, and that they cover at the kit's sizes."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from tsc_kit.stats import (
+from tsc_kit.reporting.stats import (
     _random_effects,
     difference_interval,
     mean_interval,

@@ -7,11 +7,11 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit import engine
-from tsc_kit import study as declared
-from tsc_kit.engine import learned, run_study
-from tsc_kit.metrics import METRICS
-from tsc_kit.study import ConstantAction, Method, Scenario, Study, grid
+from tsc_kit.sim.metrics import METRICS
+from tsc_kit.studies import engine
+from tsc_kit.studies import study as declared
+from tsc_kit.studies.engine import learned, run_study
+from tsc_kit.studies.study import ConstantAction, Method, Scenario, Study, grid
 
 SEEDS = tsc_kit.EVAL_SEEDS[:2]
 

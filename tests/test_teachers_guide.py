@@ -12,10 +12,10 @@ import nbformat
 import pytest
 
 import tsc_kit
-from tsc_kit import experiments, regimes, shipped
 from tsc_kit.network import NETWORKS
-from tsc_kit.paths import SHIPPED_REGIMES, SHIPPED_RESULTS
-from tsc_kit.scenario import PROTECTED_LEFT
+from tsc_kit.sim.paths import SHIPPED_REGIMES, SHIPPED_RESULTS
+from tsc_kit.sim.scenario import PROTECTED_LEFT
+from tsc_kit.studies import experiments, regimes, shipped
 
 ROOT = Path(__file__).resolve().parent.parent
 GUIDE = ROOT / "notebooks" / "README.md"
@@ -168,7 +168,7 @@ def test_lesson_09s_entry_quotes_the_shipped_resco_delays():
     """The guide's lesson-09 entry quotes shipped delays; a regenerated summary that changes them fails here."""
     import pandas as pd
 
-    from tsc_kit.paths import SHIPPED_RESCO
+    from tsc_kit.sim.paths import SHIPPED_RESCO
 
     guide = (Path(__file__).parent.parent / "notebooks" / "README.md").read_text()
     summary = pd.read_csv(SHIPPED_RESCO / "summary.csv").set_index(["map", "method"])["delay_s"]

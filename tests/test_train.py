@@ -5,7 +5,7 @@ import pytest
 import torch
 
 import tsc_kit
-from tsc_kit.metrics import METRICS
+from tsc_kit.sim.metrics import METRICS
 from tsc_kit.train import TABLE_I, train_dqn
 
 SHORT = {"episode_s": 100}  # 20 decisions per episode keep the file fast

@@ -1,4 +1,4 @@
-"""The functions behind the widgets (tsc_kit.widgets): ipywidgets swallows callback errors, tests do not."""
+"""The functions behind the widgets (tsc_kit.classroom.widgets): ipywidgets swallows callback errors, tests do not."""
 
 import ipywidgets
 import matplotlib
@@ -6,7 +6,9 @@ import pytest
 from matplotlib.figure import Figure
 
 import tsc_kit
-from tsc_kit import render, rewards, widgets
+from tsc_kit import rewards
+from tsc_kit.classroom import widgets
+from tsc_kit.reporting import render
 
 matplotlib.use("Agg")
 
@@ -103,7 +105,7 @@ def test_manual_step_after_a_takeover_goes_on_with_its_own_episode():
     other = takeover()
     last = widgets.manual_step(env, 1)  # no SimulationTakenOver: the episode is replayed, then stepped
     assert last["time_s"] == 15 and env.actions == [0, 1, 1] and env.rewards == expected
-    with pytest.raises(tsc_kit.sumo.SimulationTakenOver):
+    with pytest.raises(tsc_kit.sim.sumo.SimulationTakenOver):
         other.step(0)  # now the other one was taken over (and may resume in turn)
     env.close()
 

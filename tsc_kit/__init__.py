@@ -5,22 +5,23 @@
 
 import gymnasium as gym
 
+from . import _moved  # noqa: F401  (the old module names, for one release)
 from .controllers import CONTROLLERS, Controller, make_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
 from .episode import as_policy, load_model, run_episode
 from .evaluate import Evaluation, evaluate
-from .experiments import PRESETS, reproduce
 from .independent import IndependentModels, train_independent
-from .metrics import METRICS
 from .network import NETWORKS, NetworkEnv, make_network_env
 from .options import SimOptions
-from .plots import plot_all_series, plot_differences, plot_series
-from .render import FrameRecorder, animate_episode, draw_intersection, draw_network, record_episode
-from .resco_maps import resco_scenario
+from .reporting.plots import plot_all_series, plot_differences, plot_series
+from .reporting.render import FrameRecorder, animate_episode, draw_intersection, draw_network, record_episode
+from .reporting.tables import LABELS, markdown_table, paper_table, seed_table, summary_stats, summary_table
 from .rewards import REWARDS, combine, score, score_table
-from .scenario import MIXES, Intersection
+from .sim.metrics import METRICS
+from .sim.resco_maps import resco_scenario
+from .sim.scenario import MIXES, Intersection
 from .state import Snapshot, observe
-from .tables import LABELS, markdown_table, paper_table, seed_table, summary_stats, summary_table
+from .studies.experiments import PRESETS, reproduce
 from .timing import SignalClock, Timing
 from .train import ALGO_DEFAULTS, TABLE_I, plot_learning_curves, train_agent, train_dqn, train_network
 

@@ -23,14 +23,14 @@ from pathlib import Path
 
 from .controllers import CONTROLLERS
 from .env import EVAL_SEEDS
-from .experiments import add_reproduce
-from .network_study import add_network
-from .paths import PACKAGE
-from .regimes import add_sweep
-from .resco import add_resco
-from .resco_maps import MAPS as RESCO_MAPS
-from .resco_maps import resco_scenario
-from .scenario import MIXES
+from .sim.paths import PACKAGE
+from .sim.resco_maps import MAPS as RESCO_MAPS
+from .sim.resco_maps import resco_scenario
+from .sim.scenario import MIXES
+from .studies.experiments import add_reproduce
+from .studies.network_study import add_network
+from .studies.regimes import add_sweep
+from .studies.resco import add_resco
 
 CLUSTER_EXTRA = "pip install 'tsc_kit[cluster]'"  # Dask and distributed, for --scheduler
 LESSONS = PACKAGE.parent / "notebooks"  # the lessons, in a clone of the kit
@@ -149,7 +149,7 @@ def run_evaluate(args: argparse.Namespace) -> int:
     import pandas as pd
 
     from .evaluate import evaluate
-    from .tables import markdown_table, summary_table
+    from .reporting.tables import markdown_table, summary_table
 
     where = check_evaluate(args)  # every name is checked before any simulation starts
     if args.episode_s is not None or "episode_s" not in where:

@@ -18,8 +18,8 @@ from collections.abc import Callable
 import gymnasium as gym
 
 from .options import OPTION_KEYWORDS, SimOptions, check_keywords, sim_options
-from .scenario import NET_FILE, Intersection
-from .simulation import TRAIN_SEEDS_BELOW, SignalSimulation
+from .sim.scenario import NET_FILE, Intersection
+from .sim.simulation import TRAIN_SEEDS_BELOW, SignalSimulation
 from .state import observation_space
 
 EVAL_SEEDS = tuple(range(TRAIN_SEEDS_BELOW, TRAIN_SEEDS_BELOW + 10))  # disjoint from training

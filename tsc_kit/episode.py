@@ -250,7 +250,7 @@ def is_network(env_options: dict) -> bool:
     """True if the scenario of `env_options` has several signals (``net=``, or a net file or .sumocfg
     with more than one traffic light): it runs as a network env."""
     from .network import count_signals
-    from .routes import read_sumocfg
+    from .sim.routes import read_sumocfg
 
     if env_options.get("net") is not None:
         return True

@@ -22,7 +22,7 @@ import pandas as pd
 
 from .env import EPISODE_KEYWORDS, EVAL_SEEDS, NETWORK_KEYWORDS, check_keywords
 from .episode import Policy, as_policy, is_network, policy_env, run_episode, scenario_env
-from .metrics import METRICS
+from .sim.metrics import METRICS
 
 SERIES_COLUMNS = ("time_s", "queue_length", "waiting_time_s", "throughput", "travel_time_s", "co2_g")
 

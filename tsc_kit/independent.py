@@ -34,8 +34,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .metrics import METRICS
 from .models import PER_SIGNAL, IndependentModels, is_models_folder  # noqa: F401  (re-exported)
+from .sim.metrics import METRICS
 from .train import (
     _SET_BY_TRAIN_DQN,
     CURVE_SEEDS,

@@ -28,8 +28,8 @@ from pettingzoo import ParallelEnv
 
 from .env import ENV_KEYWORDS, NETWORK_KEYWORDS
 from .options import SimOptions, check_keywords, sim_options
-from .scenario import NETS, Network, read_net
-from .simulation import ScenarioOptions, SignalSimulation
+from .sim.scenario import NETS, Network, read_net
+from .sim.simulation import ScenarioOptions, SignalSimulation
 from .state import Snapshot, observation_space, observe
 
 NETWORKS = {name: NETS[name] / f"{name}.net.xml" for name in ("arterial3", "grid2x2")}  # the shipped networks

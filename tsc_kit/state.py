@@ -9,13 +9,9 @@ Introduced in notebook 01.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING
 
 import gymnasium as gym
 import numpy as np
-
-if TYPE_CHECKING:  # (a type only: the scenario layer sits above the Snapshot)
-    from .scenario import Intersection
 
 HALTING_SPEED = 0.1  # m/s; below it a vehicle counts as halting (SUMO's threshold)
 
@@ -93,8 +89,9 @@ def observe(snapshot: Snapshot) -> np.ndarray:
     return obs
 
 
-def observation_space(intersection: Intersection) -> gym.spaces.Box:
-    """The space of :func:`observe`'s observations at `intersection` (both environments build theirs here)."""
+def observation_space(intersection) -> gym.spaces.Box:
+    """The space of :func:`observe`'s observations at `intersection` (a :class:`tsc_kit.Intersection`; both
+    environments build theirs here)."""
     n_green, n_lanes = len(intersection.greens), len(intersection.in_lanes)
     return gym.spaces.Box(0.0, 1.0, (n_green + 1 + 2 * n_lanes,), np.float32)
 

@@ -42,9 +42,9 @@ import pandas as pd
 
 from .env import EPISODE_KEYWORDS, EVAL_SEEDS, NETWORK_KEYWORDS, check_keywords, make_env
 from .episode import is_network
-from .metrics import METRICS
 from .models import NOT_SAVED
 from .models import torch_threads as _torch_threads  # (independent and engine import it from here)
+from .sim.metrics import METRICS
 
 TABLE_I = {
     "learning_rate": 1e-3,
@@ -317,8 +317,8 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
     """
     import matplotlib.pyplot as plt
 
-    from .plots import draw_lines, figure_legend
-    from .tables import TABLE_COLUMNS
+    from .reporting.plots import draw_lines, figure_legend
+    from .reporting.tables import TABLE_COLUMNS
 
     headers = {column: header for column, header, *_ in TABLE_COLUMNS}
     metrics = [m for m in headers if m in curves] if metrics is None else list(metrics)

@@ -1,8 +1,11 @@
-import json, shutil, sys
+import json
+import shutil
+import sys
 from pathlib import Path
-from tsc_kit.engine import write_results
-from tsc_kit.network_study import network_study, write_tables
-from tsc_kit.report import write_report
+
+from tsc_kit.studies.engine import write_results
+from tsc_kit.studies.network_study import network_study, write_tables
+from tsc_kit.studies.report import write_report
 
 WALL = {"arterial3": 765.0, "grid2x2": 491.0}  # the original runs' wall time (their study.log)
 for net in sys.argv[1:]:

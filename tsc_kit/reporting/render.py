@@ -35,10 +35,10 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 
-from .episode import run_episode
-from .scenario import NET_FILE, Intersection, read_net
-from .state import HALTING_SPEED
-from .sumo import StepHook, libsumo
+from ..episode import run_episode
+from ..sim.scenario import NET_FILE, Intersection, read_net
+from ..sim.sumo import StepHook, libsumo
+from ..state import HALTING_SPEED
 
 SPEED_CMAP = "RdYlGn"  # red = stopped, green = at the speed limit
 MAX_SPEED = 13.89  # m/s, the arms' speed limit (50 km/h): the top of the colour scale

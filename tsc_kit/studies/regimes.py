@@ -20,14 +20,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..env import EVAL_SEEDS
+from ..reporting.stats import difference_interval
+from ..reporting.tables import label, style
+from ..sim.metrics import METRIC_INFO, with_derived
+from ..sim.paths import SHIPPED_REGIMES
 from .engine import run_study
-from .env import EVAL_SEEDS
-from .metrics import METRIC_INFO, with_derived
-from .paths import SHIPPED_REGIMES
 from .report import usable
-from .stats import difference_interval
 from .study import Method, Study, grid
-from .tables import label, style
 
 CONTROLLERS = ("max-pressure", "lqf", "fixed-time", "actuated")
 AGENTS = ("dqn-momentum", "dqn-speed", "dqn-queue", "dqn-co2", "ppo-momentum", "ppo-co2")

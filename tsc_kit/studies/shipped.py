@@ -24,7 +24,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .paths import SHIPPED_RESULTS
+from ..sim.paths import SHIPPED_RESULTS
 from .study import Scenario, checkpoint_path
 
 ENV_VAR = "TSC_KIT_RESULTS"  # set it to read another reproduction's folder instead

@@ -28,9 +28,9 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from .render import capture_frame, draw_intersection, phase_names, plot_signal_timeline
-from .rewards import REWARDS, Rollouts, class_contributions, class_shares, combined_scores, masses_of
-from .state import observe
+from ..reporting.render import capture_frame, draw_intersection, phase_names, plot_signal_timeline
+from ..rewards import REWARDS, Rollouts, class_contributions, class_shares, combined_scores, masses_of
+from ..state import observe
 
 
 def _fits(names, description: str) -> dict:

@@ -19,15 +19,15 @@ from pathlib import Path
 
 import numpy as np
 
+from ..options import SimOptions, checked_begin_s
+from ..rewards import get_reward, reward_key
+from ..state import Snapshot, observe
 from . import sumo
 from .junction import Junction
 from .metrics import EpisodeRecorder
-from .options import SimOptions, checked_begin_s
 from .programs import actuated_program
-from .rewards import get_reward, reward_key
 from .routes import check_route_files, read_sumocfg
 from .scenario import DEMAND_RANGES, read_net, resolve_mix, write_demand
-from .state import Snapshot, observe
 
 TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)
 

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .env import EVAL_SEEDS
+from ..env import EVAL_SEEDS
 
 TRAFFICS = ("homogeneous", "heterogeneous")
 KEYS = ("net", "traffic", "demand_scale")  # the columns that name a scenario in every table
@@ -67,7 +67,7 @@ class Scenario:
 
     @property
     def env_options(self) -> dict:
-        from .resco_maps import MAPS, resco_scenario
+        from ..sim.resco_maps import MAPS, resco_scenario
 
         options = {"episode_s": self.episode_s, **dict(self.options)}
         if self.net in MAPS:  # a RESCO map: its files and settings, found on this machine
@@ -85,7 +85,7 @@ class Scenario:
     @property
     def one_signal(self) -> bool:
         """True when the scenario is known to have one signal (the kit's intersection, a one-signal RESCO map)."""
-        from .resco_maps import MAPS
+        from ..sim.resco_maps import MAPS
 
         return self.net is None or (self.net in MAPS and MAPS[self.net][3] == 1)
 
@@ -126,9 +126,9 @@ def method(spec: str | Method, **options) -> Method:
     """``"max-pressure"`` -> a controller; ``"dqn-momentum"`` / ``"ppo-co2"`` / ``"idqn-waiting"`` (one DQN
     per signal) -> an algorithm and a reward; `options` go to :func:`tsc_kit.train_agent` or
     :func:`tsc_kit.independent.train_independent` (``normalize_reward=True``...)."""
-    from .controllers import CONTROLLERS
-    from .independent import IDQN
-    from .train import ALGO_DEFAULTS
+    from ..controllers import CONTROLLERS
+    from ..independent import IDQN
+    from ..train import ALGO_DEFAULTS
 
     if isinstance(spec, Method):
         return spec
@@ -215,7 +215,7 @@ class Study:
         return {**dict(self.train_options), **dict(m.options)}
 
     def label(self, name: str) -> str:
-        from .tables import label
+        from ..reporting.tables import label
 
         return label(name, dict(self.labels))
 

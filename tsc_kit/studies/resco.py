@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .resco_maps import EPISODE_S, INSTALL, MAPS, resco_folder, resco_scenario, signals
+from ..sim.resco_maps import EPISODE_S, INSTALL, MAPS, resco_folder, resco_scenario, signals
 
 __all__ = ["MAPS", "resco_scenario", "signals", "resco_study", "run", "summary", "write_summary", "write_readme"]
 
@@ -51,7 +51,7 @@ def resco_study(preset: str = "full", maps=tuple(MAPS)):
     ``shared_spaces=True``). A training budget is counted in one-hour episodes (:data:`EPISODES`: RESCO
     trains 100; the kit 30 on one signal and fewer on networks, on 2 cores) times the signals (decisions of
     all signals): the same simulated hours for the shared and the independent agents."""
-    from .env import EVAL_SEEDS
+    from ..env import EVAL_SEEDS
     from .study import ROUTE_FILE, Scenario, Study
 
     if preset not in PRESETS:
@@ -113,8 +113,8 @@ def summary(out: str | Path) -> pd.DataFrame:
     """``summary.csv`` of a RESCO study folder, from its CSVs: one row per (map, method), the mean of
     every metric over training seeds and evaluation episodes (agents that learned), the delay's
     95 % interval, and how many agents learned of how many."""
+    from ..reporting.stats import mean_interval
     from .report import load, usable
-    from .stats import mean_interval
 
     study, rows, agents = load(out)
     kept = usable(rows)

@@ -21,10 +21,10 @@ from collections.abc import Sequence
 
 import pandas as pd
 
-from .env import EVAL_SEEDS
-from .episode import as_policy, policy_env, run_episode
-from .metrics import METRICS
-from .sumo import StepHook, fast
+from ..env import EVAL_SEEDS
+from ..episode import as_policy, policy_env, run_episode
+from ..sim.metrics import METRICS
+from ..sim.sumo import StepHook, fast
 
 VEHICLE_COLUMNS = ("vehicle", "type", "depart_s", "last_s", "completed", "co2_g", "waiting_s")
 CLASS_COLUMNS = ("method", "traffic", "eval_seed", "type", "vehicles", "completed", "co2_g", "co2_per_vehicle_g",
@@ -119,7 +119,7 @@ def co2_by_class(policy, traffic: str | dict = "heterogeneous", seeds: Sequence[
     metric. `seeds` default to :data:`tsc_kit.EVAL_SEEDS`; other keywords go to
     :func:`tsc_kit.make_env`.
     """
-    from .scenario import resolve_mix
+    from ..sim.scenario import resolve_mix
 
     pol = as_policy(policy, name)
     seeds = [int(s) for s in (EVAL_SEEDS if seeds is None else seeds)]

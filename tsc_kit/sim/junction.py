@@ -17,9 +17,9 @@ import zlib
 
 import numpy as np
 
+from ..state import HALTING_SPEED, Snapshot
+from ..timing import SignalClock, Timing
 from .scenario import CAR_SPACE_M, Intersection
-from .state import HALTING_SPEED, Snapshot
-from .timing import SignalClock, Timing
 
 
 class Junction:

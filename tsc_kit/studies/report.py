@@ -25,10 +25,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import stats
-from .metrics import METRIC_INFO, info, with_derived
+from ..reporting import stats
+from ..reporting.tables import TABLE_METRICS, markdown_table
+from ..sim.metrics import METRIC_INFO, info, with_derived
 from .study import KEYS, Study, from_declaration, learned_counts
-from .tables import TABLE_METRICS, markdown_table
 
 BACKLOG_VEHICLES = 1.0  # a mean backlog at or above this many vehicles makes totals unlike
 COLUMNS = (*(m.name for m in TABLE_METRICS), "co2_per_trip_g", "backlog")  # the columns of a scenario table
@@ -233,7 +233,7 @@ def draw_learning_curves(out: str | Path) -> list[Path]:
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
-    from .train import plot_learning_curves
+    from ..train import plot_learning_curves
 
     out = Path(out)
     if not (out / "learning_curves.csv").is_file():

@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .metrics import METRICS
+from ..sim.metrics import METRICS
 from .report import write_report
 from .study import CONSTANT, KEYS, Cell, ConstantAction, Scenario, Study, checkpoint_path, declaration
 
@@ -46,9 +46,9 @@ _ONE_SIMULATION = threading.Lock()  # libsumo: one simulation per process, even 
 
 def run_cell(cell: Cell, study: Study) -> dict:
     """Run one cell in this process; a dict of what it made (DataFrames, the model's bytes, seconds)."""
-    from .evaluate import evaluate
-    from .independent import IDQN, train_independent
-    from .train import _torch_threads, train_agent
+    from ..evaluate import evaluate
+    from ..independent import IDQN, train_independent
+    from ..train import _torch_threads, train_agent
 
     sc, m = cell.scenario, cell.method
     options = sc.env_options
@@ -97,7 +97,7 @@ def run_cell(cell: Cell, study: Study) -> dict:
 
 def _actions(sc: Scenario) -> int:
     """The number of greens a signal of `sc` chooses from (every constant action is checked)."""
-    from .episode import scenario_env
+    from ..episode import scenario_env
 
     env = scenario_env(traffic=sc.env_traffic, **sc.env_options)
     try:
@@ -214,7 +214,7 @@ def run_study(study: Study, out: str | Path, jobs: int = 1, scheduler=None, prog
 
 def refuse_shipped(out: Path, force: bool) -> None:
     """Writing into the kit's shipped results/ needs ``force``: they are what the lessons read."""
-    from .paths import PACKAGE
+    from ..sim.paths import PACKAGE
 
     shipped = (PACKAGE.parent / "results").resolve()
     if not force and out.resolve().is_relative_to(shipped) and out.is_dir() and any(out.iterdir()):

@@ -23,7 +23,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .metrics import METRIC_INFO, METRICS, PAPER_METRICS
+from ..sim.metrics import METRIC_INFO, METRICS, PAPER_METRICS
 
 TABLE_METRICS = tuple(m for m in METRIC_INFO.values() if m.header)  # the columns of Tables I/II, in order
 TABLE_COLUMNS = tuple((m.name, m.header, m.decimals, m.larger_better) for m in TABLE_METRICS)  # for the lessons

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..timing import yellow_between
 from .paths import ASSETS
-from .timing import yellow_between
 
 NET_FILE = ASSETS / "intersection.net.xml"
 VTYPES_FILE = ASSETS / "vtypes.xml"

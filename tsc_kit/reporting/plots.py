@@ -19,7 +19,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .metrics import METRIC_INFO, info
+from ..sim.metrics import METRIC_INFO, info
 from .tables import TABLE_METRICS, paired_difference, style
 from .tables import label as method_label
 

@@ -23,8 +23,7 @@ from typing import ClassVar
 import numpy as np
 import pandas as pd
 
-from .metrics import info
-from .tables import (
+from ..reporting.tables import (
     DIFF,
     LQF,
     MBRF,
@@ -38,6 +37,7 @@ from .tables import (
     paper_stats,
     seed_stats,
 )
+from ..sim.metrics import info
 
 
 class NotRun(KeyError):

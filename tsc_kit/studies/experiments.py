@@ -26,12 +26,12 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..env import EVAL_SEEDS
+from ..reporting.tables import markdown_table, paper_table, seed_table, summary_table
+from ..sim.metrics import METRICS
+from ..sim.paths import SHIPPED_RESULTS
 from .engine import run_study
-from .env import EVAL_SEEDS
-from .metrics import METRICS
-from .paths import SHIPPED_RESULTS
 from .study import TRAFFICS, Scenario, Study, grid
-from .tables import markdown_table, paper_table, seed_table, summary_table
 
 GRID_REWARDS = {
     "homogeneous": ("waiting", "queue", "diff-waiting", "momentum"),
@@ -153,8 +153,8 @@ def write_paper_tables(out: str | Path) -> None:
     reproduction's folder, from its CSVs only."""
     import json
 
+    from ..reporting.tables import label
     from .shipped import load_rows
-    from .tables import label
 
     out = Path(out)
     run = json.loads((out / "run.json").read_text())
@@ -190,8 +190,8 @@ def write_paper_tables(out: str | Path) -> None:
 
 def write_intervals(out: str | Path) -> Path:
     """``intervals.md``: Tables I and II with 95 % intervals over training seeds and demands, from the CSVs."""
+    from ..reporting.tables import interval_table
     from .shipped import load_rows
-    from .tables import interval_table
 
     out = Path(out)
     notes = ["# 95 % intervals of Tables I and II", "",
@@ -218,8 +218,8 @@ def draw_figures(figures: Path, traffic: str, rows: pd.DataFrame, series: pd.Dat
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
-    from .plots import FIGURES, plot_all_series, plot_differences, plot_series
-    from .train import plot_learning_curves
+    from ..reporting.plots import FIGURES, plot_all_series, plot_differences, plot_series
+    from ..train import plot_learning_curves
 
     figures.mkdir(parents=True, exist_ok=True)
     for k, metric in enumerate(FIGURES, 3):

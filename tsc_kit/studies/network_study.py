@@ -18,12 +18,12 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..env import EVAL_SEEDS
+from ..reporting.tables import label, markdown_table
+from ..sim.metrics import with_derived
 from .engine import run_study
-from .env import EVAL_SEEDS
-from .metrics import with_derived
 from .report import usable
 from .study import Study, grid
-from .tables import label, markdown_table
 
 CONTROLLERS = ("max-pressure", "lqf", "fixed-time", "green-wave", "actuated")
 REWARDS = ("momentum", "queue")
@@ -94,7 +94,7 @@ def write_tables(out: str | Path) -> Path:
 
 
 def add_network(subparsers) -> None:
-    from .network import NETWORKS
+    from ..network import NETWORKS
 
     parser = subparsers.add_parser(
         "network", help="controllers and shared agents on a network (a study, resumable)",

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .metrics import METRIC_INFO, PAPER_METRICS, with_derived
+from ..sim.metrics import METRIC_INFO, PAPER_METRICS, with_derived
 
 
 def report(ok: bool, found: str, hint: str) -> bool:
@@ -72,7 +72,7 @@ def kit_path(folder) -> Path:
     """`folder` as the kit's command line sees it: absolute as given; relative first to where the kernel
     runs, then to the kit's root (where ``python -m tsc_kit ... --out runs/...`` is run from), the first
     that exists (else the kit's root's)."""
-    from .paths import PACKAGE
+    from ..sim.paths import PACKAGE
 
     path = Path(folder).expanduser()
     if path.is_absolute():
@@ -87,7 +87,7 @@ def kit_path(folder) -> Path:
 @_check
 def lesson00_other_traffic(traffic, radius_m, frames) -> bool:
     """00.1: other traffic than the lesson's heterogeneous mix, drawn closer than 100 m."""
-    from .scenario import resolve_mix
+    from ..sim.scenario import resolve_mix
 
     types = set(frames[-1].veh_type)
     ok = traffic != "heterogeneous" and radius_m < 100 and types <= set(resolve_mix(traffic))
@@ -125,7 +125,7 @@ def lesson00_compare(cycle_metrics, random_metrics, better) -> bool:
 @_check
 def lesson01_policy(policy, intersection) -> bool:
     """01.1: a policy that serves the phase with more halting vehicles, tried on hand-made states."""
-    from .state import empty_snapshot
+    from ..state import empty_snapshot
 
     lanes = [sorted({m.in_lane for m in intersection.served(g)}) for g in range(len(intersection.greens))]
     wrong = []
@@ -145,7 +145,7 @@ def lesson01_policy(policy, intersection) -> bool:
 def lesson01_shortest_green(predicted, env) -> bool:
     """01.2: the prediction of the shortest green that flicker gets under env's timing rules (the
     episode's first green, which starts without a yellow, and its last, cut by the end, left out)."""
-    from .render import signal_runs
+    from ..reporting.render import signal_runs
 
     runs = signal_runs(env.series()["signal"], env.intersection)
     shortest = int(runs[runs.kind == "green"].duration_s.iloc[1:-1].min())
@@ -181,7 +181,7 @@ def lesson02_own_reward(scores) -> bool:
 def truck_mass_change(rollouts, masses, max_kg: float = 100_000) -> tuple[float | None, str, str]:
     """The truck mass (kg, to 0.1 %) at which the momentum's preferred rollout changes, or None in
     [0, max_kg]; with the preferred rollouts below and above it."""
-    from .rewards import score_table
+    from ..rewards import score_table
 
     def preferred(kg):
         return score_table(rollouts, ["momentum"], masses={**masses, "truck": float(kg)}).momentum.idxmax()
@@ -214,7 +214,7 @@ def lesson02_truck_mass(answer, rollouts, masses) -> bool:
 @_check
 def lesson02_switch_penalty(c, rollouts) -> bool:
     """02.3: the smallest switching penalty c for which `hold` scores above `flicker` (within 5 %)."""
-    from .rewards import score
+    from ..rewards import score
 
     def per_step(s):
         return score(s, "momentum").mean(), np.mean([a.green != b.green for a, b in zip(s[1:], s[:-1])])
@@ -264,7 +264,7 @@ def lesson03_generalisation(compared, behind) -> bool:
 @_check
 def lesson04_bus_share(my_mix, bus_co2_share, summary) -> bool:
     """04.1: a mix with 40 % buses, and the buses' share of the CO2 read from its summary."""
-    from .scenario import resolve_mix
+    from ..sim.scenario import resolve_mix
 
     share = resolve_mix(my_mix).get("bus", (0.0, 0.0))[0]
     if not np.isclose(share, 0.4):
@@ -288,7 +288,7 @@ def lesson04_matched_masses(matched, tolerance: float = 0.02) -> bool:
 @_check
 def lesson04_co2_weights(weights, per_vehicle, rollouts, agrees) -> bool:
     """04.3: CO2-weighted "masses", and whether that reward prefers the same episode as the momentum."""
-    from .rewards import score
+    from ..rewards import score
 
     expected = {t: 1500.0 * per_vehicle[t] / per_vehicle["car"] for t in per_vehicle.index}
     if not all(np.isclose(weights.get(t, np.nan), w) for t, w in expected.items()):
@@ -312,7 +312,7 @@ def lesson05_own_claim(verdict, result) -> bool:
 @_check
 def lesson05_ratio(ratio, stats) -> bool:
     """05.2: the MBRF / DQN-Wait CO2 ratio this reproduction finds (homogeneous)."""
-    from .tables import MBRF, WAIT
+    from ..reporting.tables import MBRF, WAIT
 
     co2 = stats[("co2_g", "mean")]
     expected = co2[MBRF] / co2[WAIT]
@@ -352,7 +352,7 @@ def lesson06_low_penetration(p_low, low) -> bool:
 @_check
 def lesson06_heavier_demand(heavy, table, matters) -> bool:
     """06.2: heavier demand than the kit's, and whether a 50 m detector range changes Max Pressure."""
-    from .scenario import DEMAND_RANGES
+    from ..sim.scenario import DEMAND_RANGES
 
     kit = {d: f"{lo:.0f}-{hi:.0f}" for d, (lo, hi) in DEMAND_RANGES.items()}
     if not isinstance(heavy, dict) or set(heavy) != set(DEMAND_RANGES):
@@ -386,7 +386,7 @@ def lesson06_heavier_demand(heavy, table, matters) -> bool:
 @_check
 def lesson06_own_config(my_config, env) -> bool:
     """06.3: an environment made from a .sumocfg other than the shipped one."""
-    from .scenario import PROTECTED_LEFT
+    from ..sim.scenario import PROTECTED_LEFT
 
     if not isinstance(my_config, (str, Path)) or not str(my_config).endswith(".sumocfg"):
         return report(False, "", f"my_config = {my_config!r}: give the path of a SUMO configuration (.sumocfg)")
@@ -428,8 +428,8 @@ def lesson07_homogeneous_backlog(traffic, mine, first_level=None) -> bool:
 def lesson07_pair(a, b, rows, separated_at=None) -> bool:
     """07.2: a paired difference of two methods of one's own choice at every demand level, and the
     levels where it is separated. `rows`: the study's rows (the check computes the answer from them)."""
-    from .report import usable
-    from .tables import paired_difference
+    from ..reporting.tables import paired_difference
+    from ..studies.report import usable
 
     valid = sorted(rows["method"].unique())
     names = []
@@ -468,7 +468,7 @@ def lesson07_pair(a, b, rows, separated_at=None) -> bool:
 def lesson07_own_sweep(folder, rows=None) -> bool:
     """07.3: a sweep of one's own, read back from its folder (relative paths: from where the kernel runs,
     else from the kit's root, where the sweep command was run). `rows`: its rows, if already read."""
-    from .paths import PACKAGE, SHIPPED_REGIMES
+    from ..sim.paths import PACKAGE, SHIPPED_REGIMES
 
     command = "python -m tsc_kit sweep --preset smoke --out runs/my_sweep"
     if folder is None:
@@ -499,7 +499,7 @@ def lesson07_own_sweep(folder, rows=None) -> bool:
 @_check
 def lesson08_offset(offset_a3_s, env) -> bool:
     """08.1: the green-wave offset of A3, computed by hand from the corridor's geometry."""
-    from .controllers import GreenWave
+    from ..controllers import GreenWave
 
     wave = GreenWave()
     wave.reset(env.agent_view("A3"))
@@ -532,7 +532,7 @@ def lesson08_offset(offset_a3_s, env) -> bool:
 @_check
 def lesson08_busiest(controller, by_signal, busiest) -> bool:
     """08.2: another controller per intersection, and its busiest signal (ids in any case)."""
-    from .controllers import CONTROLLERS
+    from ..controllers import CONTROLLERS
 
     name, problem = _choice(controller, list(CONTROLLERS), "controller")
     if problem:
@@ -559,7 +559,7 @@ def lesson08_busiest(controller, by_signal, busiest) -> bool:
 @_check
 def lesson08_grid_agent(net, results, by_signal, beats) -> bool:
     """08.3: a shared agent trained and evaluated on the 2 x 2 grid, against Max Pressure."""
-    from .network import NETWORKS
+    from ..network import NETWORKS
 
     name, problem = _choice(net, sorted(NETWORKS), "grid")
     if problem:
@@ -587,7 +587,7 @@ def lesson08_grid_agent(net, results, by_signal, beats) -> bool:
 # ----------------------------------------------------------------------------- lesson 09
 def _resco_maps(table, name: str):
     """(the map `name` names, in any case, None) or (None, the problem); the table's maps in RESCO's order."""
-    from .resco import MAPS
+    from ..studies.resco import MAPS
 
     maps = [m for m in MAPS if m in set(table["map"])]
     return _choice(name, maps, "the_map")
@@ -597,8 +597,8 @@ def _resco_maps(table, name: str):
 def lesson09_lowest_delay(map_name, lowest, table) -> bool:
     """09.1: the controller with the lowest delay (RESCO's metric) on a map, read from the shipped summary
     (`table`: ``summary.csv``). Among the four controllers, by id in any case."""
-    from .resco import CONTROLLERS
-    from .tables import LABELS
+    from ..reporting.tables import LABELS
+    from ..studies.resco import CONTROLLERS
 
     name, problem = _resco_maps(table, map_name)
     if problem:
@@ -687,8 +687,8 @@ def lesson09_co2_rankings(maps, table) -> bool:
     """09.3: the maps where total CO2 and CO2 per completed trip rank some pair of methods in opposite order
     (one has the lower total, the other the lower per-trip figure; `table`: ``summary.csv``, every method in
     it). A list of map names, in any case."""
-    from .resco import MAPS
-    from .tables import LABELS
+    from ..reporting.tables import LABELS
+    from ..studies.resco import MAPS
 
     names = [m for m in MAPS if m in set(table["map"])]
     pairs = {m: _opposite_pairs(table[table["map"] == m].set_index("method")) for m in names}
