@@ -35,9 +35,9 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
     the end, ``info`` holds the episode metrics; ``env.series()`` gives per-second curves.
     The scenario's options are keywords (``delta_t=10``) or one :class:`tsc_kit.SimOptions`
     (``options=SimOptions(delta_t=10)``; keywords given too replace its fields), kept as ``env.options``.
-    SUMO's start, the per-second loop and the decision step are :class:`tsc_kit.simulation.SignalSimulation`'s,
+    SUMO's start, the per-second loop and the decision step are :class:`tsc_kit.sim.simulation.SignalSimulation`'s,
     shared with the network env (this env is its one-signal case, ``env.is_network`` False); the signal
-    itself is a :class:`tsc_kit.junction.Junction`.
+    itself is a :class:`tsc_kit.sim.junction.Junction`.
     """
 
     metadata = {"render_modes": []}

@@ -12,7 +12,7 @@ into one of four small classes behind one protocol (:class:`Policy`), each givin
   or the folder it saves): each signal's own ``predict``, on its own observation (:class:`PerSignalModels`).
 
 :func:`run_episode` is the kit's one episode runner: evaluation, CO2 per vehicle, recorded frames
-and the learning curves all go through it. `hooks` are :class:`tsc_kit.sumo.StepHook` recorders
+and the learning curves all go through it. `hooks` are :class:`tsc_kit.sim.sumo.StepHook` recorders
 (frames, per-vehicle emissions) that see every simulated second while it runs. On a network env
 (:mod:`tsc_kit.network`) it runs every signal: a controller of its own per signal, one function or
 model shared by all (notebook 08).
@@ -215,7 +215,7 @@ def run_episode(env, policy, *, seed: int | None = None, steps: int | None = Non
                 hooks: Sequence = ()) -> dict:
     """Reset `env` (with `seed`), run `policy` for `steps` decisions (default: to the episode's end).
 
-    `hooks` (:class:`tsc_kit.sumo.StepHook` recorders such as :class:`tsc_kit.render.FrameRecorder`)
+    `hooks` (:class:`tsc_kit.sim.sumo.StepHook` recorders such as :class:`tsc_kit.reporting.render.FrameRecorder`)
     record from the reset on. Returns the last step's ``info``: the episode's metrics once it is
     over. Afterwards `env` still holds its ``snapshots``, ``actions``, ``rewards``, ``series()`` and
     ``metrics()``. SUMO runs in this process (replacing any simulation open here).

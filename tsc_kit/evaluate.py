@@ -2,7 +2,7 @@
 
 :func:`evaluate` runs one episode per seed with :func:`tsc_kit.run_episode` and returns an
 :class:`Evaluation`: its ``rows`` are a tidy DataFrame, ``method``, ``traffic``, ``eval_seed`` and the
-metrics (see :mod:`tsc_kit.tables` for the vocabulary and the Table I summaries); ``series`` and
+metrics (see :mod:`tsc_kit.reporting.tables` for the vocabulary and the Table I summaries); ``series`` and
 ``by_signal`` hold the per-second curves and each signal's metrics when asked for. The policy is
 anything :func:`tsc_kit.as_policy` takes: a controller name or object, a function of the Snapshot, a
 stable-baselines3 model or the path of a saved one (both act greedily). Every episode starts a

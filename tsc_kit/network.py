@@ -6,11 +6,11 @@ agents are the traffic-light ids. Each agent sees, does and earns what the singl
 would on its own intersection: a :class:`~tsc_kit.state.Snapshot` per signal, the same observation,
 the same rewards, the same timing rules (one :class:`~tsc_kit.timing.SignalClock` per signal) and
 the same options (timings, demand, mixes, ``penetration_rate``, ``sensing_range_m``). Both
-environments run on one engine, :class:`tsc_kit.simulation.SignalSimulation`, whose decision step this
+environments run on one engine, :class:`tsc_kit.sim.simulation.SignalSimulation`, whose decision step this
 env takes for all its signals at once (``env.is_network`` True; the single env takes it for one).
 
 At the last step every agent's info holds the network-wide metrics under the single env's names
-(:mod:`tsc_kit.metrics`; ``queue_length`` counts the halting vehicles on the incoming lanes of all
+(:mod:`tsc_kit.sim.metrics`; ``queue_length`` counts the halting vehicles on the incoming lanes of all
 signals), and :meth:`NetworkEnv.intersection_metrics` gives them signal by signal.
 """
 

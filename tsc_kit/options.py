@@ -8,7 +8,7 @@
 and :func:`tsc_kit.make_network_env` after ``reward``, ``traffic`` and ``seed``
 (``tsc_kit.env.EPISODE_KEYWORDS``), and an unknown keyword's did-you-mean comes from them. What needs
 a file read (the .sumocfg, the net, the route files against its edges) is checked by the engine
-(:class:`tsc_kit.simulation.SignalSimulation`), still before SUMO starts.
+(:class:`tsc_kit.sim.simulation.SignalSimulation`), still before SUMO starts.
 
 Adding an option touches this one place: a field with its default (and its check in ``__post_init__``
 if a value can be wrong). It is then a keyword of both envs, of ``evaluate()`` and of

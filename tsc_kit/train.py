@@ -313,7 +313,7 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
     a reproduction). The line is the mean over evaluation episodes (and training seeds); the band
     +- one standard deviation over training seeds (of each seed's mean), or over evaluation
     episodes for a method with a single training seed, clipped at 0; the legend says which.
-    Colours and identical curves as in :mod:`tsc_kit.plots`.
+    Colours and identical curves as in :mod:`tsc_kit.reporting.plots`.
     """
     import matplotlib.pyplot as plt
 

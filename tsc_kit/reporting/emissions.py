@@ -3,7 +3,7 @@
 The environment's ``co2_g`` metric is one number for the whole network (it sums SUMO's per-edge CO2
 every second). In heterogeneous traffic the question is *whose* CO2 it is: a 12 t bus stopping and
 starting again emits far more than a motorcycle doing the same. :class:`VehicleRecorder` listens to
-SUMO's steps (a libsumo StepListener, like :class:`tsc_kit.render.FrameRecorder`, so the environment is
+SUMO's steps (a libsumo StepListener, like :class:`tsc_kit.reporting.render.FrameRecorder`, so the environment is
 unchanged) and keeps, for every vehicle that entered the network, its type, the CO2 it emitted
 (SUMO's emission model, HBEFA 4.2 classes of ``sumo_assets/vtypes.xml``), its accumulated waiting time
 and whether it completed its trip. The CO2 of all vehicles adds up to the ``co2_g`` metric.

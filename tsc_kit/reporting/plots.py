@@ -5,7 +5,7 @@ The input of the curves is the `curves` DataFrame ``tsc_kit.evaluate(policy, ser
 (several methods concatenated with ``pd.concat``). Each figure draws one line per method, the mean
 over seeds at every second, and a band of +- one standard deviation over seeds, clipped at 0 (no
 metric is negative). Every method has one colour and line style in every figure
-(:data:`tsc_kit.tables.STYLES`); methods whose curves are identical (Max Pressure and LQF on the
+(:data:`tsc_kit.reporting.tables.STYLES`); methods whose curves are identical (Max Pressure and LQF on the
 kit's intersection) share one line drawn in both their colours and one legend entry that says so.
 A figure has one legend. :func:`plot_differences` draws each method's paired difference to a
 reference at the end of the episode, with an interval. Functions return the matplotlib Axes or
@@ -126,9 +126,9 @@ def paired_differences(rows: pd.DataFrame, reference: str = "max-pressure",
     """Each method's difference to `reference` on the same demand seeds, with its 95 % interval.
 
     `rows` are per-episode results (``evaluate()`` rows, a reproduction's CSV). The pairing and the
-    interval are :func:`tsc_kit.tables.paired_difference`'s (a trained method averaged over its
+    interval are :func:`tsc_kit.reporting.tables.paired_difference`'s (a trained method averaged over its
     training seeds per demand seed; the interval counts the variation between training seeds and between the
-    shared demand seeds, :mod:`tsc_kit.stats`). ``relative``: in % of
+    shared demand seeds, :mod:`tsc_kit.reporting.stats`). ``relative``: in % of
     the reference's mean. One row per (method, metric): ``mean``, ``low``, ``high`` and ``seeds``.
     """
     metrics = [m.name for m in TABLE_METRICS if m.name in rows] if metrics is None else list(metrics)

@@ -11,7 +11,7 @@ gives it one colour and line style in every figure.
   over training seeds of each seed's mean over its evaluation episodes;
 * :func:`paper_stats` / :func:`paper_table`: the paper's Tables I and II, to compare;
 * :func:`interval`: a 95 % bootstrap interval (scipy BCa) of the mean of a list of numbers;
-  :func:`paired_difference` and :func:`interval_table`: the seed-aware intervals of :mod:`tsc_kit.stats`
+  :func:`paired_difference` and :func:`interval_table`: the seed-aware intervals of :mod:`tsc_kit.reporting.stats`
   (training seeds and demands both vary) of a difference between two methods and of Tables I/II;
 * :func:`markdown_table`: any of them as markdown. Introduced in notebook 03.
 """
@@ -181,7 +181,7 @@ def paired_difference(rows: pd.DataFrame, a: str, b: str, metric: str) -> dict:
     """Mean of `a` minus mean of `b` on `metric`, paired on the evaluation demands, with its 95 % interval.
 
     The interval counts the training seed as the unit: it includes the variation between training
-    seeds and between demands (:func:`tsc_kit.stats.difference_interval`). Keys: difference, low,
+    seeds and between demands (:func:`tsc_kit.reporting.stats.difference_interval`). Keys: difference, low,
     high, demands, seeds_a, seeds_b, separated (the interval excludes 0).
     """
     from .stats import difference_interval
@@ -194,7 +194,7 @@ def paired_difference(rows: pd.DataFrame, a: str, b: str, metric: str) -> dict:
 
 def interval_table(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
     """Tables I/II with 95 % intervals: "mean [low, high]" over training seeds and demands
-    (:func:`tsc_kit.stats.mean_interval`; controllers: over the demands)."""
+    (:func:`tsc_kit.reporting.stats.mean_interval`; controllers: over the demands)."""
     from .stats import mean_interval
 
     methods = list(dict.fromkeys(rows["method"]))

@@ -1,11 +1,11 @@
 """One signal inside a running simulation: its clock, what it shows and what it senses.
 
-A :class:`Junction` joins the static :class:`~tsc_kit.scenario.Intersection` (lanes, movements,
+A :class:`Junction` joins the static :class:`~tsc_kit.sim.scenario.Intersection` (lanes, movements,
 greens) to the live simulation. Every second it tells SUMO the state its
 :class:`~tsc_kit.timing.SignalClock` shows (or follows SUMO's own program) and adds up the CO2 on
 its incoming lanes; at every decision it reads the :class:`~tsc_kit.state.Snapshot` the policy and
 the reward see: the vehicles on each incoming lane and, where that lane is short, on the lanes before
-it up to 200 m from the stop line (:func:`tsc_kit.scenario.approach_lanes`). The single environment
+it up to 200 m from the stop line (:func:`tsc_kit.sim.scenario.approach_lanes`). The single environment
 has one junction, a network one per signal; both run the same code. What the signal senses
 (``penetration_rate``, ``sensing_range_m``) shapes the Snapshot, never the metrics. Introduced in
 notebook 06 (sensing) and notebook 08 (networks).
@@ -23,7 +23,7 @@ from .scenario import CAR_SPACE_M, Intersection
 
 
 class Junction:
-    """One signalised intersection of a running simulation (``raw``: :func:`tsc_kit.sumo.fast`)."""
+    """One signalised intersection of a running simulation (``raw``: :func:`tsc_kit.sim.sumo.fast`)."""
 
     def __init__(self, intersection: Intersection, timing: Timing, tls_program: str | None = None,
                  penetration_rate: float = 1.0, sensing_range_m: float | None = None):

@@ -1,6 +1,6 @@
 """SUMO signal programs the engine writes for an episode (an additional file per run).
 
-Part of the simulation layer: :class:`~tsc_kit.simulation.SignalSimulation` writes
+Part of the simulation layer: :class:`~tsc_kit.sim.simulation.SignalSimulation` writes
 :func:`actuated_program` when an env is made with ``tls_program="actuated"``; the policy layer
 (:class:`tsc_kit.controllers.Actuated`) only asks for it.
 """

@@ -16,7 +16,7 @@ CC BY-NC-SA 4.0 licence with grid4x4. Read them before you redistribute a result
     env = tsc_kit.make_network_env(**tsc_kit.resco_scenario("cologne3"), reward="queue")
 
 The benchmark itself (the study, its summary and README beside RESCO's published delays) is in
-:mod:`tsc_kit.resco`.
+:mod:`tsc_kit.studies.resco`.
 
 Settings, from RESCO's ``resco_benchmark/config/map_config.py`` (and where the kit chooses):
 

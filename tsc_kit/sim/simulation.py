@@ -3,8 +3,8 @@
 :class:`SignalSimulation` is the engine under :class:`tsc_kit.TrafficSignalEnv` (one signal) and
 :class:`tsc_kit.NetworkEnv` (several): it checks the scenario's keywords before SUMO starts, writes
 the episode's demand, starts libsumo, and then runs one simulated second at a time: every
-:class:`~tsc_kit.junction.Junction` shows its state, SUMO steps, and the network-wide metrics get
-their record (:mod:`tsc_kit.metrics`). Its decision step is both environments': every junction's green
+:class:`~tsc_kit.sim.junction.Junction` shows its state, SUMO steps, and the network-wide metrics get
+their record (:mod:`tsc_kit.sim.metrics`). Its decision step is both environments': every junction's green
 asked for under the timing rules, ``delta_t`` seconds run, then every junction's Snapshot, reward and
 observation; the single env is its one-junction case. ``env.is_network`` tells the two apart.
 """
@@ -233,7 +233,7 @@ class SignalSimulation(ScenarioOptions):
         return self.recorder.metrics()
 
     def _delay_s(self) -> float:
-        """The delay_s metric (tsc_kit.metrics): time loss + insertion delay of every vehicle due."""
+        """The delay_s metric (tsc_kit.sim.metrics): time loss + insertion delay of every vehicle due."""
         raw = self._raw
         stat = lambda key: float(raw.simulation_getParameter("", f"device.tripinfo.{key}"))
         completed = int(stat("count"))
@@ -265,7 +265,7 @@ class SignalSimulation(ScenarioOptions):
         return recorder.metrics()
 
     def series(self):
-        """Per-second curves of the episode so far, a pandas DataFrame (see tsc_kit.metrics)."""
+        """Per-second curves of the episode so far, a pandas DataFrame (see tsc_kit.sim.metrics)."""
         return self._recorded().series()
 
     def _recorded(self) -> EpisodeRecorder:

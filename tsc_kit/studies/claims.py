@@ -8,7 +8,7 @@ tests are small and readable: :func:`best`, :func:`worst`, :func:`beats`, :func:
 paper's tables (the kit's extra rows, fixed time, actuated and DQN-Speed, are not candidates), so a
 claim means here what it means in the paper.
 
-:func:`check_claims` runs every claim on the paper's own numbers (:func:`tsc_kit.tables.paper_stats`:
+:func:`check_claims` runs every claim on the paper's own numbers (:func:`tsc_kit.reporting.tables.paper_stats`:
 every claim must hold there, or it is written down wrongly) and on the rows of a reproduction: once
 on the table (mean over training seeds), and once per training seed, to see how robust a verdict is.
 Nothing is hard-coded: rerun the grid and the verdicts follow the new CSVs. Introduced in notebook 05.
@@ -305,14 +305,14 @@ def check_claims(rows: Mapping[str, pd.DataFrame], claims: Sequence[Claim] = CLA
                  labels: dict | None = None) -> pd.DataFrame:
     """Every claim on the paper's numbers and on a reproduction's rows; one row per claim.
 
-    `rows` maps a traffic mix to its per-episode rows (:func:`tsc_kit.shipped.load_rows`). Columns:
+    `rows` maps a traffic mix to its per-episode rows (:func:`tsc_kit.studies.shipped.load_rows`). Columns:
     ``traffic``, ``where`` (section of the paper), ``claim``, ``paper`` (True if it holds on the
     paper's own table; None for a hypothesis the paper's tables cannot test), ``here`` (True / False
     on the reproduction's table; None if a method it needs was not run), ``seeds`` (for how many
     training seeds it holds, e.g. "2/3"; empty for claims about the spread over seeds),
     ``evidence`` (the reproduction's numbers behind the verdict) and ``interval`` (for a claim that
     one method beats another: the paired 95 % interval of their difference on the same evaluation
-    demands, :func:`tsc_kit.tables.paired_difference`; "separated" when it excludes 0).
+    demands, :func:`tsc_kit.reporting.tables.paired_difference`; "separated" when it excludes 0).
     """
     out = []
     for claim in claims:

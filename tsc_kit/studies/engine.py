@@ -1,6 +1,6 @@
 """The study engine: run a study's cells anywhere, resumably, check every agent, write one results layout.
 
-:func:`run_study` runs the cells of a :class:`tsc_kit.study.Study` that a folder does not hold yet, here,
+:func:`run_study` runs the cells of a :class:`tsc_kit.studies.study.Study` that a folder does not hold yet, here,
 in local processes (joblib) or on a Dask cluster, and keeps each in ``out/cells/<cell>/`` as soon as it
 finishes: a rerun after a crash runs only the missing cells. With the constant-action cells and each
 agent's untrained self, :func:`learned` tells the agents that learned from those that never left one
@@ -15,7 +15,7 @@ constant action or their start. Then :func:`write_results` writes one layout, fr
   ``series_<scenario>.csv.gz`` and ``intersections.csv`` when the study asks for them;
 * ``tasks.csv`` (time per cell) and ``run.json`` (the declaration, versions, wall time);
 
-and :func:`tsc_kit.report.write_report` the tables, paired comparisons and verdicts (``report.md``).
+and :func:`tsc_kit.studies.report.write_report` the tables, paired comparisons and verdicts (``report.md``).
 """
 
 from __future__ import annotations

@@ -3,9 +3,9 @@
 The grid: DQN with each reward of :data:`GRID_REWARDS` (``speed``, the mass-blind momentum, only in
 heterogeneous traffic: with cars only it *is* the momentum reward) x the training seeds x both
 traffic mixes, plus the classical controllers of :data:`GRID_CONTROLLERS`. It is a
-:class:`tsc_kit.study.Study` (:data:`PRESETS`), so it runs here, in local processes or on a Dask
-cluster, resumes cell by cell and writes the engine's one layout (:mod:`tsc_kit.study`) and report
-(:mod:`tsc_kit.report`); this module adds what only the paper has: Tables I and II beside the
+:class:`tsc_kit.studies.study.Study` (:data:`PRESETS`), so it runs here, in local processes or on a Dask
+cluster, resumes cell by cell and writes the engine's one layout (:mod:`tsc_kit.studies.study`) and report
+(:mod:`tsc_kit.studies.report`); this module adds what only the paper has: Tables I and II beside the
 paper's, the Figs. 3-7 and the intervals of the tables.
 
     python -m tsc_kit reproduce --preset class --out results/class --jobs 2
@@ -196,10 +196,10 @@ def write_intervals(out: str | Path) -> Path:
     out = Path(out)
     notes = ["# 95 % intervals of Tables I and II", "",
              "Mean [95 % interval] over training seeds and evaluation demands (controllers, which are not trained: "
-             "over the demands), `tsc_kit.tables.interval_table`: a random-effects interval that counts the "
-             "training seed as the unit (`tsc_kit.stats`). With three training seeds an interval is wide; paired "
-             "differences between two methods are in `report.md` and in the claims (`tsc_kit.claims.check_claims`, "
-             "column `interval`).", ""]
+             "over the demands), `tsc_kit.reporting.tables.interval_table`: a random-effects interval that counts "
+             "the training seed as the unit (`tsc_kit.reporting.stats`). With three training seeds an interval is "
+             "wide; paired differences between two methods are in `report.md` and in the claims "
+             "(`tsc_kit.studies.claims.check_claims`, column `interval`).", ""]
     for traffic in TRAFFICS:
         if (out / f"{traffic}.csv").is_file():
             rows = load_rows(traffic, out)  # the agents that learned

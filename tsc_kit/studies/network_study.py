@@ -4,10 +4,10 @@
 
 :func:`network_study` declares it: every controller (one per signal) and DQN policies shared by
 every signal (:func:`tsc_kit.train_network`) for each reward, both traffic mixes, the training seeds
-and the evaluation demands. It runs on the engine (:mod:`tsc_kit.study`): cells, resuming, the
+and the evaluation demands. It runs on the engine (:mod:`tsc_kit.studies.study`): cells, resuming, the
 ``learned`` check (constant actions shared by every signal; each agent's untrained start), the one
 results layout (``network.csv``, ``intersections.csv``: one row per episode and signal) and the
-report (:mod:`tsc_kit.report`). :func:`write_tables` adds the tables by signal (``tables.md``).
+report (:mod:`tsc_kit.studies.report`). :func:`write_tables` adds the tables by signal (``tables.md``).
 """
 
 from __future__ import annotations
@@ -70,7 +70,8 @@ def write_tables(out: str | Path) -> Path:
     signals = signals.merge(kept, on=["method", "traffic", "train_seed"]) if len(signals) else signals
     net = study["scenarios"][0]["net"]
     lines = [f"# Network study: {net}, signal by signal", "",
-             "Written by `tsc_kit.network_study.write_tables` from `network.csv` and `intersections.csv` (agents "
+             "Written by `tsc_kit.studies.network_study.write_tables` from `network.csv` and `intersections.csv` "
+             "(agents "
              f"that learned only; `report.md` has the network's tables, intervals and verdicts); "
              f"{len(study['eval_seeds'])} evaluation episodes of {study['scenarios'][0]['episode_s']} s per policy.",
              ""]

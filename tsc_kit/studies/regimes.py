@@ -6,8 +6,8 @@ with DQN and PPO, beside the classical controllers::
 
     python -m tsc_kit sweep --preset full --out runs/regimes --jobs 2
 
-It is a :class:`tsc_kit.study.Study` (cells, resuming, ``learned``, the report: :mod:`tsc_kit.study`,
-:mod:`tsc_kit.report`); this module only declares its presets and draws its regime map. Every agent
+It is a :class:`tsc_kit.studies.study.Study` (cells, resuming, ``learned``, the report: :mod:`tsc_kit.studies.study`,
+:mod:`tsc_kit.studies.report`); this module only declares its presets and draws its regime map. Every agent
 trains on the reward divided by a running return scale (``normalize_reward=True``): without it the
 ``co2`` reward's agents stay on one constant action (``results/collapse``).
 """

@@ -2,18 +2,18 @@
 
 Every sentence that says a method wins, a claim holds or a difference is separated is produced here
 from the tables, never typed by hand: :func:`write_report` turns a study's folder
-(:mod:`tsc_kit.study`) into ``report.md``, ``pairs.csv`` and, for studies that check the paper,
+(:mod:`tsc_kit.studies.study`) into ``report.md``, ``pairs.csv`` and, for studies that check the paper,
 ``claims.csv``; ``tests/test_report.py`` regenerates the shipped reports and compares them.
 
 The rules, in one place:
 
-* only the agents that learned (:func:`tsc_kit.engine.learned`) enter a table or a comparison, and
+* only the agents that learned (:func:`tsc_kit.studies.engine.learned`) enter a table or a comparison, and
   every table says how many of how many that is;
 * intervals include the variation between training seeds and between demands
-  (:func:`tsc_kit.stats.difference_interval`); "separated" means that interval excludes 0;
+  (:func:`tsc_kit.reporting.stats.difference_interval`); "separated" means that interval excludes 0;
 * under a backlog, totals and per-trip figures favour a policy that keeps vehicles out of the
   network: when either method left vehicles waiting to enter (:data:`BACKLOG_VEHICLES`), a winner on
-  CO2 or throughput (``backlog_blind`` in :mod:`tsc_kit.metrics`) is declared only if it also left
+  CO2 or throughput (``backlog_blind`` in :mod:`tsc_kit.sim.metrics`) is declared only if it also left
   fewer outside, and the backlog is printed beside it.
 """
 
@@ -146,7 +146,7 @@ def pairs_table(study: Study, rows: pd.DataFrame) -> pd.DataFrame:
 
 
 def claims_table(study: Study, rows: pd.DataFrame) -> pd.DataFrame:
-    """The paper's claims (:mod:`tsc_kit.claims`) in every demand level of the kit's intersection,
+    """The paper's claims (:mod:`tsc_kit.studies.claims`) in every demand level of the kit's intersection,
     on the agents that learned."""
     from .claims import check_claims
 
@@ -168,9 +168,10 @@ def report_lines(out: str | Path) -> list[str]:
     options = dict(study.train_options)
     lines = [f"# Study `{study.name}`", "", study.purpose + ("." if study.purpose and not study.purpose.endswith(".")
                                                             else ""), "",
-             f"Written by `tsc_kit.report.write_report` from `{study.name}.csv` and `agents.csv`: every number and "
-             "verdict below comes from those files. Intervals are 95 % and include the variation between training "
-             "seeds and between evaluation demands (`tsc_kit.stats`); only agents that learned enter a table.", ""]
+             f"Written by `tsc_kit.studies.report.write_report` from `{study.name}.csv` and `agents.csv`: every number "
+             "and verdict below comes from those files. Intervals are 95 % and include the variation between "
+             "training seeds and between evaluation demands (`tsc_kit.reporting.stats`); only agents that learned "
+             "enter a table.", ""]
     if trained:
         lines += [f"Agents: {study.total_timesteps:,} training steps each, training seeds {list(study.train_seeds)}"
                   + (f", training options {options}" if options else "") + f"; {len(study.eval_seeds)} held-out "
@@ -183,8 +184,8 @@ def report_lines(out: str | Path) -> list[str]:
         lines += ["## Did the agents learn?", "",
                   f"{total[0]} of {total[1]} agents learned. An agent did not learn when its greedy episodes equal, "
                   "demand by demand, those of a constant action or of its own untrained start "
-                  "(`tsc_kit.engine.learned`); `agents.csv` says which and why. Curve change: the median over the "
-                  "seeds of the last change of the learning curve's delay (near 0: it had flattened).", "",
+                  "(`tsc_kit.studies.engine.learned`); `agents.csv` says which and why. Curve change: the median over "
+                  "the seeds of the last change of the learning curve's delay (near 0: it had flattened).", "",
                   "The learning curves of the agents that learned: `figures/learning_curves_<scenario>.png`.", "",
                   "| scenario | method | learned | not learned: why | curve change |", "|---|---|---|---|---|"]
         for (net, traffic, level, name), group in agents.groupby([*KEYS, "method"], sort=False):
@@ -268,7 +269,7 @@ def write_report(out: str | Path, figures: bool = True) -> Path:
 
 
 # ----------------------------------------------------------------------------- the READMEs' findings
-BEGIN = "<!-- findings: written by tsc_kit.report.update_readme; do not edit by hand -->"
+BEGIN = "<!-- findings: written by tsc_kit.studies.report.update_readme; do not edit by hand -->"
 END = "<!-- end of findings -->"
 
 

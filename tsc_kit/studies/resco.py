@@ -5,7 +5,7 @@ four: on the networks both RESCO's IDQN, one DQN per signal (``idqn-waiting``, :
 and one DQN shared by every signal (``dqn-waiting``)), :func:`run` runs it (``python -m tsc_kit resco``),
 :func:`write_summary` writes ``summary.csv`` and :func:`write_readme` the README that sets the kit's
 delays beside RESCO's published ones (:data:`PUBLISHED`). The maps and RESCO's settings are in
-:mod:`tsc_kit.resco_maps`.
+:mod:`tsc_kit.sim.resco_maps`.
 """
 
 from __future__ import annotations
@@ -204,7 +204,7 @@ def write_readme(out: str | Path) -> Path:
     run_json = json.loads((out / "run.json").read_text())
     seeds = study.train_seeds
     lines = ["# RESCO's eight maps, run by tsc_kit", "",
-             f"Written by `tsc_kit.resco.write_readme` from `summary.csv` and `resco.csv` (preset "
+             f"Written by `tsc_kit.studies.resco.write_readme` from `summary.csv` and `resco.csv` (preset "
              f"`{load_study(out).preset}`, {run_json.get('wall_s', 0) / 60:.0f} min on this machine): every number "
              "and sentence below comes from those files. Regenerate with "
              f"`python -m tsc_kit resco --preset {study.preset} --out DIR --jobs 2` (needs `pip install "

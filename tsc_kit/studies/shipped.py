@@ -1,7 +1,7 @@
 """The shipped reproduction: the results the kit's own pipeline produced, read back for the lessons.
 
 ``python -m tsc_kit reproduce --preset paper --out results/paper`` trained and evaluated the grid of
-the paper's Tables I and II (see :mod:`tsc_kit.experiments` for every file it writes); the repository
+the paper's Tables I and II (see :mod:`tsc_kit.studies.experiments` for every file it writes); the repository
 ships that folder. Notebooks 03-05 read it through this module, never through the working directory
 (nbmake runs a notebook with ``notebooks/`` as its working directory):
 
@@ -10,8 +10,8 @@ ships that folder. Notebooks 03-05 read it through this module, never through th
   your results instead), or the folder you pass;
 * :func:`load_rows`, :func:`load_curves`, :func:`load_series`, :func:`load_training`,
   :func:`run_info` and :func:`checkpoint` read its files;
-* :func:`tsc_kit.tables.seed_stats` and :func:`~tsc_kit.tables.seed_table` turn its rows into Tables I
-  and II.
+* :func:`tsc_kit.reporting.tables.seed_stats` and :func:`~tsc_kit.reporting.tables.seed_table` turn its rows into
+  Tables I and II.
 
 Introduced in notebook 03.
 """

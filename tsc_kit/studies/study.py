@@ -2,17 +2,17 @@
 
 A :class:`Study` says what runs: scenarios (the kit's intersection or a network, a traffic mix, a
 demand level), methods (controllers, or an algorithm trained on a reward), training seeds,
-evaluation demands and the training budget. The paper grid (:mod:`tsc_kit.experiments`), the
-regime study (:mod:`tsc_kit.regimes`) and the network studies (:mod:`tsc_kit.network_study`) are
+evaluation demands and the training budget. The paper grid (:mod:`tsc_kit.studies.experiments`), the
+regime study (:mod:`tsc_kit.studies.regimes`) and the network studies (:mod:`tsc_kit.studies.network_study`) are
 declarations of it; so is your own::
 
     study = Study("mine", scenarios=grid(traffics=["heterogeneous"], levels=[1.0, 1.3]),
                   methods=["max-pressure", "dqn-momentum", "dqn-queue"], train_seeds=(0, 1, 2))
-    tsc_kit.engine.run_study(study, "runs/mine", jobs=2)
+    tsc_kit.studies.engine.run_study(study, "runs/mine", jobs=2)
 
 Every (scenario, method, training seed) is a :class:`Cell`; each scenario also gets one cell of
-constant-action policies, against which every agent is checked. :mod:`tsc_kit.engine` runs the cells
-and writes the results; :mod:`tsc_kit.report` writes the report. ``run.json`` of a results folder
+constant-action policies, against which every agent is checked. :mod:`tsc_kit.studies.engine` runs the cells
+and writes the results; :mod:`tsc_kit.studies.report` writes the report. ``run.json`` of a results folder
 holds the declaration (:func:`declaration`), from which :func:`load_study` rebuilds it.
 """
 
