@@ -25,6 +25,8 @@ def test_one_row_per_episode_with_the_metric_columns():
     assert results["eval_seed"].tolist() == list(SEEDS)
     assert (results["method"] == "max-pressure").all() and (results["traffic"] == "homogeneous").all()
     assert (results["throughput"] > 0).all() and (results["phase_switches"] > 0).all()
+    with pytest.raises(TypeError, match=r"its rows are \.rows \(evaluation\.rows\['delay_s'\]\)"):
+        evaluation["delay_s"]  # code written when evaluate() returned the table itself
 
 
 def test_default_seeds_are_the_evaluation_seeds_disjoint_from_training():

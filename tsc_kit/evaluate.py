@@ -41,6 +41,11 @@ class Evaluation:
         return "Evaluation(" + ", ".join(f"{k}={'None' if t is None else f'<{len(t)} rows>'}"
                                          for k, t in tables.items()) + ")"
 
+    def __getitem__(self, key):  # code written when evaluate() returned the table itself
+        raise TypeError(f"evaluate() returns an Evaluation, not a table: its rows are .rows "
+                        f"(evaluation.rows[{key!r}]); .series and .by_signal hold the curves and the signals' "
+                        "metrics when asked for.")
+
 
 # ----------------------------------------------------------------------------- episodes
 def _run_chunk(policy: Policy, seeds, traffic, series, env_options, per_intersection=False):
