@@ -11,7 +11,7 @@ from pettingzoo.test import parallel_api_test
 
 import tsc_kit
 from tsc_kit.__main__ import main
-from tsc_kit.episode import as_policy, per_signal
+from tsc_kit.episode import as_policy
 from tsc_kit.network import NETWORKS, make_network_env, shared_policy_env
 from tsc_kit.sim import paths, scenario
 from tsc_kit.sim.scenario import NET_FILE, Network, write_demand
@@ -154,7 +154,7 @@ def test_parallel_network_evaluation_gives_exactly_the_serial_rows():
 def test_green_wave_offsets_follow_distance_over_speed():
     env = make_network_env("arterial3", episode_s=20)
     env.reset(seed=1)
-    policies = per_signal(as_policy("green-wave"), env.possible_agents)
+    policies = as_policy("green-wave").for_signals(env.possible_agents)
     for agent, policy in policies.items():
         policy.reset(env.agent_view(agent))
     offsets = {a: p.controller.offset_s for a, p in policies.items()}

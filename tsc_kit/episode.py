@@ -201,11 +201,6 @@ def as_policy(policy, name: str | None = None) -> Policy:
                     "stable-baselines3 model, a dict signal -> model, or the path of a saved model.")
 
 
-def per_signal(policy: Policy, agents) -> dict[str, Policy]:
-    """The policy of every signal of a network (:meth:`Policy.for_signals`)."""
-    return policy.for_signals(agents)
-
-
 def one_torch_thread(policy: Policy):
     """Run models with one torch thread, in workers and in this process alike: identical results."""
     return torch_threads(1) if policy.uses_torch else contextlib.nullcontext()
@@ -221,11 +216,11 @@ def run_episode(env, policy, *, seed: int | None = None, steps: int | None = Non
     ``metrics()``. SUMO runs in this process (replacing any simulation open here).
     """
     pol = as_policy(policy).load()
-    # one loop: a network's signals each act on their own Snapshot (see per_signal); a single env is the
+    # one loop: a network's signals each act on their own Snapshot (Policy.for_signals); a single env is the
     # case of one signal, its results taken by agent
     if env.is_network:
         agents, reset, step = env.possible_agents, env.reset, env.step
-        views, policies = {a: env.agent_view(a) for a in agents}, per_signal(pol, agents)
+        views, policies = {a: env.agent_view(a) for a in agents}, pol.for_signals(agents)
     else:
         agents = [env.intersection.tl_id]
         by_agent = lambda result: tuple({agents[0]: value} for value in result)
