@@ -13,8 +13,20 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
+from ..controllers import CONTROLLERS, GreenWave
+from ..network import NETWORKS
+from ..reporting.render import signal_runs
+from ..reporting.tables import LABELS, MBRF, WAIT, paired_difference
+from ..rewards import score, score_table
+from ..sim import paths  # paths.PACKAGE read at each call: the tests move the kit's root
 from ..sim.metrics import METRIC_INFO, PAPER_METRICS, with_derived
+from ..sim.resco_maps import MAPS as RESCO_MAPS
+from ..sim.scenario import DEMAND_RANGES, PROTECTED_LEFT, resolve_mix
+from ..state import empty_snapshot
+from ..studies.report import usable
+from ..studies.resco import CONTROLLERS as RESCO_CONTROLLERS
 
 
 def report(ok: bool, found: str, hint: str) -> bool:
@@ -72,23 +84,19 @@ def kit_path(folder) -> Path:
     """`folder` as the kit's command line sees it: absolute as given; relative first to where the kernel
     runs, then to the kit's root (where ``python -m tsc_kit ... --out runs/...`` is run from), the first
     that exists (else the kit's root's)."""
-    from ..sim.paths import PACKAGE
-
     path = Path(folder).expanduser()
     if path.is_absolute():
         return path
-    for base in (Path.cwd(), PACKAGE.parent):
+    for base in (Path.cwd(), paths.PACKAGE.parent):
         if (base / path).exists():
             return (base / path).resolve()
-    return (PACKAGE.parent / path).resolve()
+    return (paths.PACKAGE.parent / path).resolve()
 
 
 # ----------------------------------------------------------------------------- lesson 00
 @_check
 def lesson00_other_traffic(traffic, radius_m, frames) -> bool:
     """00.1: other traffic than the lesson's heterogeneous mix, drawn closer than 100 m."""
-    from ..sim.scenario import resolve_mix
-
     types = set(frames[-1].veh_type)
     ok = traffic != "heterogeneous" and radius_m < 100 and types <= set(resolve_mix(traffic))
     return report(ok, f"{sorted(types)} drawn within {radius_m} m",
@@ -125,8 +133,6 @@ def lesson00_compare(cycle_metrics, random_metrics, better) -> bool:
 @_check
 def lesson01_policy(policy, intersection) -> bool:
     """01.1: a policy that serves the phase with more halting vehicles, tried on hand-made states."""
-    from ..state import empty_snapshot
-
     lanes = [sorted({m.in_lane for m in intersection.served(g)}) for g in range(len(intersection.greens))]
     wrong = []
     for want, queued in ((0, lanes[0]), (1, lanes[1])):
@@ -145,8 +151,6 @@ def lesson01_policy(policy, intersection) -> bool:
 def lesson01_shortest_green(predicted, env) -> bool:
     """01.2: the prediction of the shortest green that flicker gets under env's timing rules (the
     episode's first green, which starts without a yellow, and its last, cut by the end, left out)."""
-    from ..reporting.render import signal_runs
-
     runs = signal_runs(env.series()["signal"], env.intersection)
     shortest = int(runs[runs.kind == "green"].duration_s.iloc[1:-1].min())
     t = env.timing
@@ -181,8 +185,6 @@ def lesson02_own_reward(scores) -> bool:
 def truck_mass_change(rollouts, masses, max_kg: float = 100_000) -> tuple[float | None, str, str]:
     """The truck mass (kg, to 0.1 %) at which the momentum's preferred rollout changes, or None in
     [0, max_kg]; with the preferred rollouts below and above it."""
-    from ..rewards import score_table
-
     def preferred(kg):
         return score_table(rollouts, ["momentum"], masses={**masses, "truck": float(kg)}).momentum.idxmax()
 
@@ -214,8 +216,6 @@ def lesson02_truck_mass(answer, rollouts, masses) -> bool:
 @_check
 def lesson02_switch_penalty(c, rollouts) -> bool:
     """02.3: the smallest switching penalty c for which `hold` scores above `flicker` (within 5 %)."""
-    from ..rewards import score
-
     def per_step(s):
         return score(s, "momentum").mean(), np.mean([a.green != b.green for a, b in zip(s[1:], s[:-1])])
 
@@ -264,8 +264,6 @@ def lesson03_generalisation(compared, behind) -> bool:
 @_check
 def lesson04_bus_share(my_mix, bus_co2_share, summary) -> bool:
     """04.1: a mix with 40 % buses, and the buses' share of the CO2 read from its summary."""
-    from ..sim.scenario import resolve_mix
-
     share = resolve_mix(my_mix).get("bus", (0.0, 0.0))[0]
     if not np.isclose(share, 0.4):
         return report(False, "", f"the buses are {share:.0%} of your mix: make them 40 %, "
@@ -288,8 +286,6 @@ def lesson04_matched_masses(matched, tolerance: float = 0.02) -> bool:
 @_check
 def lesson04_co2_weights(weights, per_vehicle, rollouts, agrees) -> bool:
     """04.3: CO2-weighted "masses", and whether that reward prefers the same episode as the momentum."""
-    from ..rewards import score
-
     expected = {t: 1500.0 * per_vehicle[t] / per_vehicle["car"] for t in per_vehicle.index}
     if not all(np.isclose(weights.get(t, np.nan), w) for t, w in expected.items()):
         return report(False, "", "weight each type by 1500 kg x its CO2 per vehicle / a car's")
@@ -312,8 +308,6 @@ def lesson05_own_claim(verdict, result) -> bool:
 @_check
 def lesson05_ratio(ratio, stats) -> bool:
     """05.2: the MBRF / DQN-Wait CO2 ratio this reproduction finds (homogeneous)."""
-    from ..reporting.tables import MBRF, WAIT
-
     co2 = stats[("co2_g", "mean")]
     expected = co2[MBRF] / co2[WAIT]
     ok = ratio is not None and abs(ratio - expected) < 0.005
@@ -352,8 +346,6 @@ def lesson06_low_penetration(p_low, low) -> bool:
 @_check
 def lesson06_heavier_demand(heavy, table, matters) -> bool:
     """06.2: heavier demand than the kit's, and whether a 50 m detector range changes Max Pressure."""
-    from ..sim.scenario import DEMAND_RANGES
-
     kit = {d: f"{lo:.0f}-{hi:.0f}" for d, (lo, hi) in DEMAND_RANGES.items()}
     if not isinstance(heavy, dict) or set(heavy) != set(DEMAND_RANGES):
         return report(False, "", f"heavy must be a dict with the keys {sorted(DEMAND_RANGES)} (through, left, right), "
@@ -386,8 +378,6 @@ def lesson06_heavier_demand(heavy, table, matters) -> bool:
 @_check
 def lesson06_own_config(my_config, env) -> bool:
     """06.3: an environment made from a .sumocfg other than the shipped one."""
-    from ..sim.scenario import PROTECTED_LEFT
-
     if not isinstance(my_config, (str, Path)) or not str(my_config).endswith(".sumocfg"):
         return report(False, "", f"my_config = {my_config!r}: give the path of a SUMO configuration (.sumocfg)")
     ok = Path(my_config).resolve() != (PROTECTED_LEFT / "protected_left.sumocfg").resolve()
@@ -428,9 +418,6 @@ def lesson07_homogeneous_backlog(traffic, mine, first_level=None) -> bool:
 def lesson07_pair(a, b, rows, separated_at=None) -> bool:
     """07.2: a paired difference of two methods of one's own choice at every demand level, and the
     levels where it is separated. `rows`: the study's rows (the check computes the answer from them)."""
-    from ..reporting.tables import paired_difference
-    from ..studies.report import usable
-
     valid = sorted(rows["method"].unique())
     names = []
     for x in (a, b):
@@ -468,26 +455,22 @@ def lesson07_pair(a, b, rows, separated_at=None) -> bool:
 def lesson07_own_sweep(folder, rows=None) -> bool:
     """07.3: a sweep of one's own, read back from its folder (relative paths: from where the kernel runs,
     else from the kit's root, where the sweep command was run). `rows`: its rows, if already read."""
-    from ..sim.paths import PACKAGE, SHIPPED_REGIMES
-
     command = "python -m tsc_kit sweep --preset smoke --out runs/my_sweep"
     if folder is None:
         return report(False, "", f"run a sweep of your own ({command}, in a terminal), then give its --out folder")
     if not isinstance(folder, (str, Path)):
         return report(False, "", f"my_sweep = {folder!r}: give the sweep's folder as a string or a Path")
     path = kit_path(folder)
-    if path.resolve() == SHIPPED_REGIMES.resolve():
+    if path.resolve() == paths.SHIPPED_REGIMES.resolve():
         return report(False, "", "that is the sweep the kit ships: give the --out folder of a sweep you ran")
     if not (path / "regimes.csv").is_file():
         looked = [str(path)] if Path(folder).expanduser().is_absolute() else \
-            [str((Path.cwd() / folder).resolve()), str((PACKAGE.parent / folder).resolve())]
+            [str((Path.cwd() / folder).resolve()), str((paths.PACKAGE.parent / folder).resolve())]
         state = "exists but holds no regimes.csv (is the sweep still running, or did it stop?)" if path.is_dir() \
             else "does not exist"
         return report(False, "", f"{folder} {state}; looked in {' and '.join(dict.fromkeys(looked))}. Give the "
                                  "exact --out folder of your sweep, or its absolute path")
     if rows is None or len(rows) == 0:
-        import pandas as pd
-
         rows = pd.read_csv(path / "regimes.csv")
     if len(rows) == 0:
         return report(False, "", f"{path / 'regimes.csv'} holds no episode yet: let the sweep finish")
@@ -499,8 +482,6 @@ def lesson07_own_sweep(folder, rows=None) -> bool:
 @_check
 def lesson08_offset(offset_a3_s, env) -> bool:
     """08.1: the green-wave offset of A3, computed by hand from the corridor's geometry."""
-    from ..controllers import GreenWave
-
     wave = GreenWave()
     wave.reset(env.agent_view("A3"))
     expected = wave.offset_s
@@ -532,8 +513,6 @@ def lesson08_offset(offset_a3_s, env) -> bool:
 @_check
 def lesson08_busiest(controller, by_signal, busiest) -> bool:
     """08.2: another controller per intersection, and its busiest signal (ids in any case)."""
-    from ..controllers import CONTROLLERS
-
     name, problem = _choice(controller, list(CONTROLLERS), "controller")
     if problem:
         return report(False, "", problem)
@@ -559,8 +538,6 @@ def lesson08_busiest(controller, by_signal, busiest) -> bool:
 @_check
 def lesson08_grid_agent(net, results, by_signal, beats) -> bool:
     """08.3: a shared agent trained and evaluated on the 2 x 2 grid, against Max Pressure."""
-    from ..network import NETWORKS
-
     name, problem = _choice(net, sorted(NETWORKS), "grid")
     if problem:
         return report(False, "", problem)
@@ -587,9 +564,7 @@ def lesson08_grid_agent(net, results, by_signal, beats) -> bool:
 # ----------------------------------------------------------------------------- lesson 09
 def _resco_maps(table, name: str):
     """(the map `name` names, in any case, None) or (None, the problem); the table's maps in RESCO's order."""
-    from ..studies.resco import MAPS
-
-    maps = [m for m in MAPS if m in set(table["map"])]
+    maps = [m for m in RESCO_MAPS if m in set(table["map"])]
     return _choice(name, maps, "the_map")
 
 
@@ -597,17 +572,14 @@ def _resco_maps(table, name: str):
 def lesson09_lowest_delay(map_name, lowest, table) -> bool:
     """09.1: the controller with the lowest delay (RESCO's metric) on a map, read from the shipped summary
     (`table`: ``summary.csv``). Among the four controllers, by id in any case."""
-    from ..reporting.tables import LABELS
-    from ..studies.resco import CONTROLLERS
-
     name, problem = _resco_maps(table, map_name)
     if problem:
         return report(False, "", problem)
-    rows = table[(table["map"] == name) & table["method"].isin(CONTROLLERS)].set_index("method")
+    rows = table[(table["map"] == name) & table["method"].isin(RESCO_CONTROLLERS)].set_index("method")
     if len(rows) < 2:
         return report(False, "", f"the table holds {len(rows)} controller(s) on {name}: pass the shipped summary "
                                  "(summary.csv), which has every controller on every map")
-    controllers = [c for c in CONTROLLERS if c in rows.index]
+    controllers = [c for c in RESCO_CONTROLLERS if c in rows.index]
     if lowest is None:
         return report(False, "", f"read the {name} rows of the summary: which of {controllers} has the smallest "
                                  "delay_s?")
@@ -687,10 +659,7 @@ def lesson09_co2_rankings(maps, table) -> bool:
     """09.3: the maps where total CO2 and CO2 per completed trip rank some pair of methods in opposite order
     (one has the lower total, the other the lower per-trip figure; `table`: ``summary.csv``, every method in
     it). A list of map names, in any case."""
-    from ..reporting.tables import LABELS
-    from ..studies.resco import MAPS
-
-    names = [m for m in MAPS if m in set(table["map"])]
+    names = [m for m in RESCO_MAPS if m in set(table["map"])]
     pairs = {m: _opposite_pairs(table[table["map"] == m].set_index("method")) for m in names}
     truth = [m for m in names if pairs[m]]
     if maps is None:
