@@ -21,6 +21,7 @@ and :func:`tsc_kit.studies.report.write_report` the tables, paired comparisons a
 from __future__ import annotations
 
 import json
+import os
 import platform
 import shutil
 import tempfile
@@ -28,12 +29,18 @@ import threading
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import asdict
+from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from ..episode import scenario_env
+from ..evaluate import evaluate
+from ..independent import IDQN, train_independent
 from ..sim.metrics import METRICS
+from ..sim.paths import PACKAGE
+from ..train import _torch_threads, train_agent
 from .report import write_report
 from .study import CONSTANT, KEYS, Cell, ConstantAction, Scenario, Study, checkpoint_path, declaration
 
@@ -46,10 +53,6 @@ _ONE_SIMULATION = threading.Lock()  # libsumo: one simulation per process, even 
 
 def run_cell(cell: Cell, study: Study) -> dict:
     """Run one cell in this process; a dict of what it made (DataFrames, the model's bytes, seconds)."""
-    from ..evaluate import evaluate
-    from ..independent import IDQN, train_independent
-    from ..train import _torch_threads, train_agent
-
     sc, m = cell.scenario, cell.method
     options = sc.env_options
     out: dict = {"cell": cell}
@@ -97,8 +100,6 @@ def run_cell(cell: Cell, study: Study) -> dict:
 
 def _actions(sc: Scenario) -> int:
     """The number of greens a signal of `sc` chooses from (every constant action is checked)."""
-    from ..episode import scenario_env
-
     env = scenario_env(traffic=sc.env_traffic, **sc.env_options)
     try:
         if not env.is_network:
@@ -160,7 +161,7 @@ def run_tasks(fn, tasks: Sequence, context, jobs: int = 1, scheduler=None) -> It
         for task in tasks:
             yield fn(task, context)
     else:
-        from joblib import Parallel, delayed
+        from joblib import Parallel, delayed  # lazy: joblib and tqdm add ~0.1 s each to import tsc_kit
 
         yield from Parallel(n_jobs=jobs, backend="loky", return_as="generator_unordered")(
             delayed(fn)(task, context) for task in tasks)
@@ -214,8 +215,6 @@ def run_study(study: Study, out: str | Path, jobs: int = 1, scheduler=None, prog
 
 def refuse_shipped(out: Path, force: bool) -> None:
     """Writing into the kit's shipped results/ needs ``force``: they are what the lessons read."""
-    from ..sim.paths import PACKAGE
-
     shipped = (PACKAGE.parent / "results").resolve()
     if not force and out.resolve().is_relative_to(shipped) and out.is_dir() and any(out.iterdir()):
         raise FileExistsError(f"{out} holds shipped results; write elsewhere (e.g. --out runs/mine), or pass "
@@ -361,8 +360,6 @@ def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = ()
              missing: Sequence[str] = (), this_run: float | None = None) -> dict:
     """run.json: the declaration, the preset, the wall time (every run of a resumed study; `this_run`:
     the last one), where it ran, the machine and the versions."""
-    from importlib.metadata import version
-
     packages = ("tsc_kit", "stable-baselines3", "torch", "gymnasium", "eclipse-sumo", "libsumo", "numpy")
     preset = {"name": study.preset or study.name, "total_timesteps": study.total_timesteps,
               "train_seeds": list(study.train_seeds), "n_eval_seeds": len(study.eval_seeds),
@@ -374,5 +371,5 @@ def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = ()
             "wall_s_cells": round(sum(t["wall_s"] for t in tasks), 1),
             "ran_on": where, "cells_missing": list(missing),
             "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(),
-                        "cpus": __import__("os").cpu_count()},
+                        "cpus": os.cpu_count()},
             "versions": {p: version(p) for p in packages}}

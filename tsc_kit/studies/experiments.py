@@ -19,19 +19,26 @@ per evaluation episode; ``checkpoints/<traffic>/dqn-<reward>_seed<seed>.zip`` th
 
 from __future__ import annotations
 
+import json
+import os
 import shutil
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 from pathlib import Path
 
+import matplotlib
 import pandas as pd
 
 from ..env import EVAL_SEEDS
-from ..reporting.tables import markdown_table, paper_table, seed_table, summary_table
+from ..reporting.plots import FIGURES, plot_all_series, plot_differences, plot_series
+from ..reporting.tables import interval_table, label, markdown_table, paper_table, seed_table, summary_table
 from ..sim.metrics import METRICS
 from ..sim.paths import SHIPPED_RESULTS
+from ..train import plot_learning_curves
 from .engine import run_study
+from .shipped import load_curves, load_rows, load_series, run_info
 from .study import TRAFFICS, Scenario, Study, grid
+from .study import checkpoint_path as in_study
 
 GRID_REWARDS = {
     "homogeneous": ("waiting", "queue", "diff-waiting", "momentum"),
@@ -112,9 +119,6 @@ def reproduce(preset: str | Study = "smoke", out: str | Path | None = None, jobs
     `scheduler`, a Dask scheduler address or a ``dask.distributed.Client``, runs them on that
     cluster's workers instead. Returns the per-episode rows of each traffic, as in the CSVs.
     """
-    import json
-    import os
-
     study = choose(get_preset(preset), traffics, methods)
     out = Path(out if out is not None else Path("results") / (study.preset or study.name))
     jobs = (os.cpu_count() or 1) if jobs == -1 else int(jobs)
@@ -137,8 +141,6 @@ def reproduce(preset: str | Study = "smoke", out: str | Path | None = None, jobs
 
 def checkpoint_path(out: str | Path, traffic: str, reward: str, seed: int) -> Path:
     """Where a reproduction keeps a trained model: ``out/checkpoints/<traffic>/dqn-<reward>_seed<seed>.zip``."""
-    from .study import checkpoint_path as in_study
-
     return in_study(out, Scenario(traffic), f"dqn-{reward}", seed)
 
 
@@ -151,11 +153,6 @@ def _ordered(df: pd.DataFrame, traffic: str, keys: Iterable[str]) -> pd.DataFram
 def write_paper_tables(out: str | Path) -> None:
     """``tables.md`` (Tables I and II beside the paper's), ``intervals.md`` and the figures of a
     reproduction's folder, from its CSVs only."""
-    import json
-
-    from ..reporting.tables import label
-    from .shipped import load_rows
-
     out = Path(out)
     run = json.loads((out / "run.json").read_text())
     preset = run["preset"]
@@ -190,9 +187,6 @@ def write_paper_tables(out: str | Path) -> None:
 
 def write_intervals(out: str | Path) -> Path:
     """``intervals.md``: Tables I and II with 95 % intervals over training seeds and demands, from the CSVs."""
-    from ..reporting.tables import interval_table
-    from .shipped import load_rows
-
     out = Path(out)
     notes = ["# 95 % intervals of Tables I and II", "",
              "Mean [95 % interval] over training seeds and evaluation demands (controllers, which are not trained: "
@@ -213,13 +207,8 @@ def draw_figures(figures: Path, traffic: str, rows: pd.DataFrame, series: pd.Dat
                  curves: pd.DataFrame | None, n_curve_seeds: int) -> None:
     """Draw one traffic's figures into the folder `figures`: the paper's Figs. 3-7 (one file each
     and all five), the paired differences to Max Pressure, and the learning curves."""
-    import matplotlib
-
     matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    from ..reporting.plots import FIGURES, plot_all_series, plot_differences, plot_series
-    from ..train import plot_learning_curves
+    import matplotlib.pyplot as plt  # lazy: pyplot adds ~18 ms to import tsc_kit
 
     figures.mkdir(parents=True, exist_ok=True)
     for k, metric in enumerate(FIGURES, 3):
@@ -245,8 +234,6 @@ def draw_figures(figures: Path, traffic: str, rows: pd.DataFrame, series: pd.Dat
 
 def redraw_figures(out: str | Path) -> None:
     """Draw the figures of a reproduction's folder again from its CSVs (no simulation runs)."""
-    from .shipped import load_curves, load_rows, load_series, run_info
-
     n_curve_seeds = len(run_info(out)["curve_seeds"])
     for traffic in TRAFFICS:
         if (Path(out) / f"{traffic}.csv").is_file():

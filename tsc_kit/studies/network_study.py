@@ -19,6 +19,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..env import EVAL_SEEDS
+from ..network import NETWORKS
 from ..reporting.tables import label, markdown_table
 from ..sim.metrics import with_derived
 from .engine import run_study
@@ -95,8 +96,6 @@ def write_tables(out: str | Path) -> Path:
 
 
 def add_network(subparsers) -> None:
-    from ..network import NETWORKS
-
     parser = subparsers.add_parser(
         "network", help="controllers and shared agents on a network (a study, resumable)",
         description=__doc__.splitlines()[0], formatter_class=argparse.ArgumentDefaultsHelpFormatter)

@@ -14,11 +14,14 @@ trains on the reward divided by a running return scale (``normalize_reward=True`
 
 from __future__ import annotations
 
+import argparse
 import os
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
 
 from ..env import EVAL_SEEDS
 from ..reporting.stats import difference_interval
@@ -138,9 +141,6 @@ def regime_map(rows: pd.DataFrame) -> pd.DataFrame:
 def plot_regime_map(table: pd.DataFrame):
     """The regime map: per metric a row of demand levels naming the best method, in its colour;
     ``*`` where its interval against the runner-up excludes 0."""
-    from matplotlib.figure import Figure
-    from matplotlib.patches import Rectangle
-
     levels = sorted(table["demand_scale"].unique())
     traffics = list(dict.fromkeys(table["traffic"]))
     fig = Figure(figsize=(5.4 * len(MAP_METRICS), 1.6 + 1.2 * len(traffics)), layout="constrained")
@@ -174,7 +174,7 @@ def add_sweep(subparsers) -> None:
         description="Train and evaluate every reward at several demand levels and write regimes.csv, agents.csv "
                     "and report.md into --out; a rerun runs only the missing cells. Presets: "
                     + "; ".join(f"{k}: {p.purpose.split(': ', 1)[1]}" for k, p in SWEEP_PRESETS.items()) + ".",
-        formatter_class=__import__("argparse").ArgumentDefaultsHelpFormatter)
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--preset", choices=list(SWEEP_PRESETS), default="smoke", help="how big")
     p.add_argument("--out", metavar="DIR", default="runs/regimes", help="output folder")
     p.add_argument("--jobs", type=int, default=1, help="cells run at a time in local processes")

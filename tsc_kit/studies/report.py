@@ -22,12 +22,15 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import matplotlib
 import numpy as np
 import pandas as pd
 
 from ..reporting import stats
 from ..reporting.tables import TABLE_METRICS, markdown_table
 from ..sim.metrics import METRIC_INFO, info, with_derived
+from ..train import plot_learning_curves
+from .claims import check_claims
 from .study import KEYS, Study, from_declaration, learned_counts
 
 BACKLOG_VEHICLES = 1.0  # a mean backlog at or above this many vehicles makes totals unlike
@@ -148,8 +151,6 @@ def pairs_table(study: Study, rows: pd.DataFrame) -> pd.DataFrame:
 def claims_table(study: Study, rows: pd.DataFrame) -> pd.DataFrame:
     """The paper's claims (:mod:`tsc_kit.studies.claims`) in every demand level of the kit's intersection,
     on the agents that learned."""
-    from .claims import check_claims
-
     parts = []
     mine = usable(rows[rows["net"] == "intersection"])
     for level, group in mine.groupby("demand_scale", sort=True):
@@ -229,12 +230,8 @@ def report_lines(out: str | Path) -> list[str]:
 def draw_learning_curves(out: str | Path) -> list[Path]:
     """``figures/learning_curves_<scenario>.png``: each trained method's learning curve (delay,
     changes of green, backlog), one line per method, a band over the training seeds that learned."""
-    import matplotlib
-
     matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    from ..train import plot_learning_curves
+    import matplotlib.pyplot as plt  # lazy: pyplot adds ~18 ms to import tsc_kit
 
     out = Path(out)
     if not (out / "learning_curves.csv").is_file():

@@ -15,7 +15,12 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..env import EVAL_SEEDS
+from ..reporting.stats import mean_interval
 from ..sim.resco_maps import EPISODE_S, INSTALL, MAPS, resco_folder, resco_scenario, signals
+from .engine import run_study
+from .report import compare, load, usable, verdict
+from .study import ROUTE_FILE, Scenario, Study, load_study
 
 __all__ = ["MAPS", "resco_scenario", "signals", "resco_study", "run", "summary", "write_summary", "write_readme"]
 
@@ -51,9 +56,6 @@ def resco_study(preset: str = "full", maps=tuple(MAPS)):
     ``shared_spaces=True``). A training budget is counted in one-hour episodes (:data:`EPISODES`: RESCO
     trains 100; the kit 30 on one signal and fewer on networks, on 2 cores) times the signals (decisions of
     all signals): the same simulated hours for the shared and the independent agents."""
-    from ..env import EVAL_SEEDS
-    from .study import ROUTE_FILE, Scenario, Study
-
     if preset not in PRESETS:
         raise ValueError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}.")
     trained, n_train, n_eval, factor = PRESETS[preset]
@@ -113,9 +115,6 @@ def summary(out: str | Path) -> pd.DataFrame:
     """``summary.csv`` of a RESCO study folder, from its CSVs: one row per (map, method), the mean of
     every metric over training seeds and evaluation episodes (agents that learned), the delay's
     95 % interval, and how many agents learned of how many."""
-    from ..reporting.stats import mean_interval
-    from .report import load, usable
-
     study, rows, agents = load(out)
     kept = usable(rows)
     table = []
@@ -153,8 +152,6 @@ def beside_published(table: pd.DataFrame) -> pd.DataFrame:
 def run(preset: str = "full", out: str | Path = "runs/resco", jobs: int = 1, scheduler=None, force: bool = False,
         maps=tuple(MAPS), progress: bool = True) -> pd.DataFrame:
     """Run (or resume) the RESCO study into `out`, then write ``summary.csv`` and ``README.md``."""
-    from .engine import run_study
-
     run_study(resco_study(preset, maps), out, jobs, scheduler, progress, force)
     write_summary(out)
     write_readme(out)
@@ -194,9 +191,6 @@ RATIO_NOTE = 1.5  # a delay this many times RESCO's (or less than 1/1.5 of it) i
 
 def write_readme(out: str | Path) -> Path:
     """``README.md`` of a RESCO study folder, from ``summary.csv`` and the report's comparisons only."""
-    from .report import compare, load, verdict
-    from .study import load_study
-
     out = Path(out)
     study, rows, _ = load(out)
     table = pd.read_csv(out / "summary.csv")

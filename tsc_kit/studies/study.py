@@ -25,7 +25,13 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..controllers import CONTROLLERS
 from ..env import EVAL_SEEDS
+from ..independent import IDQN
+from ..reporting import tables
+from ..sim.resco_maps import MAPS as RESCO_MAPS
+from ..sim.resco_maps import resco_scenario
+from ..train import ALGO_DEFAULTS
 
 TRAFFICS = ("homogeneous", "heterogeneous")
 KEYS = ("net", "traffic", "demand_scale")  # the columns that name a scenario in every table
@@ -67,10 +73,8 @@ class Scenario:
 
     @property
     def env_options(self) -> dict:
-        from ..sim.resco_maps import MAPS, resco_scenario
-
         options = {"episode_s": self.episode_s, **dict(self.options)}
-        if self.net in MAPS:  # a RESCO map: its files and settings, found on this machine
+        if self.net in RESCO_MAPS:  # a RESCO map: its files and settings, found on this machine
             options = {**resco_scenario(self.net), **options}
         if self.demand_scale != 1.0:
             options["demand_scale"] = self.demand_scale
@@ -85,9 +89,7 @@ class Scenario:
     @property
     def one_signal(self) -> bool:
         """True when the scenario is known to have one signal (the kit's intersection, a one-signal RESCO map)."""
-        from ..sim.resco_maps import MAPS
-
-        return self.net is None or (self.net in MAPS and MAPS[self.net][3] == 1)
+        return self.net is None or (self.net in RESCO_MAPS and RESCO_MAPS[self.net][3] == 1)
 
 
 def grid(traffics: Sequence[str] = TRAFFICS, levels: Sequence[float] = (1.0,), nets: Sequence[str | None] = (None,),
@@ -126,10 +128,6 @@ def method(spec: str | Method, **options) -> Method:
     """``"max-pressure"`` -> a controller; ``"dqn-momentum"`` / ``"ppo-co2"`` / ``"idqn-waiting"`` (one DQN
     per signal) -> an algorithm and a reward; `options` go to :func:`tsc_kit.train_agent` or
     :func:`tsc_kit.independent.train_independent` (``normalize_reward=True``...)."""
-    from ..controllers import CONTROLLERS
-    from ..independent import IDQN
-    from ..train import ALGO_DEFAULTS
-
     if isinstance(spec, Method):
         return spec
     if spec in CONTROLLERS:
@@ -215,9 +213,7 @@ class Study:
         return {**dict(self.train_options), **dict(m.options)}
 
     def label(self, name: str) -> str:
-        from ..reporting.tables import label
-
-        return label(name, dict(self.labels))
+        return tables.label(name, dict(self.labels))
 
 
 CONSTANT = Method("constant")  # the cell of a scenario's constant-action policies
