@@ -6,7 +6,6 @@ import sys
 
 import pytest
 
-import tsc_kit.evaluate  # noqa: F401 (the module, which tsc_kit.evaluate the function hides)
 from tsc_kit import __main__ as cli
 from tsc_kit.__main__ import main
 from tsc_kit.sim.scenario import NET_FILE, PROTECTED_LEFT
@@ -24,13 +23,13 @@ def fails(capsys, argv) -> str:
 
 @pytest.fixture
 def no_work(monkeypatch):
-    """tsc_kit.evaluate.evaluate replaced by a recorder: a test sees what would have run, and runs nothing."""
+    """The command line's evaluate replaced by a recorder: a test sees what would have run, and runs nothing."""
     calls = []
 
     def recorder(policy, **kwargs):
         calls.append((policy, kwargs))
         raise AssertionError("no simulation should start")
-    monkeypatch.setattr(sys.modules["tsc_kit.evaluate"], "evaluate", recorder)
+    monkeypatch.setattr(cli, "evaluate", recorder)
     return calls
 
 

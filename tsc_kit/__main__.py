@@ -21,8 +21,14 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pandas as pd
+
 from .controllers import CONTROLLERS
 from .env import EVAL_SEEDS
+from .episode import as_policy
+from .evaluate import evaluate
+from .network import NETWORKS
+from .reporting.tables import markdown_table, summary_table
 from .sim.paths import PACKAGE
 from .sim.resco_maps import MAPS as RESCO_MAPS
 from .sim.resco_maps import resco_scenario
@@ -58,8 +64,6 @@ class Parser(argparse.ArgumentParser):
 # ----------------------------------------------------------------------------- evaluate
 def add_evaluate(subparsers) -> None:
     """The ``evaluate`` command: evaluate policies, print each episode and the Table I summary."""
-    from .network import NETWORKS
-
     p = subparsers.add_parser(
         "evaluate", help="evaluate controllers or saved models over seeds and print the table",
         description="Run one episode per seed for each POLICY and print one row per episode, then "
@@ -95,8 +99,6 @@ def scenario_options(net: str | None, traffic: str | None = None) -> dict:
     """The keywords of :func:`tsc_kit.evaluate` for ``--net`` (and ``--traffic``), checked: a shipped
     network name -> ``net=``, a ``.sumocfg`` -> ``sumocfg=``, a ``.net.xml`` -> ``net_file=``. Errors
     name the command line's options."""
-    from .network import NETWORKS
-
     options = {} if traffic is None else {"traffic": traffic}
     if net is None:
         return options
@@ -127,8 +129,6 @@ def scenario_options(net: str | None, traffic: str | None = None) -> dict:
 
 def check_evaluate(args: argparse.Namespace) -> dict:
     """Every argument of ``evaluate`` checked before any simulation starts; the scenario's keywords."""
-    from .episode import as_policy
-
     for policy in args.policies:
         as_policy(policy)  # an unknown name lists the controllers
     if len(set(args.seeds)) != len(args.seeds):
@@ -146,11 +146,6 @@ def check_evaluate(args: argparse.Namespace) -> dict:
 
 
 def run_evaluate(args: argparse.Namespace) -> int:
-    import pandas as pd
-
-    from .evaluate import evaluate
-    from .reporting.tables import markdown_table, summary_table
-
     where = check_evaluate(args)  # every name is checked before any simulation starts
     if args.episode_s is not None or "episode_s" not in where:
         where["episode_s"] = args.episode_s or 1000

@@ -31,6 +31,8 @@ import numpy as np
 from .controllers import CONTROLLERS, Controller, make_controller
 from .env import make_env
 from .models import PER_SIGNAL, IndependentModels, is_models_folder, load_model, torch_threads
+from .network import count_signals, make_network_env
+from .sim.routes import read_sumocfg
 
 
 # ----------------------------------------------------------------------------- policies
@@ -249,9 +251,6 @@ def run_episode(env, policy, *, seed: int | None = None, steps: int | None = Non
 def is_network(env_options: dict) -> bool:
     """True if the scenario of `env_options` has several signals (``net=``, or a net file or .sumocfg
     with more than one traffic light): it runs as a network env."""
-    from .network import count_signals
-    from .sim.routes import read_sumocfg
-
     if env_options.get("net") is not None:
         return True
     net_file = env_options.get("net_file")
@@ -263,8 +262,6 @@ def is_network(env_options: dict) -> bool:
 def scenario_env(reward="queue", traffic=None, seed: int | None = None, **env_options):
     """make_env, or make_network_env when the scenario has several signals (see is_network)."""
     if is_network(env_options):
-        from .network import make_network_env
-
         return make_network_env(reward=reward, traffic=traffic, seed=seed, **env_options)
     return make_env(reward=reward, traffic=traffic, seed=seed, **env_options)
 

@@ -34,7 +34,11 @@ from pathlib import Path
 
 import numpy as np
 
+from .env import EPISODE_KEYWORDS, NETWORK_KEYWORDS, check_keywords
+from .episode import is_network
+from .evaluate import evaluate
 from .models import PER_SIGNAL, IndependentModels, is_models_folder  # noqa: F401  (re-exported)
+from .network import make_network_env
 from .sim.metrics import METRICS
 from .train import (
     _SET_BY_TRAIN_DQN,
@@ -77,7 +81,7 @@ class _Lockstep:
 
 def _signal_env(lockstep: _Lockstep, agent: str):
     """One signal of the lockstep as an SB3 VecEnv of one env: its own spaces, the network's steps."""
-    from stable_baselines3.common.vec_env import VecEnv
+    from stable_baselines3.common.vec_env import VecEnv  # lazy: SB3 and torch add ~1.4 s to import tsc_kit, tqdm ~75 ms
 
     env = lockstep.env
 
@@ -180,11 +184,6 @@ def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", ne
     import stable_baselines3
     import torch
     from tqdm.auto import tqdm
-
-    from .env import EPISODE_KEYWORDS, NETWORK_KEYWORDS, check_keywords
-    from .episode import is_network
-    from .evaluate import evaluate
-    from .network import make_network_env
 
     algo = str(algo).lower()
     if algo not in ALGOS:

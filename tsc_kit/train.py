@@ -42,8 +42,12 @@ import pandas as pd
 
 from .env import EPISODE_KEYWORDS, EVAL_SEEDS, NETWORK_KEYWORDS, check_keywords, make_env
 from .episode import is_network
+from .evaluate import evaluate
 from .models import NOT_SAVED
 from .models import torch_threads as _torch_threads  # (independent and engine import it from here)
+from .network import make_network_env, shared_policy_env
+from .reporting.plots import draw_lines, figure_legend
+from .reporting.tables import TABLE_COLUMNS
 from .sim.metrics import METRICS
 
 TABLE_I = {
@@ -191,10 +195,8 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
     Huber loss's linear zone, and the agents often never leave one constant action (results/collapse).
     Training starts SUMO in this process, replacing any simulation open here.
     """
-    import stable_baselines3
+    import stable_baselines3  # lazy: SB3 and torch add ~1.4 s to import tsc_kit, pyplot ~18 ms
     import torch
-
-    from .evaluate import evaluate
 
     algo = str(algo).lower()
     if algo not in ALGO_DEFAULTS:
@@ -211,8 +213,6 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
                    {k: f"an environment keyword: pass env_options={{{k!r}: ...}}" for k in EPISODE_KEYWORDS})
     if is_network(env_options):  # one policy shared by every signal
         from stable_baselines3.common.vec_env import VecMonitor
-
-        from .network import make_network_env, shared_policy_env
 
         network_env = make_network_env(reward=reward, traffic=traffic, **env_options)
         env, reward_name = VecMonitor(shared_policy_env(network_env)), network_env.reward_name
@@ -316,9 +316,6 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
     Colours and identical curves as in :mod:`tsc_kit.reporting.plots`.
     """
     import matplotlib.pyplot as plt
-
-    from .reporting.plots import draw_lines, figure_legend
-    from .reporting.tables import TABLE_COLUMNS
 
     headers = {column: header for column, header, *_ in TABLE_COLUMNS}
     metrics = [m for m in headers if m in curves] if metrics is None else list(metrics)
