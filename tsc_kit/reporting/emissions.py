@@ -24,6 +24,7 @@ import pandas as pd
 from ..env import EVAL_SEEDS
 from ..episode import as_policy, policy_env, run_episode
 from ..sim.metrics import METRICS
+from ..sim.scenario import resolve_mix
 from ..sim.sumo import StepHook, fast
 
 VEHICLE_COLUMNS = ("vehicle", "type", "depart_s", "last_s", "completed", "co2_g", "waiting_s")
@@ -119,8 +120,6 @@ def co2_by_class(policy, traffic: str | dict = "heterogeneous", seeds: Sequence[
     metric. `seeds` default to :data:`tsc_kit.EVAL_SEEDS`; other keywords go to
     :func:`tsc_kit.make_env`.
     """
-    from ..sim.scenario import resolve_mix
-
     pol = as_policy(policy, name)
     seeds = [int(s) for s in (EVAL_SEEDS if seeds is None else seeds)]
     if not seeds:

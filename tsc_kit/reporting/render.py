@@ -29,6 +29,7 @@ from functools import lru_cache
 
 import numpy as np
 import pandas as pd
+from matplotlib.animation import FuncAnimation
 from matplotlib.collections import PolyCollection
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
@@ -226,7 +227,7 @@ def compass(vector) -> str:
 def _roads(net_file: str):
     """The sumolib net of `net_file`, its lanes (polygon, left boundary, is leftmost lane) and its
     junction outlines: what every drawing of that net shares."""
-    import sumolib
+    import sumolib  # lazy: sumolib adds ~80 ms to import tsc_kit, IPython ~0.1 s
 
     net = sumolib.net.readNet(net_file, withInternal=True)
     lanes = []
@@ -517,8 +518,6 @@ def animate_episode(frames: Sequence[Frame], *, intersection: Intersection | Non
     ``to_jshtml``, made to work offline: :func:`offline_player`), or the matplotlib FuncAnimation
     itself with ``html=False``.
     """
-    from matplotlib.animation import FuncAnimation
-
     frames = list(frames)[::max(int(every), 1)]
     if max_frames is not None:
         frames = frames[:max_frames]

@@ -22,8 +22,10 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
+from scipy.stats import bootstrap
 
 from ..sim.metrics import METRIC_INFO, METRICS, PAPER_METRICS
+from .stats import difference_interval, mean_interval
 
 TABLE_METRICS = tuple(m for m in METRIC_INFO.values() if m.header)  # the columns of Tables I/II, in order
 TABLE_COLUMNS = tuple((m.name, m.header, m.decimals, m.larger_better) for m in TABLE_METRICS)  # for the lessons
@@ -165,8 +167,6 @@ RESAMPLES = 2000
 
 def interval(values: Sequence[float], seed: int = 0) -> tuple[float, float]:
     """95 % bootstrap confidence interval (BCa, scipy) of the mean of `values`; (nan, nan) for fewer than 2."""
-    from scipy.stats import bootstrap
-
     values = np.asarray(values, dtype=float)
     if len(values) == 0:
         return np.nan, np.nan
@@ -184,8 +184,6 @@ def paired_difference(rows: pd.DataFrame, a: str, b: str, metric: str) -> dict:
     seeds and between demands (:func:`tsc_kit.reporting.stats.difference_interval`). Keys: difference, low,
     high, demands, seeds_a, seeds_b, separated (the interval excludes 0).
     """
-    from .stats import difference_interval
-
     present = set(rows["method"])
     if a not in present or b not in present:
         raise ValueError(f"no evaluation demand has both {a!r} and {b!r} (methods here: {sorted(present)}).")
@@ -195,8 +193,6 @@ def paired_difference(rows: pd.DataFrame, a: str, b: str, metric: str) -> dict:
 def interval_table(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
     """Tables I/II with 95 % intervals: "mean [low, high]" over training seeds and demands
     (:func:`tsc_kit.reporting.stats.mean_interval`; controllers: over the demands)."""
-    from .stats import mean_interval
-
     methods = list(dict.fromkeys(rows["method"]))
     table = pd.DataFrame(index=pd.Index([label(m, labels) for m in methods], name="Method"))
     for metric in TABLE_METRICS:

@@ -21,6 +21,7 @@ import numpy as np
 
 from ..timing import yellow_between
 from .paths import ASSETS
+from .sumo import binary
 
 NET_FILE = ASSETS / "intersection.net.xml"
 VTYPES_FILE = ASSETS / "vtypes.xml"
@@ -268,7 +269,7 @@ class Network:
 
 @functools.lru_cache(maxsize=16)
 def _read_net(path: Path, mtime: float):
-    import sumolib
+    import sumolib  # lazy: sumolib adds ~80 ms to import tsc_kit
 
     problem = _not_a_net(path)
     if problem is None:
@@ -294,8 +295,6 @@ def read_net(net_file: str | Path):
 
 def build_net(name: str = "intersection", out_file: str | Path | None = None) -> Path:
     """Rebuild a shipped net (:data:`NETS`) from its plain XML sources with netconvert."""
-    from .sumo import binary
-
     folder = NETS[name]
     out_file = Path(out_file) if out_file is not None else folder / f"{name}.net.xml"
     args = [str(binary("netconvert"))]
