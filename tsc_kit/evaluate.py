@@ -118,7 +118,7 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
 
 
 def _run_parallel(pol: Policy, seeds, traffic, series, env_options, jobs, per_intersection=False):
-    from joblib import Parallel, delayed
+    from joblib import Parallel, delayed  # lazy: joblib adds ~0.1 s to import tsc_kit
 
     chunks = [seeds[k::jobs] for k in range(jobs)]
     with tempfile.TemporaryDirectory(prefix="tsc_kit_eval_") as tmp:

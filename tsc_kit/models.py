@@ -85,7 +85,7 @@ class IndependentModels(Mapping):
     @classmethod
     def load(cls, folder: str | Path, device: str = "cpu") -> IndependentModels:
         """The models that :meth:`save` wrote into `folder` (on the CPU)."""
-        import stable_baselines3
+        import stable_baselines3  # lazy: SB3 and torch add ~1.4 s to import tsc_kit
 
         folder = Path(folder)
         if not is_models_folder(folder):

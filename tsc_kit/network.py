@@ -237,7 +237,7 @@ def shared_policy_env(env: NetworkEnv):
     observation and action spaces (``shared_spaces=True`` makes them so). When the episode ends, the
     env resets (SB3's convention) and the last observation is in ``infos[i]["terminal_observation"]``.
     """
-    from stable_baselines3.common.vec_env import VecEnv
+    from stable_baselines3.common.vec_env import VecEnv  # lazy: SB3 and torch add ~1.4 s to import tsc_kit
 
     spaces = {(env.observation_space(a).shape, int(env.action_space(a).n)) for a in env.possible_agents}
     if len(spaces) > 1:

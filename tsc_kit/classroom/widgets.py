@@ -37,7 +37,7 @@ def _fits(names, description: str) -> dict:
     """Style and layout for sliders described by ``description.format(name)``, one per name, so that
     the longest description is readable in full: a label column that wide (0.6 em per character, a
     little more than a wide font such as DejaVu Sans needs), then the slider and its readout (18 em)."""
-    import ipywidgets as w
+    import ipywidgets as w  # lazy: ipywidgets adds ~0.16 s to import tsc_kit, IPython ~0.1 s
 
     width = 0.6 * max(len(description.format(n)) for n in names) + 0.5
     return dict(style={"description_width": f"{width:.1f}em"}, layout=w.Layout(width=f"{width + 18:.1f}em"))

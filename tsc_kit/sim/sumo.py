@@ -23,7 +23,7 @@ class SimulationTakenOver(RuntimeError):
 
 def sumo_home() -> Path:
     """SUMO's installation folder, as the eclipse-sumo wheel reports it."""
-    import sumo  # the eclipse-sumo wheel
+    import sumo  # the eclipse-sumo wheel; lazy: it sets SUMO_HOME on import, and libsumo adds ~0.2 s
 
     return Path(sumo.SUMO_HOME)
 
