@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit.reporting.tables import paper_stats
+from tsc_kit.reporting.paper import paper_stats
 from tsc_kit.studies import claims
 from tsc_kit.studies.claims import CLAIMS, MBRF, MP, QUEUE, WAIT, check_claims
 

@@ -8,7 +8,8 @@ import pytest
 import tsc_kit
 from tsc_kit.__main__ import main
 from tsc_kit.evaluate import evaluate
-from tsc_kit.reporting.tables import markdown_table, paper_table, summary_stats, summary_table
+from tsc_kit.reporting.paper import paper_table
+from tsc_kit.reporting.tables import markdown_table, summary_stats, summary_table
 from tsc_kit.sim import sumo
 from tsc_kit.sim.metrics import METRICS
 

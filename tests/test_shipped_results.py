@@ -12,7 +12,8 @@ import pytest
 
 import tsc_kit
 from tsc_kit.reporting import emissions
-from tsc_kit.reporting.tables import markdown_table, paper_table, seed_table, summary_table
+from tsc_kit.reporting.paper import paper_table
+from tsc_kit.reporting.tables import markdown_table, seed_table, summary_table
 from tsc_kit.studies import shipped
 from tsc_kit.studies.experiments import GRID_CONTROLLERS, TRAFFICS, grid_methods
 

@@ -1,15 +1,15 @@
-"""The paper's tables: the one column vocabulary, method labels, summaries, the paper's own numbers.
+"""The paper's tables made from the kit's rows: summaries, intervals, markdown.
 
 Every table of the kit (evaluate(), the reproduction CSVs, learning curves, the lessons) uses the
 same columns: ``method`` (``"max-pressure"``, ``"dqn-momentum"``...), ``traffic``, ``train_seed``
 (empty for controllers, which are not trained), ``eval_seed`` and the metrics of
-:data:`tsc_kit.METRICS`. :data:`LABELS` names each method as the paper's rows do; :data:`STYLES`
-gives it one colour and line style in every figure.
+:data:`tsc_kit.METRICS` (what the kit knows of each: :data:`tsc_kit.sim.metrics.METRIC_INFO`).
+The methods' row names and colours are :mod:`tsc_kit.reporting.methods` (``LABELS``, ``STYLES``;
+also importable from here); the paper's own numbers are :mod:`tsc_kit.reporting.paper`.
 
 * :func:`summary_stats` / :func:`summary_table`: Table I's layout, mean +- std over episodes;
 * :func:`seed_means`, :func:`seed_stats` / :func:`seed_table`: the paper's averaging, mean +- std
   over training seeds of each seed's mean over its evaluation episodes;
-* :func:`paper_stats` / :func:`paper_table`: the paper's Tables I and II, to compare;
 * :func:`interval`: a 95 % bootstrap interval (scipy BCa) of the mean of a list of numbers;
   :func:`paired_difference` and :func:`interval_table`: the seed-aware intervals of :mod:`tsc_kit.reporting.stats`
   (training seeds and demands both vary) of a difference between two methods and of Tables I/II;
@@ -24,61 +24,25 @@ import numpy as np
 import pandas as pd
 from scipy.stats import bootstrap
 
-from ..sim.metrics import METRIC_INFO, METRICS, PAPER_METRICS
+from ..sim.metrics import METRIC_INFO, METRICS, PAPER_METRICS  # noqa: F401  (PAPER_METRICS: importable here as before)
+from .methods import (  # noqa: F401  (the methods' vocabulary, importable from here as before)
+    DIFF,
+    LABELS,
+    LQF,
+    MBRF,
+    MP,
+    PAPER_METHODS,
+    QUEUE,
+    SPEED,
+    STYLES,
+    WAIT,
+    label,
+    style,
+)
 from .stats import difference_interval, mean_interval
 
 TABLE_METRICS = tuple(m for m in METRIC_INFO.values() if m.header)  # the columns of Tables I/II, in order
 TABLE_COLUMNS = tuple((m.name, m.header, m.decimals, m.larger_better) for m in TABLE_METRICS)  # for the lessons
-LABELS = {  # method -> row name in the tables (the paper's, where the paper has the method)
-    "dqn-waiting": "DQN-Wait",
-    "dqn-queue": "DQN-Queue",
-    "dqn-diff-waiting": "DQN-Diff",
-    "dqn-speed": "DQN-Speed",
-    "dqn-momentum": "Proposed (MBRF)",
-    "max-pressure": "Max Pressure",
-    "lqf": "Longest Queue",
-    "fixed-time": "Fixed time (Webster)",
-    "actuated": "SUMO actuated",
-    "green-wave": "Green wave (fixed time + offsets)",
-    "dqn-co2": "DQN-CO2",
-    "ppo-momentum": "PPO-MBRF",
-    "ppo-co2": "PPO-CO2",
-    "static": "Fixed time (net's program)",
-    "idqn-waiting": "IDQN-Wait",  # one DQN per signal (RESCO's IDQN); "dqn-waiting" on a network: one shared
-}
-STYLES = {  # method -> (colour, line style) in every figure of the kit, in both traffic mixes
-    "dqn-waiting": ("#8c564b", "-"),
-    "dqn-queue": ("#1f77b4", "-"),
-    "dqn-diff-waiting": ("#2ca02c", "-"),
-    "dqn-speed": ("#9467bd", "-"),
-    "dqn-momentum": ("#d62728", "-"),
-    "max-pressure": ("#ff7f0e", "--"),
-    "lqf": ("#17becf", "--"),
-    "fixed-time": ("#7f7f7f", ":"),
-    "actuated": ("#bcbd22", "-."),
-    "dqn-co2": ("#e377c2", "-"),
-    "ppo-momentum": ("#d62728", ":"),
-    "ppo-co2": ("#e377c2", ":"),
-    "green-wave": ("#393b79", ":"),
-    "static": ("#000000", ":"),
-    "idqn-waiting": ("#637939", "--"),  # its own colour beside the shared DQN-Wait
-}
-WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
-PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
-
-
-def style(method: str) -> dict:
-    """Matplotlib keywords (color, linestyle) of `method`: fixed for the kit's methods (:data:`STYLES`),
-    matplotlib's next colour for others."""
-    colour, linestyle = STYLES.get(method, (None, "-"))
-    return {"linestyle": linestyle} if colour is None else {"color": colour, "linestyle": linestyle}
-
-
-def label(method: str, labels: Mapping[str, str] | None = None) -> str:
-    """The row name of `method`: from `labels`, else :data:`LABELS`, else the method itself."""
-    return {**LABELS, **(labels or {})}.get(method, method)
-
-
 # ----------------------------------------------------------------------------- summaries
 def _as_rows(results) -> pd.DataFrame:
     if isinstance(results, Mapping):
@@ -213,45 +177,3 @@ def markdown_table(table: pd.DataFrame) -> str:
     for name, row in table.iterrows():
         lines.append("| " + " | ".join([str(name), *map(str, row)]) + " |")
     return "\n".join(lines)
-
-
-# ----------------------------------------------------------------------------- the paper's numbers
-PAPER = {  # Tables I (homogeneous) and II (heterogeneous): row -> (mean, std) per PAPER_METRICS
-    "homogeneous": {
-        WAIT: [(320.1, 0.2), (79.8, 0.0), (381, 1), (22.6, 0.2), (28362.1, 78.7)],
-        QUEUE: [(9.3, 3.6), (13.6, 2.1), (654, 5), (49.5, 3.7), (16818.4, 1040.4)],
-        DIFF: [(4.4, 0.5), (13.6, 2.5), (656, 9), (47.8, 5.1), (16219.6, 1776.7)],
-        MBRF: [(16.7, 11.0), (13.0, 2.6), (664, 4), (41.9, 1.2), (14337.1, 673.5)],
-        MP: [(323.6, 77.5), (58.1, 10.9), (348, 201), (26.5, 2.0), (22437.0, 406.5)],
-        LQF: [(314.1, 95.5), (64.4, 5.7), (323, 196), (35.7, 7.8), (24486.5, 1611.7)],
-    },
-    "heterogeneous": {
-        WAIT: [(296.2, 4.4), (57.8, 2.3), (231, 3), (62.3, 3.3), (20571.3, 722.9)],
-        QUEUE: [(16.1, 11.7), (22.1, 13.8), (429, 60), (65.0, 15.4), (15257.9, 6722.6)],
-        DIFF: [(10.5, 13.1), (15.1, 12.7), (455, 61), (53.9, 13.8), (12808.6, 6742.3)],
-        MBRF: [(11.8, 7.0), (15.2, 10.1), (519, 108), (49.6, 8.6), (12545.0, 5310.9)],
-        MP: [(298.4, 100.1), (52.3, 6.7), (348, 193), (36.6, 9.0), (22052.7, 2345.2)],
-        LQF: [(275.7, 102.7), (57.2, 5.1), (356, 188), (44.3, 6.9), (23632.1, 2767.4)],
-    },
-}
-
-
-def paper_stats(traffic: str = "homogeneous") -> pd.DataFrame:
-    """The paper's numbers (Table I homogeneous, Table II heterogeneous) as summary_stats() lays them out."""
-    if traffic not in PAPER:
-        raise ValueError(f"the paper reports traffic {sorted(PAPER)}, not {traffic!r}.")
-    rows = {}
-    for method, values in PAPER[traffic].items():
-        row = {("episodes", ""): 3}
-        for column, (mean, std) in zip(PAPER_METRICS, values):
-            row[(column, "mean")], row[(column, "std")] = mean, std
-        rows[method] = row
-    stats = pd.DataFrame.from_dict(rows, orient="index")
-    stats.columns = pd.MultiIndex.from_tuples(stats.columns)
-    stats.index.name = "Method"
-    return stats
-
-
-def paper_table(traffic: str = "homogeneous") -> pd.DataFrame:
-    """The paper's Table I (or II for ``"heterogeneous"``) in the layout of summary_table()."""
-    return format_stats(paper_stats(traffic))

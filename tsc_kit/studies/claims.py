@@ -8,7 +8,7 @@ tests are small and readable: :func:`best`, :func:`worst`, :func:`beats`, :func:
 paper's tables (the kit's extra rows, fixed time, actuated and DQN-Speed, are not candidates), so a
 claim means here what it means in the paper.
 
-:func:`check_claims` runs every claim on the paper's own numbers (:func:`tsc_kit.reporting.tables.paper_stats`:
+:func:`check_claims` runs every claim on the paper's own numbers (:func:`tsc_kit.reporting.paper.paper_stats`:
 every claim must hold there, or it is written down wrongly) and on the rows of a reproduction: once
 on the table (mean over training seeds), and once per training seed, to see how robust a verdict is.
 Nothing is hard-coded: rerun the grid and the verdicts follow the new CSVs. Introduced in notebook 05.
@@ -23,6 +23,7 @@ from typing import ClassVar
 import numpy as np
 import pandas as pd
 
+from ..reporting.paper import paper_stats
 from ..reporting.tables import (
     DIFF,
     LQF,
@@ -34,7 +35,6 @@ from ..reporting.tables import (
     WAIT,
     label,
     paired_difference,
-    paper_stats,
     seed_stats,
 )
 from ..sim.metrics import info
