@@ -17,7 +17,8 @@ from tsc_kit.controllers import (
     webster_plan,
 )
 from tsc_kit.options import SimOptions
-from tsc_kit.sim.scenario import MIXES, Intersection, Movement
+from tsc_kit.sim.demand import MIXES
+from tsc_kit.sim.scenario import Intersection, Movement
 from tsc_kit.state import empty_snapshot
 
 KIT = Intersection.from_net()  # lanes 0,1 = N, 2,3 = E, 4,5 = S, 6,7 = W; phase 0 = N-S, 1 = E-W

@@ -182,7 +182,7 @@ class TestLessons:
         assert "0.05" not in capsys.readouterr().out
 
     def test_lesson06_heavier_demand(self, capsys):
-        from tsc_kit.sim.scenario import DEMAND_RANGES
+        from tsc_kit.sim.demand import DEMAND_RANGES
 
         differ = pd.DataFrame({"sensing": ["whole lane", 50], "waiting_time_s": [9.0, 11.0]})
         same = differ.assign(waiting_time_s=[9.0, 9.0])
@@ -199,7 +199,7 @@ class TestLessons:
         says(capsys, ex.lesson06_heavier_demand(heavy, same, False), True)
 
     def test_lesson06_heavier_demand_hints_do_not_give_the_answer(self, capsys):
-        from tsc_kit.sim.scenario import DEMAND_RANGES
+        from tsc_kit.sim.demand import DEMAND_RANGES
 
         table = pd.DataFrame({"sensing": ["whole lane", 50], "waiting_time_s": [9.0, 11.0]})
         ex.lesson06_heavier_demand(dict(DEMAND_RANGES), table, None)

@@ -13,8 +13,9 @@ import tsc_kit
 from tsc_kit.__main__ import main
 from tsc_kit.episode import as_policy
 from tsc_kit.network import NETWORKS, make_network_env, shared_policy_env
-from tsc_kit.sim import paths, scenario
-from tsc_kit.sim.scenario import NET_FILE, Network, write_demand
+from tsc_kit.sim import demand, paths, scenario
+from tsc_kit.sim.demand import write_demand
+from tsc_kit.sim.scenario import NET_FILE, Network
 from tsc_kit.sim.sumo import binary
 from tsc_kit.studies.engine import run_cell
 from tsc_kit.studies.network_study import network_study, run, write_tables
@@ -52,7 +53,7 @@ def test_each_agent_is_the_single_env_on_its_intersection(tmp_path):
     """A network env on the kit's one intersection, with the same route file, is the single env."""
     x = scenario.Intersection.from_net(NET_FILE)
     routes = tmp_path / "demand.rou.xml"
-    write_demand(routes, 7, x, scenario.MIXES["heterogeneous"], 300)
+    write_demand(routes, 7, x, demand.MIXES["heterogeneous"], 300)
     actions = [0, 0, 1, 1, 1, 0, 1, 0, 0, 0, 1] * 6
     single = tsc_kit.make_env("momentum", route_file=routes, episode_s=300, penetration_rate=0.6)
     single.reset(seed=7)
@@ -80,15 +81,15 @@ def test_network_demand_is_seeded_and_runs_from_edge_to_edge(tmp_path):
     for a, b, d in network.routes:
         first.setdefault((a, network.paths[(a, b)][1], d), []).append(network.shares[(a, b)])
     assert all(abs(sum(shares) - 1.0) < 1e-12 for shares in first.values())
-    rates = scenario.draw_rates(3, network)
+    rates = demand.draw_rates(3, network)
     for (a, b), rate in rates.items():
         d = next(d for x, y, d in network.routes if (x, y) == (a, b))
-        low, high = scenario.DEMAND_RANGES[d]
+        low, high = demand.DEMAND_RANGES[d]
         assert low * network.shares[(a, b)] <= rate <= high * network.shares[(a, b)]
     one, two, other = (tmp_path / f"{k}.rou.xml" for k in "abc")
-    write_demand(one, 3, network, scenario.MIXES["heterogeneous"], 1000)
-    write_demand(two, 3, network, scenario.MIXES["heterogeneous"], 1000)
-    write_demand(other, 4, network, scenario.MIXES["heterogeneous"], 1000)
+    write_demand(one, 3, network, demand.MIXES["heterogeneous"], 1000)
+    write_demand(two, 3, network, demand.MIXES["heterogeneous"], 1000)
+    write_demand(other, 4, network, demand.MIXES["heterogeneous"], 1000)
     assert one.read_text() == two.read_text() != other.read_text()
     assert 'edges="WA1 A1A2 A2A3 A3E"' in one.read_text()
 
@@ -259,7 +260,7 @@ def test_a_network_study_runs_on_the_engine_and_its_tables_come_from_its_csvs(tm
 
 def test_a_users_network_from_its_sumocfg_with_its_begin_time(tmp_path):
     network = Network.from_net(NETWORKS["grid2x2"])
-    write_demand(tmp_path / "city.rou.xml", 5, network, scenario.MIXES["homogeneous"], 300, begin_s=7200)
+    write_demand(tmp_path / "city.rou.xml", 5, network, demand.MIXES["homogeneous"], 300, begin_s=7200)
     (tmp_path / "city.sumocfg").write_text(f"""<configuration><input>
         <net-file value="{NETWORKS['grid2x2']}"/><route-files value="city.rou.xml"/></input>
         <time><begin value="7200"/></time></configuration>""")

@@ -138,7 +138,7 @@ def test_the_env_reads_its_options_from_one_place():
     for name in ("tls_program", "penetration_rate", "sensing_range_m", "demand_scale", "sumo_args"):
         assert getattr(env, name) == getattr(env.options, name)
     assert all(j.tls_program == "actuated" and j.penetration_rate == 0.5 for j in env.junctions)
-    assert env.begin_s == 0.0 and env.route_files == () and env.demand_ranges == tsc_kit.sim.scenario.DEMAND_RANGES
+    assert env.begin_s == 0.0 and env.route_files == () and env.demand_ranges == tsc_kit.sim.demand.DEMAND_RANGES
 
 
 @pytest.mark.skipif(importlib.util.find_spec("sumo_rl") is None, reason="RESCO's maps come with the resco extra")

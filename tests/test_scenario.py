@@ -6,8 +6,9 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from tsc_kit.sim import scenario
-from tsc_kit.sim.scenario import Intersection, draw_rates, resolve_mix, write_demand
+from tsc_kit.sim import demand, scenario
+from tsc_kit.sim.demand import draw_rates, resolve_mix, write_demand
+from tsc_kit.sim.scenario import Intersection
 
 
 def without_header(text: str) -> str:
@@ -48,7 +49,7 @@ def test_intersection_is_four_arms_two_phases():
 
 
 def test_vehicle_types_have_the_papers_masses():
-    types = scenario.vehicle_types()
+    types = demand.vehicle_types()
     assert {k: float(v["mass"]) for k, v in types.items()} == {
         "car": 1500.0, "truck": 8000.0, "bus": 12000.0, "motorcycle": 200.0}
     assert all(v["emissionClass"].startswith("HBEFA4/") for v in types.values())
@@ -83,7 +84,7 @@ def test_demand_rates_stay_in_their_ranges_and_types_follow_the_mix(tmp_path):
     for seed in range(20):
         for (a, b), rate in draw_rates(seed, x).items():
             direction = next(d for f, t, d in x.routes if (f, t) == (a, b))
-            low, high = scenario.DEMAND_RANGES[direction]
+            low, high = demand.DEMAND_RANGES[direction]
             assert low <= rate <= high
     path = tmp_path / "d.rou.xml"
     counts = {}

@@ -18,9 +18,10 @@ from .reporting.plots import plot_all_series, plot_differences, plot_series
 from .reporting.render import FrameRecorder, animate_episode, draw_intersection, draw_network, record_episode
 from .reporting.tables import LABELS, markdown_table, seed_table, summary_stats, summary_table
 from .rewards import REWARDS, combine, score, score_table
+from .sim.demand import MIXES
 from .sim.metrics import METRICS
 from .sim.resco_maps import resco_scenario
-from .sim.scenario import MIXES, Intersection
+from .sim.scenario import Intersection
 from .state import Snapshot, observe
 from .studies.experiments import PRESETS, reproduce
 from .timing import SignalClock, Timing

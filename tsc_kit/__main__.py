@@ -29,10 +29,10 @@ from .episode import as_policy
 from .evaluate import evaluate
 from .network import NETWORKS
 from .reporting.tables import markdown_table, summary_table
+from .sim.demand import MIXES
 from .sim.paths import PACKAGE
 from .sim.resco_maps import MAPS as RESCO_MAPS
 from .sim.resco_maps import resco_scenario
-from .sim.scenario import MIXES
 from .studies.experiments import add_reproduce
 from .studies.network_study import add_network
 from .studies.regimes import add_sweep

@@ -31,9 +31,10 @@ from typing import ClassVar
 
 import numpy as np
 
+from .sim.demand import DEMAND_RANGES, vehicle_types
 from .sim.programs import actuated_program  # noqa: F401  (tsc_kit.controllers.actuated_program, as before)
 from .sim.routes import stream_rates
-from .sim.scenario import CAR_SPACE_M, DEMAND_RANGES, Intersection, read_net, vehicle_types
+from .sim.scenario import CAR_SPACE_M, Intersection, read_net
 from .state import Snapshot
 
 SATURATION_FLOW = 1800.0  # veh/h of green per lane, the textbook passenger-car value

@@ -21,9 +21,10 @@ from ..reporting.render import signal_runs
 from ..reporting.tables import LABELS, MBRF, WAIT, paired_difference
 from ..rewards import score, score_table
 from ..sim import paths  # paths.PACKAGE read at each call: the tests move the kit's root
+from ..sim.demand import DEMAND_RANGES, resolve_mix
 from ..sim.metrics import METRIC_INFO, PAPER_METRICS, with_derived
 from ..sim.resco_maps import MAPS as RESCO_MAPS
-from ..sim.scenario import DEMAND_RANGES, PROTECTED_LEFT, resolve_mix
+from ..sim.scenario import PROTECTED_LEFT
 from ..state import empty_snapshot
 from ..studies.report import usable
 from ..studies.resco import CONTROLLERS as RESCO_CONTROLLERS

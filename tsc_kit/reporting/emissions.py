@@ -23,8 +23,8 @@ import pandas as pd
 
 from ..env import EVAL_SEEDS
 from ..episode import as_policy, policy_env, run_episode
+from ..sim.demand import resolve_mix
 from ..sim.metrics import METRICS
-from ..sim.scenario import resolve_mix
 from ..sim.sumo import StepHook, fast
 
 VEHICLE_COLUMNS = ("vehicle", "type", "depart_s", "last_s", "completed", "co2_g", "waiting_s")

@@ -1,11 +1,11 @@
-"""The intersection, the vehicle mixes and the seeded demand. Introduced in notebook 01.
+"""The nets: the intersection and the network, read with sumolib. Introduced in notebook 01.
 
 * :class:`Intersection` reads any SUMO net with one traffic light: its incoming and outgoing lanes,
   the movements through it and the green phases of its signal program.
-* A *mix* says which vehicle types enter and their masses: ``{"car": (share, mass_kg), ...}``.
-  The types themselves (length, acceleration, emission class) live in ``sumo_assets/vtypes.xml``.
-* :func:`write_demand` turns a seed into a route file: the arrival rate of every movement is drawn
-  from :data:`DEMAND_RANGES`, then Poisson departures over the episode. Same seed, same file.
+* :class:`Network` reads a net with several: its signals and the routes through it.
+* :func:`read_net` and :func:`build_net` read (once) and build the shipped nets.
+
+The vehicle mixes and the seeded demand are :mod:`tsc_kit.sim.demand`.
 """
 
 from __future__ import annotations
@@ -24,7 +24,6 @@ from .paths import ASSETS
 from .sumo import binary
 
 NET_FILE = ASSETS / "intersection.net.xml"
-VTYPES_FILE = ASSETS / "vtypes.xml"
 PROTECTED_LEFT = ASSETS / "protected_left"  # a second junction: four greens, a 7:00 morning peak
 NETS = {  # the shipped nets, each built by netconvert from plain XML sources <folder>/src/<name>.*.xml
     "intersection": ASSETS,
@@ -35,22 +34,6 @@ NETS = {  # the shipped nets, each built by netconvert from plain XML sources <f
 NET_SOURCES = {"--node-files": "nod", "--edge-files": "edg", "--connection-files": "con", "--tllogic-files": "tll"}
 
 CAR_SPACE_M = 7.5  # a passenger car's length (5 m) plus its minimum gap (2.5 m)
-
-# Arrival rate of each movement in vehicles per hour, drawn uniformly per episode, by the
-# movement's direction: s = through, l = left, r = right. Calibrated so that a good controller
-# completes about 600-700 vehicles in 1000 s (the regime of the paper's Table I).
-DEMAND_RANGES = {"s": (300.0, 500.0), "l": (50.0, 150.0), "r": (50.0, 150.0)}
-
-MIXES = {  # the paper's two traffic mixes: type -> (share, mass in kg)
-    "homogeneous": {"car": (1.0, 1500.0)},
-    "heterogeneous": {
-        "car": (0.50, 1500.0),
-        "truck": (0.20, 8000.0),
-        "bus": (0.15, 12000.0),
-        "motorcycle": (0.15, 200.0),
-    },
-}
-
 
 # ----------------------------------------------------------------------------- the intersection
 def _not_a_net(path: Path) -> str | None:
@@ -210,7 +193,7 @@ class Network:
     the kit's demand across it. Notebook 08.
 
     The demand's routes run from every entry at the network's edge to every exit (no U-turns), by
-    the shortest path. A route's rate is drawn from :data:`DEMAND_RANGES` by the direction of its
+    the shortest path. A route's rate is drawn from :data:`~tsc_kit.sim.demand.DEMAND_RANGES` by the direction of its
     first turn (through, left, right), divided among the routes that share that first movement: so
     every entry's first movements carry the single intersection's demand, and what turns in from the
     side streets adds to it downstream.
@@ -307,73 +290,13 @@ def build_net(name: str = "intersection", out_file: str | Path | None = None) ->
     return Path(out_file)
 
 
-# ----------------------------------------------------------------------------- vehicle mixes
-@functools.cache
-def vehicle_types(vtypes_file: str | Path = VTYPES_FILE) -> dict[str, dict[str, str]]:
-    """The vType definitions of `vtypes_file`: id -> XML attributes (read once)."""
-    root = ET.parse(vtypes_file).getroot()
-    return {v.get("id"): dict(v.attrib) for v in root.iter("vType")}
+_DEMAND = ("DEMAND_RANGES", "MIXES", "VTYPES_FILE", "draw_rates", "resolve_mix", "vehicle_types", "write_demand")
 
 
-def resolve_mix(traffic: str | dict) -> dict[str, tuple[float, float]]:
-    """A mix name or a user mix -> {type: (share, mass_kg)}, checked before SUMO sees it.
+def __getattr__(name: str):
+    """The demand's names, which moved to :mod:`tsc_kit.sim.demand`, still found here for one release."""
+    if name in _DEMAND:
+        from . import demand  # (lazy: the demand needs nothing of the nets; no import both ways)
 
-    A user mix maps vehicle types of ``sumo_assets/vtypes.xml`` to a share, or to (share, mass_kg).
-    """
-    if isinstance(traffic, str):
-        if traffic not in MIXES:
-            raise ValueError(f"unknown traffic {traffic!r}; choose one of {sorted(MIXES)} or pass "
-                             "a mix such as {'car': (0.7, 1500), 'truck': (0.3, 8000)}.")
-        return dict(MIXES[traffic])
-    known = vehicle_types()
-    mix = {}
-    for name, value in dict(traffic).items():
-        if name not in known:
-            raise ValueError(f"unknown vehicle type {name!r} in the mix; known types: {sorted(known)}.")
-        share, mass = value if isinstance(value, (tuple, list)) else (value, float(known[name]["mass"]))
-        if not share >= 0 or not mass > 0:
-            raise ValueError(f"vehicle type {name!r}: share must be >= 0 and mass > 0 kg, got "
-                             f"share={share}, mass={mass}.")
-        mix[name] = (float(share), float(mass))
-    total = sum(share for share, _ in mix.values())
-    if not mix or abs(total - 1.0) > 1e-6:
-        raise ValueError(f"the shares of the mix sum to {total:g}; they must sum to 1.")
-    return mix
-
-
-# ----------------------------------------------------------------------------- demand
-def draw_rates(seed: int, scene: Intersection | Network, ranges: dict = DEMAND_RANGES) -> dict:
-    """Arrival rate (veh/h) of every route, drawn uniformly from `ranges` by direction (a Network's
-    routes get their share of it)."""
-    rng = np.random.default_rng([seed, 0])
-    return {(a, b): rng.uniform(*ranges[d]) * scene.route_share(a, b) for a, b, d in scene.routes}
-
-
-def write_demand(path: str | Path, seed: int, scene: Intersection | Network, mix: dict,
-                 duration_s: int, ranges: dict = DEMAND_RANGES, begin_s: float = 0.0) -> int:
-    """Write the route file of episode `seed`: Poisson departures for every route during
-    [begin_s, begin_s + duration_s). Returns the count."""
-    rates = draw_rates(seed, scene, ranges)
-    rng = np.random.default_rng([seed, 1])
-    names, shares = list(mix), np.array([share for share, _ in mix.values()])
-    departures = []
-    for (a, b), rate in rates.items():
-        n = rng.poisson(rate * duration_s / 3600.0)
-        for t in rng.uniform(0.0, duration_s, n):
-            departures.append((round(float(t), 1), a, b))
-    departures.sort()
-    types = rng.choice(len(names), size=len(departures), p=shares / shares.sum())
-
-    known = vehicle_types()
-    lines = ["<routes>"]
-    for name, (_, mass) in mix.items():
-        attrs = {**known[name], "mass": f"{mass:g}"}
-        lines.append("    <vType " + " ".join(f'{k}="{v}"' for k, v in attrs.items()) + "/>")
-    for a, b in rates:
-        lines.append(f'    <route id="{a}.{b}" edges="{" ".join(scene.route_edges(a, b))}"/>')
-    for k, ((t, a, b), ty) in enumerate(zip(departures, types)):
-        lines.append(f'    <vehicle id="{k}" type="{names[ty]}" route="{a}.{b}" depart="{t + begin_s:.1f}" '
-                     'departLane="best" departSpeed="max"/>')
-    lines.append("</routes>")
-    Path(path).write_text("\n".join(lines) + "\n")
-    return len(departures)
+        return getattr(demand, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

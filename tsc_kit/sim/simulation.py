@@ -23,11 +23,12 @@ from ..options import SimOptions, checked_begin_s
 from ..rewards import get_reward, reward_key
 from ..state import Snapshot, observe
 from . import sumo
+from .demand import DEMAND_RANGES, resolve_mix, write_demand
 from .junction import Junction
 from .metrics import EpisodeRecorder
 from .programs import actuated_program
 from .routes import check_route_files, read_sumocfg
-from .scenario import DEMAND_RANGES, read_net, resolve_mix, write_demand
+from .scenario import read_net
 
 TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)
 
