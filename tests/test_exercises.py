@@ -372,6 +372,8 @@ class TestLessons:
         says(capsys, ex.lesson09_co2_per_trip(right, mine.iloc[:0]), False)  # no run
         says(capsys, ex.lesson09_co2_per_trip(right, mine.assign(throughput=0)), False)  # no trip completed
         assert "np." not in capsys.readouterr().out
+        assert ex.lesson09_co2_per_trip(right, tsc_kit.Evaluation(mine)) is False  # the Evaluation, not its rows
+        assert "not yet" in (out := capsys.readouterr().out) and "mine.rows" in out
 
     def test_lesson09_co2_per_trip_names_the_mistake(self, capsys):
         mine = pd.DataFrame({"co2_g": [300_000.0], "throughput": [1500], "backlog": [400]})

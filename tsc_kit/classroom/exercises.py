@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 
 from ..controllers import CONTROLLERS, GreenWave
+from ..evaluate import Evaluation
 from ..network import NETWORKS
 from ..reporting.render import signal_runs
 from ..reporting.tables import LABELS, MBRF, WAIT, paired_difference
@@ -615,10 +616,12 @@ def lesson09_lowest_delay(map_name, lowest, table) -> bool:
 def lesson09_co2_per_trip(co2_per_trip, result) -> bool:
     """09.2: CO2 per completed trip (g) of a run of one's own, from its total CO2 (co2_g) and its throughput;
     over several episodes the mean of the episodes' ratios (as summary.csv)."""
+    if isinstance(result, Evaluation):
+        return report(False, "", "pass the evaluation's table, `mine.rows` (tsc_kit.evaluate returns an Evaluation)")
     if result is None or len(result) == 0:
         return report(False, "", "run the cell as it is: it evaluates your controller on your map into `mine`")
     if "co2_g" not in result or "throughput" not in result:
-        return report(False, "", "`mine` must be the table tsc_kit.evaluate returns (with co2_g and throughput)")
+        return report(False, "", "`mine` must be the rows of an evaluation (`.rows`, with co2_g and throughput)")
     if (result["throughput"] <= 0).any():
         return report(False, "", "an episode completed no trip: run a longer episode (episode_s)")
     co2, trips, backlog = (result[c].astype(float) for c in ("co2_g", "throughput", "backlog"))
