@@ -13,10 +13,11 @@ from .evaluate import Evaluation, evaluate
 from .independent import IndependentModels, train_independent
 from .network import NETWORKS, NetworkEnv, make_network_env
 from .options import SimOptions
+from .reporting.methods import LABELS
 from .reporting.paper import paper_table
 from .reporting.plots import plot_all_series, plot_differences, plot_series
 from .reporting.render import FrameRecorder, animate_episode, draw_intersection, draw_network, record_episode
-from .reporting.tables import LABELS, markdown_table, seed_table, summary_stats, summary_table
+from .reporting.tables import markdown_table, seed_table, summary_stats, summary_table
 from .rewards import REWARDS, combine, score, score_table
 from .sim.demand import MIXES
 from .sim.metrics import METRICS

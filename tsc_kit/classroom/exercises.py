@@ -18,8 +18,9 @@ import pandas as pd
 from ..controllers import CONTROLLERS, GreenWave
 from ..evaluate import Evaluation
 from ..network import NETWORKS
+from ..reporting.methods import LABELS, MBRF, WAIT
 from ..reporting.render import signal_runs
-from ..reporting.tables import LABELS, MBRF, WAIT, paired_difference
+from ..reporting.tables import paired_difference
 from ..rewards import score, score_table
 from ..sim import paths  # paths.PACKAGE read at each call: the tests move the kit's root
 from ..sim.demand import DEMAND_RANGES, resolve_mix

@@ -20,8 +20,9 @@ import numpy as np
 import pandas as pd
 
 from ..sim.metrics import METRIC_INFO, info
-from .tables import TABLE_METRICS, paired_difference, style
-from .tables import label as method_label
+from .methods import label as method_label
+from .methods import style
+from .tables import TABLE_METRICS, paired_difference
 
 FIGURES = {m.name: m.figure for m in METRIC_INFO.values() if m.figure}  # column -> (the paper's figure, y label)
 BAND = "line: mean over seeds; band: ±1 std, clipped at 0"

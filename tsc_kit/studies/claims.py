@@ -23,20 +23,9 @@ from typing import ClassVar
 import numpy as np
 import pandas as pd
 
+from ..reporting.methods import DIFF, LQF, MBRF, MP, PAPER_METHODS, QUEUE, SPEED, WAIT, label
 from ..reporting.paper import paper_stats
-from ..reporting.tables import (
-    DIFF,
-    LQF,
-    MBRF,
-    MP,
-    PAPER_METHODS,
-    QUEUE,
-    SPEED,
-    WAIT,
-    label,
-    paired_difference,
-    seed_stats,
-)
+from ..reporting.tables import paired_difference, seed_stats
 from ..sim.metrics import info
 
 

@@ -30,9 +30,10 @@ import matplotlib
 import pandas as pd
 
 from ..env import EVAL_SEEDS
+from ..reporting.methods import label
 from ..reporting.paper import paper_table
 from ..reporting.plots import FIGURES, plot_all_series, plot_differences, plot_series
-from ..reporting.tables import interval_table, label, markdown_table, seed_table, summary_table
+from ..reporting.tables import interval_table, markdown_table, seed_table, summary_table
 from ..sim.metrics import METRICS
 from ..sim.paths import SHIPPED_RESULTS
 from ..train import plot_learning_curves

@@ -20,7 +20,8 @@ import pandas as pd
 
 from ..env import EVAL_SEEDS
 from ..network import NETWORKS
-from ..reporting.tables import label, markdown_table
+from ..reporting.methods import label
+from ..reporting.tables import markdown_table
 from ..sim.metrics import with_derived
 from .engine import run_study
 from .report import usable

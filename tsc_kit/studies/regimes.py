@@ -24,8 +24,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 from ..env import EVAL_SEEDS
+from ..reporting.methods import label, style
 from ..reporting.stats import difference_interval
-from ..reporting.tables import label, style
 from ..sim.metrics import METRIC_INFO, with_derived
 from ..sim.paths import SHIPPED_REGIMES
 from .engine import run_study
