@@ -22,7 +22,9 @@ from pathlib import Path
 import numpy as np
 
 import tsc_kit
-from tsc_kit.episode import as_policy, policy_env, run_episode
+from tsc_kit.env_factory import policy_env
+from tsc_kit.episode import run_episode
+from tsc_kit.policies import as_policy
 from tsc_kit.rewards import REWARDS
 from tsc_kit.state import observe
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import tsc_kit
-from tsc_kit.episode import ControllerPolicy, FunctionPolicy, ModelPolicy, Policy, as_policy
+from tsc_kit.policies import ControllerPolicy, FunctionPolicy, ModelPolicy, Policy, as_policy
 from tsc_kit.reporting.render import FrameRecorder
 from tsc_kit.sim import sumo
 

@@ -11,8 +11,9 @@ from pettingzoo.test import parallel_api_test
 
 import tsc_kit
 from tsc_kit.__main__ import main
-from tsc_kit.episode import as_policy
-from tsc_kit.network import NETWORKS, make_network_env, shared_policy_env
+from tsc_kit.policies import as_policy
+from tsc_kit.network import NETWORKS, make_network_env
+from tsc_kit.vec_envs import shared_policy_env
 from tsc_kit.sim import demand, paths, scenario
 from tsc_kit.sim.demand import write_demand
 from tsc_kit.sim.scenario import NET_FILE, Network

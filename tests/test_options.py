@@ -11,7 +11,8 @@ import pytest
 
 import tsc_kit
 from tsc_kit import SimOptions
-from tsc_kit.env import ENV_KEYWORDS, EPISODE_KEYWORDS, NETWORK_KEYWORDS
+from tsc_kit.env import ENV_KEYWORDS, NETWORK_KEYWORDS
+from tsc_kit.options import OPTION_KEYWORDS
 from tsc_kit.sim import sumo
 from tsc_kit.sim.resco_maps import MAPS
 from tsc_kit.sim.scenario import NET_FILE
@@ -34,7 +35,7 @@ def test_the_options_are_frozen_and_normalised_like_timing():
 
 
 def test_every_field_is_a_keyword_of_both_envs_and_nothing_else_is():
-    assert EPISODE_KEYWORDS == FIELDS
+    assert OPTION_KEYWORDS == FIELDS
     assert ENV_KEYWORDS == ("reward", "traffic", "seed", *FIELDS)
     assert NETWORK_KEYWORDS == ("shared_spaces",)
     for field in dataclasses.fields(SimOptions):  # each default accepted as a keyword, by name

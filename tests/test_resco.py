@@ -9,7 +9,7 @@ import pytest
 
 import tsc_kit
 from tsc_kit.controllers import webster_plan
-from tsc_kit.network import shared_policy_env
+from tsc_kit.vec_envs import shared_policy_env
 from tsc_kit.sim.paths import SHIPPED_RESCO
 from tsc_kit.sim.scenario import Intersection
 from tsc_kit.studies import resco

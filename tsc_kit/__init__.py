@@ -5,17 +5,19 @@
 
 import gymnasium as gym
 
-from . import _moved  # noqa: F401  (the old module names, for one release)
 from .controllers import CONTROLLERS, Controller, make_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
-from .episode import as_policy, load_model, run_episode
+from .checkpoints import VALIDATION_SEEDS, TrainingResult
+from .episode import run_episode
 from .evaluate import Evaluation, evaluate
-from .independent import IndependentModels, train_independent
+from .independent import train_independent
+from .models import IndependentModels, load_model
 from .network import NETWORKS, NetworkEnv, make_network_env
 from .options import SimOptions
 from .reporting.methods import LABELS
 from .reporting.paper import paper_table
-from .reporting.plots import plot_all_series, plot_differences, plot_series
+from .policies import as_policy
+from .reporting.plots import plot_all_series, plot_differences, plot_learning_curves, plot_series
 from .reporting.render import FrameRecorder, animate_episode, draw_intersection, draw_network, record_episode
 from .reporting.tables import markdown_table, seed_table, summary_stats, summary_table
 from .rewards import REWARDS, combine, score, score_table
@@ -26,7 +28,8 @@ from .sim.scenario import Intersection
 from .state import Snapshot, observe
 from .studies.experiments import PRESETS, reproduce
 from .timing import SignalClock, Timing
-from .train import ALGO_DEFAULTS, TABLE_I, plot_learning_curves, train_agent, train_dqn, train_network
+from .settings import ALGO_DEFAULTS, RESCO_DQN, TABLE_I
+from .train import train_agent, train_dqn, train_network
 
 __all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "SimOptions", "Snapshot",
            "Timing", "TrafficSignalEnv", "combine", "make_env", "observe", "score", "score_table"]
@@ -36,7 +39,7 @@ __all__ += ["LABELS", "markdown_table", "paper_table", "plot_all_series", "plot_
 __all__ += ["ALGO_DEFAULTS", "PRESETS", "TABLE_I", "plot_learning_curves", "reproduce", "train_agent", "train_dqn"]
 __all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "draw_network", "record_episode"]
 __all__ += ["NETWORKS", "NetworkEnv", "make_network_env", "train_network", "resco_scenario"]
-__all__ += ["IndependentModels", "load_model", "train_independent"]
+__all__ += ["IndependentModels", "RESCO_DQN", "TrainingResult", "VALIDATION_SEEDS", "load_model", "train_independent"]
 
 ENV_ID = "tsc_kit/Intersection-v0"
 if ENV_ID not in gym.registry:

@@ -25,7 +25,7 @@ import pandas as pd
 
 from .controllers import CONTROLLERS
 from .env import EVAL_SEEDS
-from .episode import as_policy
+from .policies import as_policy
 from .evaluate import evaluate
 from .network import NETWORKS
 from .reporting.tables import markdown_table, summary_table

@@ -32,7 +32,6 @@ from typing import ClassVar
 import numpy as np
 
 from .sim.demand import DEMAND_RANGES, vehicle_types
-from .sim.programs import actuated_program  # noqa: F401  (tsc_kit.controllers.actuated_program, as before)
 from .sim.routes import stream_rates
 from .sim.scenario import CAR_SPACE_M, Intersection, read_net
 from .state import Snapshot

@@ -1,19 +1,9 @@
-"""Running an episode: every kind of policy under one protocol, with recorders hooked in. Notebook 00.
+"""Running an episode: the kit's one episode runner, with recorders hooked in. Notebook 00.
 
-A *policy* picks the green phase at every decision step. :func:`as_policy` turns what a user passes
-into one of four small classes behind one protocol (:class:`Policy`), each giving what it is made for:
-
-* a controller name (``"max-pressure"``, ``"lqf"``, ``"fixed-time"``, ``"actuated"``) or a
-  :class:`~tsc_kit.controllers.Controller`: ``act(snapshot)`` (:class:`ControllerPolicy`);
-* a plain function: ``f(snapshot) -> green phase``, like the controllers (it sees the
-  :class:`~tsc_kit.state.Snapshot`; ``tsc_kit.observe(snapshot)`` is what an agent sees) (:class:`FunctionPolicy`);
-* a stable-baselines3 model, or the path of a saved one: ``predict(observation)``, greedily (:class:`ModelPolicy`);
-* on a network, one model per signal (a dict signal -> model, :class:`tsc_kit.models.IndependentModels`
-  or the folder it saves): each signal's own ``predict``, on its own observation (:class:`PerSignalModels`).
-
-:func:`run_episode` is the kit's one episode runner: evaluation, CO2 per vehicle, recorded frames
-and the learning curves all go through it. `hooks` are :class:`tsc_kit.sim.sumo.StepHook` recorders
-(frames, per-vehicle emissions) that see every simulated second while it runs. On a network env
+:func:`run_episode` runs every episode of the kit: evaluation, CO2 per vehicle, recorded frames and the
+learning curves all go through it, with any policy :func:`tsc_kit.as_policy` takes
+(:mod:`tsc_kit.policies`). `hooks` are :class:`tsc_kit.sim.sumo.StepHook` recorders (frames,
+per-vehicle emissions) that see every simulated second while it runs. On a network env
 (:mod:`tsc_kit.network`) it runs every signal: a controller of its own per signal, one function or
 model shared by all (notebook 08).
 """
@@ -21,191 +11,11 @@ model shared by all (notebook 08).
 from __future__ import annotations
 
 import contextlib
-import copy
 import itertools
-from collections.abc import Mapping, Sequence
-from pathlib import Path
+from collections.abc import Sequence
 
-import numpy as np
-
-from .controllers import CONTROLLERS, Controller, make_controller
-from .env import make_env
-from .models import PER_SIGNAL, IndependentModels, is_models_folder, load_model, torch_threads
-from .network import count_signals, make_network_env
-from .sim.routes import read_sumocfg
-
-
-# ----------------------------------------------------------------------------- policies
-class Policy:
-    """What every policy is: ``act(obs, snapshot) -> green phase`` after ``reset(env)`` at each episode's start.
-
-    ``name`` labels its results, ``env_options`` are the keywords it needs from :func:`tsc_kit.make_env`.
-    ``load()`` builds what is costly (a saved model) in the process that runs the episodes,
-    ``for_signals(agents)`` gives every signal of a network its policy (default: this one, shared) and
-    ``portable(folder)`` what a worker process rebuilds it from (a live model is saved into `folder`).
-    """
-
-    name = "policy"
-    env_options: Mapping = {}
-    uses_torch = False  # run with one torch thread: the same results in workers and here
-    needs_network = False  # only a network env runs it (one model per signal)
-
-    def load(self) -> Policy:
-        return self
-
-    def reset(self, env) -> None:
-        """Called at the start of every episode with the env (or a network's view of one signal)."""
-
-    def act(self, obs: np.ndarray, snapshot) -> int:
-        raise NotImplementedError
-
-    def for_signals(self, agents) -> dict[str, Policy]:
-        return dict.fromkeys(agents, self)
-
-    def portable(self, folder: Path) -> Policy:
-        return self
-
-    def __repr__(self) -> str:
-        return f"{type(self).__name__}({self.name!r})"
-
-
-def _green(action) -> int:
-    """An action as the int of a green phase (a model's predict gives an array)."""
-    return int(np.asarray(action).reshape(-1)[0])
-
-
-class ControllerPolicy(Policy):
-    """A :class:`~tsc_kit.controllers.Controller`: it reads the env at reset and acts on the Snapshot."""
-
-    def __init__(self, controller: Controller, name: str | None = None):
-        self.controller, self.name = controller, name or controller.name
-        self.env_options = dict(controller.env_options)
-
-    def reset(self, env) -> None:
-        self.controller.reset(env)
-
-    def act(self, obs, snapshot) -> int:
-        return _green(self.controller.act(snapshot))
-
-    def for_signals(self, agents) -> dict[str, Policy]:  # a controller keeps state: one of its own per signal
-        return {a: ControllerPolicy(copy.deepcopy(self.controller), self.name) for a in agents}
-
-
-class FunctionPolicy(Policy):
-    """A plain function of the Snapshot; on a network one function for every signal."""
-
-    def __init__(self, function, name: str | None = None):
-        self.function, self.name = function, name or getattr(function, "__name__", "custom")
-
-    def act(self, obs, snapshot) -> int:
-        return _green(self.function(snapshot))
-
-
-class ModelPolicy(Policy):
-    """A stable-baselines3 model (or the path of a saved one), greedy on the observation; shared on a network."""
-
-    uses_torch = True
-
-    def __init__(self, model, name: str | None = None, model_class=None):
-        saved = isinstance(model, (str, Path))
-        self.path, self.model = (str(model), None) if saved else (None, model)
-        self.name = name or (Path(model).stem if saved else type(model).__name__)
-        self.model_class = model_class  # the SB3 class that loads the saved file (None: read from the file)
-
-    def load(self) -> Policy:
-        if self.model is None:
-            self.model = load_model(self.path, self.model_class)
-        return self
-
-    def reset(self, env) -> None:
-        model = self.load().model
-        if hasattr(model, "observation_space"):
-            expected, got = env.observation_space.shape, model.observation_space.shape
-            if expected != got or env.action_space.n != model.action_space.n:
-                raise ValueError(f"model {self.name!r} takes observations of shape {got} and "
-                                 f"{model.action_space.n} actions; this environment has {expected} and "
-                                 f"{env.action_space.n}: was it trained on another intersection?")
-
-    def act(self, obs, snapshot) -> int:
-        return _green(self.model.predict(obs, deterministic=True)[0])
-
-    def portable(self, folder: Path) -> Policy:  # workers load the weights, not the pickled model
-        if self.path is None:
-            self.model.save(Path(folder) / "model.zip")
-            return ModelPolicy(Path(folder) / "model.zip", self.name, type(self.model))
-        return ModelPolicy(self.path, self.name, self.model_class)
-
-
-class PerSignalModels(Policy):
-    """One model per signal of a network (:class:`~tsc_kit.models.IndependentModels` or the folder it saves)."""
-
-    uses_torch = needs_network = True
-    env_options = PER_SIGNAL  # each signal's own spaces
-
-    def __init__(self, models: IndependentModels | str | Path, name: str | None = None):
-        saved = isinstance(models, (str, Path))
-        self.path, self.models = (str(Path(models).resolve()), None) if saved else (None, models)
-        self.name = name or (Path(models).name if saved else models.name)
-
-    def load(self) -> Policy:
-        if self.models is None:
-            self.models = IndependentModels.load(self.path)
-        return self
-
-    def reset(self, env) -> None:  # for_signals splits them on a network
-        raise ValueError(f"{self.name!r} holds one model per signal of a network; this environment has one "
-                         "signal. Run it on its network (net=... or the network's files), or one of its models "
-                         "here: models[agent].")
-
-    def for_signals(self, agents) -> dict[str, Policy]:
-        models = self.load().models
-        if set(agents) != set(models):
-            missing, extra = [a for a in agents if a not in models], [a for a in models if a not in agents]
-            raise ValueError(f"{models.name!r} has one model per signal of another network: no model for {missing}, "
-                             f"models for signals not here {extra}. Evaluate it on the network it was trained on.")
-        return {a: ModelPolicy(models[a], models.name) for a in agents}
-
-    def portable(self, folder: Path) -> Policy:
-        return PerSignalModels(self.path or self.models.save(Path(folder) / "models"), self.name)
-
-
-def as_policy(policy, name: str | None = None) -> Policy:
-    """A controller name, Controller, function of the Snapshot, SB3 model, dict signal -> model or the
-    path of a saved model (or folder of per-signal models) -> the :class:`Policy` that runs it.
-
-    An unknown name is a ValueError that lists the controller names, before SUMO starts.
-    """
-    if isinstance(policy, Policy):
-        return policy
-    if isinstance(policy, Mapping) and policy and all(hasattr(m, "predict") for m in policy.values()):
-        return PerSignalModels(policy if isinstance(policy, IndependentModels) else IndependentModels(policy), name)
-    if isinstance(policy, (str, Path)) and is_models_folder(policy):  # one saved model per signal
-        return PerSignalModels(policy, name)
-    if isinstance(policy, str) and policy in CONTROLLERS:
-        return ControllerPolicy(make_controller(policy), name)
-    if isinstance(policy, (str, Path)):
-        path = Path(policy)
-        if not path.is_file() and path.with_suffix(".zip").is_file():
-            path = path.with_suffix(".zip")
-        if path.is_file():
-            return ModelPolicy(path.resolve(), name)
-        raise ValueError(f"unknown policy {str(policy)!r}: not a controller name (choose one of "
-                         f"{sorted(CONTROLLERS)}) nor the path of a saved model (or of a folder of per-signal "
-                         "models).")
-    if isinstance(policy, Controller):
-        return ControllerPolicy(policy, name)
-    if hasattr(policy, "predict"):
-        return ModelPolicy(policy, name)
-    if callable(policy):
-        return FunctionPolicy(policy, name)
-    raise TypeError(f"cannot run a {type(policy).__name__} as a policy: pass a controller name "
-                    f"{sorted(CONTROLLERS)}, a Controller, a function snapshot -> green phase, a "
-                    "stable-baselines3 model, a dict signal -> model, or the path of a saved model.")
-
-
-def one_torch_thread(policy: Policy):
-    """Run models with one torch thread, in workers and in this process alike: identical results."""
-    return torch_threads(1) if policy.uses_torch else contextlib.nullcontext()
+from .env_factory import policy_env  # noqa: F401  (reporting/emissions.py, another engineer's file, imports it here)
+from .policies import as_policy, one_torch_thread
 
 
 def run_episode(env, policy, *, seed: int | None = None, steps: int | None = None,
@@ -241,31 +51,3 @@ def run_episode(env, policy, *, seed: int | None = None, steps: int | None = Non
             if any(terminations.values()) or any(truncations.values()):
                 break
     return infos[agents[0]]
-
-
-def is_network(env_options: dict) -> bool:
-    """True if the scenario of `env_options` has several signals (``net=``, or a net file or .sumocfg
-    with more than one traffic light): it runs as a network env."""
-    if env_options.get("net") is not None:
-        return True
-    net_file = env_options.get("net_file")
-    if net_file is None and env_options.get("sumocfg") is not None:
-        net_file = read_sumocfg(env_options["sumocfg"])["net_file"]
-    return net_file is not None and Path(net_file).is_file() and count_signals(net_file) > 1
-
-
-def scenario_env(reward="queue", traffic=None, seed: int | None = None, **env_options):
-    """make_env, or make_network_env when the scenario has several signals (see is_network)."""
-    if is_network(env_options):
-        return make_network_env(reward=reward, traffic=traffic, seed=seed, **env_options)
-    return make_env(reward=reward, traffic=traffic, seed=seed, **env_options)
-
-
-@contextlib.contextmanager
-def policy_env(policy: Policy, traffic=None, seed: int | None = None, **env_options):
-    """A fresh environment for `policy` (with the keywords it needs), closed afterwards."""
-    env = scenario_env(reward="queue", traffic=traffic, seed=seed, **{**env_options, **policy.env_options})
-    try:
-        yield env
-    finally:
-        env.close()

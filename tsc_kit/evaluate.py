@@ -20,8 +20,11 @@ from dataclasses import dataclass
 
 import pandas as pd
 
-from .env import EPISODE_KEYWORDS, EVAL_SEEDS, NETWORK_KEYWORDS, check_keywords
-from .episode import Policy, as_policy, is_network, policy_env, run_episode, scenario_env
+from .env import EVAL_SEEDS, NETWORK_KEYWORDS
+from .env_factory import is_network, policy_env
+from .episode import run_episode
+from .options import OPTION_KEYWORDS, check_keywords
+from .policies import Policy, as_policy
 from .sim.metrics import METRICS
 
 SERIES_COLUMNS = ("time_s", "queue_length", "waiting_time_s", "throughput", "travel_time_s", "co2_g")
@@ -41,22 +44,19 @@ class Evaluation:
         return "Evaluation(" + ", ".join(f"{k}={'None' if t is None else f'<{len(t)} rows>'}"
                                          for k, t in tables.items()) + ")"
 
-    def __getitem__(self, key):  # code written when evaluate() returned the table itself
-        raise TypeError(f"evaluate() returns an Evaluation, not a table: its rows are .rows "
-                        f"(evaluation.rows[{key!r}]); .series and .by_signal hold the curves and the signals' "
-                        "metrics when asked for.")
-
 
 # ----------------------------------------------------------------------------- episodes
 def _run_chunk(policy: Policy, seeds, traffic, series, env_options, per_intersection=False):
-    """Episodes of several seeds in one process (a joblib task): [(metrics row, curves, by signal)]."""
+    """Episodes of several seeds in one process (a joblib task): [(metrics row, curves, by signal)]; each
+    row holds the env's traffic name."""
     policy, done = policy.load(), []
     for seed in seeds:
         with policy_env(policy, traffic, seed, **env_options) as env:
             info = run_episode(env, policy, seed=seed)
             curves = env.series()[list(SERIES_COLUMNS)].assign(eval_seed=int(seed)) if series else None
             signals = env.intersection_metrics().assign(eval_seed=int(seed)) if per_intersection else None
-        done.append(({"eval_seed": int(seed), **{k: info[k] for k in METRICS}}, curves, signals))
+            row = {"traffic": env.traffic, "eval_seed": int(seed), **{k: info[k] for k in METRICS}}
+        done.append((row, curves, signals))
     return done
 
 
@@ -82,12 +82,16 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
     network's. ``per_intersection=True`` fills ``by_signal``, one row per (eval_seed,
     intersection) (:meth:`tsc_kit.NetworkEnv.intersection_metrics`).
     """
-    check_keywords("evaluate()", env_options, ("net", *EPISODE_KEYWORDS, *NETWORK_KEYWORDS),
+    check_keywords("evaluate()", env_options, ("net", *OPTION_KEYWORDS, *NETWORK_KEYWORDS),
                    {"seed": "evaluate() takes seeds=[...], one episode each"})
     pol = as_policy(policy, name)
-    if pol.needs_network and not is_network(env_options):
+    network = is_network(env_options)
+    if pol.needs_network and not network:
         raise ValueError(f"{pol.name!r} holds one model per signal of a network; this scenario has one signal. "
                          "Pass the network (net=... or its net_file/sumocfg), or evaluate one of its models.")
+    if per_intersection and not network:
+        raise ValueError("per_intersection=True is for networks of signals (net=... or a net with several "
+                         "traffic lights); this scenario has one signal, whose metrics are the table itself.")
     seeds = [int(s) for s in (EVAL_SEEDS if seeds is None else seeds)]
     if not seeds:
         raise ValueError("seeds is empty; give at least one evaluation seed.")
@@ -96,22 +100,14 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
     jobs = (os.cpu_count() or 1) if jobs == -1 else int(jobs)
     if jobs < 1:
         raise ValueError(f"jobs={jobs}: use a positive number of processes (or -1 for every core).")
-    probe = scenario_env(traffic=traffic, **{**env_options, **pol.env_options})  # bad options fail here
-    traffic_name = probe.traffic
-    if per_intersection and not probe.is_network:
-        probe.close()
-        raise ValueError("per_intersection=True is for networks of signals (net=... or a net with several "
-                         "traffic lights); this scenario has one signal, whose metrics are the table itself.")
-    probe.close()
-
     jobs = min(jobs, len(seeds))
     if jobs == 1:
         episodes = _run_chunk(pol, seeds, traffic, series, env_options, per_intersection)
     else:
         episodes = _run_parallel(pol, seeds, traffic, series, env_options, jobs, per_intersection)
 
-    label = {"method": pol.name, "traffic": traffic_name}
-    rows = pd.DataFrame([{**label, **row} for row, _, _ in episodes])
+    label = {"method": pol.name, "traffic": episodes[0][0]["traffic"]}
+    rows = pd.DataFrame([{"method": pol.name, **row} for row, _, _ in episodes])
     curves = signals = None
     if series:
         curves = pd.concat([c for _, c, _ in episodes], ignore_index=True).assign(**label)

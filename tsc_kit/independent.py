@@ -2,7 +2,8 @@
 
 :func:`train_independent` trains one DQN per signal of a network (:func:`tsc_kit.make_network_env` with
 each signal's own spaces: its own observation size and its own number of greens) and returns an
-:class:`IndependentModels`, a mapping signal -> model. :func:`tsc_kit.evaluate` runs it (every signal acts
+:class:`~tsc_kit.checkpoints.TrainingResult` whose model is an
+:class:`~tsc_kit.models.IndependentModels`, a mapping signal -> model. :func:`tsc_kit.evaluate` runs it (every signal acts
 greedily with its own model); ``save(folder)`` writes one SB3 ``.zip`` per signal and ``signals.json``,
 and ``tsc_kit.load_model(folder)`` or ``evaluate(folder, ...)`` read it back. In a study the method
 is ``"idqn-<reward>"`` (e.g. ``"idqn-waiting"``), beside ``"dqn-<reward>"``, the policy shared by every signal.
@@ -14,7 +15,8 @@ RESCO's ``pfrl_dqn.py``: the observation and reward (RESCO's ``drq_norm`` state 
 convolution, reward ``wait_norm``); exploration (Table I: 0.05 -> 0.01 over the first 10 % of the
 steps; RESCO 1.0 -> 0.0 linearly), the replay buffer (every step; RESCO 10,000), learning from the
 first step (RESCO after 32); PyTorch's Adam at 1e-3, gamma 0.99, batch 32 and a target copy every
-500 of its own steps are as in RESCO.
+500 of its own steps are as in RESCO. ``settings="resco"`` (:data:`tsc_kit.settings.RESCO_DQN`) trains
+with RESCO's own DQN settings instead; the observation and reward stay the kit's.
 
 **The lockstep loop.** libsumo runs one simulation per process, so the models cannot each run
 ``learn()``. At every decision each model picks its action epsilon-greedily (SB3's ``_sample_action``),
@@ -27,37 +29,28 @@ step (tests/test_independent.py checks that on one signal it gives ``learn()``'s
 
 from __future__ import annotations
 
-import inspect
 import time
+from dataclasses import replace
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
 
-from .env import EPISODE_KEYWORDS, NETWORK_KEYWORDS, check_keywords
-from .episode import is_network
-from .evaluate import evaluate
-from .models import PER_SIGNAL, IndependentModels, is_models_folder  # noqa: F401  (re-exported)
+from .checkpoints import CHECKPOINT_EVERY, CURVE_SEEDS, VALIDATION_SEEDS, Checkpoints, TrainingResult, \
+    check_pipeline, finish
+from .env_factory import is_network
+from .models import PER_SIGNAL, IndependentModels, torch_threads
 from .network import make_network_env
+from .options import check_keywords
+from .settings import Settings, resolve
 from .sim.metrics import METRICS
-from .train import (
-    _SET_BY_TRAIN_DQN,
-    CURVE_SEEDS,
-    EVAL_FREQ,
-    NET_ARCH,
-    TABLE_I,
-    _normalized,
-    _tidy,
-    _torch_threads,
-    episodes_frame,
-    forget_last_observation,
-)
+from .train import ENV_OPTIONS, forget_last_observation, sb3_model
+from .vec_envs import signal_env
 
 IDQN = "idqn"  # the algorithm's name in a study's methods: "idqn-waiting"
-ALGOS = ("dqn",)  # what each signal can learn with (off-policy, stepped by the lockstep loop)
 
 
-class _Lockstep:
+class Lockstep:
     """The network env, stepped once every signal has its action; resets itself at the episode's end."""
 
     def __init__(self, env, seed: int):
@@ -79,48 +72,7 @@ class _Lockstep:
         self.obs = obs
 
 
-def _signal_env(lockstep: _Lockstep, agent: str):
-    """One signal of the lockstep as an SB3 VecEnv of one env: its own spaces, the network's steps."""
-    from stable_baselines3.common.vec_env import VecEnv  # lazy: SB3 and torch add ~1.4 s to import tsc_kit, tqdm ~75 ms
-
-    env = lockstep.env
-
-    class SignalVecEnv(VecEnv):
-        def __init__(self):
-            super().__init__(1, env.observation_space(agent), env.action_space(agent))
-
-        def reset(self):  # the lockstep owns the simulation: its current observation
-            return lockstep.obs[agent][None].copy()
-
-        def step_async(self, actions):
-            lockstep.actions[agent] = int(np.asarray(actions).reshape(-1)[0])
-
-        def step_wait(self):  # after lockstep.step()
-            info = dict(lockstep.infos[agent])
-            if lockstep.done:
-                info.update({"terminal_observation": lockstep.terminal[agent], "TimeLimit.truncated": True})
-            return (lockstep.obs[agent][None].copy(), np.array([lockstep.rewards[agent]], np.float32),
-                    np.array([lockstep.done]), [info])
-
-        def close(self):
-            pass
-
-        def get_attr(self, name, indices=None):
-            return [getattr(env, name)]
-
-        def set_attr(self, name, value, indices=None):
-            setattr(env, name, value)
-
-        def env_method(self, name, *args, indices=None, **kwargs):
-            return [getattr(env, name)(*args, **kwargs)]
-
-        def env_is_wrapped(self, wrapper_class, indices=None):
-            return [False]
-
-    return SignalVecEnv()
-
-
-def run_lockstep(models: Mapping, lockstep: _Lockstep, decisions: int, on_decision: Callable | None = None) -> None:
+def run_lockstep(models: Mapping, lockstep: Lockstep, decisions: int, on_decision: Callable | None = None) -> None:
     """Train `models` (agent -> SB3 off-policy model on its :func:`_signal_env`) for `decisions` steps of
     the network, as each model's ``learn(decisions)`` would on its own signal."""
     from stable_baselines3.common.utils import should_collect_more_steps
@@ -161,46 +113,40 @@ def run_lockstep(models: Mapping, lockstep: _Lockstep, decisions: int, on_decisi
 # ----------------------------------------------------------------------------- training
 def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", net: str | None = None,
                       traffic: str | dict | None = None, seed: int = 0, total_timesteps: int = 100_000, *,
-                      env_options: dict | None = None, eval_freq: int = EVAL_FREQ,
-                      eval_seeds: Sequence[int] = CURVE_SEEDS, checkpoint_dir: str | Path | None = None,
-                      save_path: str | Path | None = None, progress_bar: bool = True,
-                      torch_threads: int | None = 1, verbose: int = 0, normalize_reward: bool = False,
-                      **algo_options) -> IndependentModels:
-    """Train one DQN per signal of a network, all in one simulation (RESCO's IDQN); the models.
+                      settings: Settings | str | None = None, env_options: dict | None = None,
+                      checkpoint_every: int = CHECKPOINT_EVERY, curve_seeds: Sequence[int] = CURVE_SEEDS,
+                      validation_seeds: Sequence[int] = VALIDATION_SEEDS, validation_metric: str = "delay_s",
+                      checkpoint_dir: str | Path | None = None, progress_bar: bool = True,
+                      **overrides) -> TrainingResult:
+    """Train one DQN per signal of a network, all in one simulation (RESCO's IDQN); a TrainingResult
+    whose model is an :class:`~tsc_kit.models.IndependentModels`.
 
     `net` names a shipped network (``"arterial3"``, ``"grid2x2"``), or `env_options` bring the files
     (``env_options=tsc_kit.resco_scenario("cologne3")``). Every signal has its own observation and
     action space (``shared_spaces`` is always False here). ``total_timesteps`` counts the decisions of
     all signals, as in :func:`tsc_kit.train_network` (the same simulated hours for the same budget):
-    each model makes ``total_timesteps / signals`` decisions (rounded up), and Table I's schedules
-    (exploration, target copy every 500 steps) run on its own steps. Other keywords as in
-    :func:`tsc_kit.train_agent`: Table I overrides, ``normalize_reward`` (each signal its own running
-    scale), `eval_freq` and `eval_seeds` (``learning_curve``: the network's metrics, greedy, on
-    held-out seeds, ``timesteps`` in decisions of all signals), ``checkpoint_dir`` (a folder per
-    evaluation point) and ``save_path`` (a folder: one ``.zip`` per signal). The same seed gives the
-    same weights; each signal's model is seeded from (`seed`, its index). Every training episode draws
-    a new demand seed (the first is `seed`).
+    each model makes ``total_timesteps / signals`` decisions (rounded up), and the schedules
+    (exploration, target copy) run on its own steps. `settings` (Table I by default, ``"resco"``
+    RESCO's own DQN), overrides and the checkpoint keywords as in :func:`tsc_kit.train_agent`
+    (``normalize_reward``: each signal its own running scale; the learning curve: the network's
+    metrics, ``timesteps`` in decisions of all signals). The same seed gives the same weights; each
+    signal's model is seeded from (`seed`, its index).
     """
-    import stable_baselines3
-    import torch
     from tqdm.auto import tqdm
 
     algo = str(algo).lower()
-    if algo not in ALGOS:
-        raise ValueError(f"unknown algo {algo!r} for independent learners; choose one of {list(ALGOS)} (one DQN per "
+    if algo != "dqn":
+        raise ValueError(f"unknown algo {algo!r} for independent learners; choose 'dqn' (one DQN per "
                          "signal, RESCO's IDQN). For PPO or A2C, train one policy shared by every signal with "
                          "tsc_kit.train_network(algo=...).")
-    if int(total_timesteps) < 1 or int(eval_freq) < 1:
-        raise ValueError(f"total_timesteps={total_timesteps} and eval_freq={eval_freq} must be positive.")
+    settings = resolve(algo, settings, "train_independent()", **overrides)
+    if int(total_timesteps) < 1:
+        raise ValueError(f"total_timesteps={total_timesteps} must be positive.")
     env_options = dict(env_options or {})
     if net is not None:
         env_options["net"] = net
-    check_keywords("train_independent(env_options=...)", env_options, ("net", *EPISODE_KEYWORDS, *NETWORK_KEYWORDS))
-    algo_class = getattr(stable_baselines3, algo.upper())
-    valid = [k for f in (train_independent, algo_class.__init__) for k in inspect.signature(f).parameters
-             if k not in (*_SET_BY_TRAIN_DQN, "net", "traffic", "reward", "seed", "total_timesteps")]
-    check_keywords("train_independent()", algo_options, list(dict.fromkeys(valid)),
-                   {k: f"an environment keyword: pass env_options={{{k!r}: ...}}" for k in EPISODE_KEYWORDS})
+    check_keywords("train_independent(env_options=...)", env_options, ENV_OPTIONS)
+    check_pipeline(checkpoint_every, curve_seeds, validation_seeds, validation_metric)
     if not {"net", "net_file", "sumocfg"} & set(env_options):
         raise ValueError("which network? Pass net= (a shipped network: 'arterial3', 'grid2x2') or env_options with "
                          "net_file=/sumocfg= (a RESCO map: env_options=tsc_kit.resco_scenario('cologne3')).")
@@ -213,34 +159,15 @@ def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", ne
     agents, n = list(env.possible_agents), len(env.possible_agents)
     decisions = -(-int(total_timesteps) // n)
     method = f"{IDQN}-{env.reward_name}"
-    options = {**TABLE_I, **algo_options}
-    options["buffer_size"] = min(int(options["buffer_size"]), decisions + 1)  # the same buffer, never allocated past
-    policy_kwargs = {"net_arch": list(NET_ARCH), "activation_fn": torch.nn.ReLU, "optimizer_kwargs": {"fused": True},
-                     **options.pop("policy_kwargs", {})}
-    if checkpoint_dir is not None:
-        checkpoint_dir = Path(checkpoint_dir)
-        checkpoint_dir.mkdir(parents=True, exist_ok=True)
+    # the same buffer, never allocated past the steps
+    settings = replace(settings, buffer_size=min(settings.buffer_size, decisions + 1))
 
-    with _torch_threads(torch_threads):
-        lockstep = _Lockstep(env, seed)
-        models = {}
-        for k, agent in enumerate(agents):
-            venv = _signal_env(lockstep, agent)
-            if normalize_reward:
-                venv = _normalized(venv, options["gamma"])
-            agent_seed = int(np.random.SeedSequence([int(seed), k]).generate_state(1)[0])
-            models[agent] = algo_class("MlpPolicy", venv, seed=agent_seed, device="cpu", verbose=verbose,
-                                       policy_kwargs=policy_kwargs, **options)
-        result = IndependentModels(models, method)
-        snapshots = []
-
-        def snapshot(decision: int) -> None:
-            steps = decision * n
-            if not snapshots or snapshots[-1][0] != steps:
-                snapshots.append((steps, result.weights()))
-                if checkpoint_dir is not None:
-                    result.save(checkpoint_dir / f"{method}_seed{seed}_{steps}_steps")
-
+    with torch_threads(1):
+        lockstep = Lockstep(env, seed)
+        models = IndependentModels({agent: sb3_model(settings, signal_env(lockstep, agent),
+                                                     int(np.random.SeedSequence([int(seed), k]).generate_state(1)[0]))
+                                    for k, agent in enumerate(agents)}, method)
+        checkpoints = Checkpoints(models, checkpoint_every, checkpoint_dir, f"{method}_seed{seed}")
         bar = tqdm(total=decisions * n, desc=f"{method}: {n} signals", unit="decision", disable=not progress_bar)
         done = [0]
 
@@ -249,30 +176,17 @@ def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", ne
             bar.update(n)
             if lockstep.done:
                 lockstep.episodes.append({"timesteps": done[0] * n, **lockstep.finished})
-            if (done[0] * n) // int(eval_freq) > ((done[0] - 1) * n) // int(eval_freq):
-                snapshot(done[0])
+                checkpoints.episode_finished(done[0] * n, len(lockstep.episodes))
 
-        snapshot(0)
+        checkpoints.keep(0, 0)
         start = time.perf_counter()
         run_lockstep(models, lockstep, decisions, on_decision)
-        result.train_seconds = time.perf_counter() - start
-        snapshot(decisions)
+        seconds = time.perf_counter() - start
+        checkpoints.keep(decisions * n, len(lockstep.episodes))
         bar.close()
-        result.untrained_weights = snapshots[0][1]
         env.close()
         for m in models.values():
             forget_last_observation(m)  # the evaluation below replaces the simulation
-
-        curves = []
-        if len(eval_seeds):
-            final = result.weights()
-            for steps, weights in snapshots:
-                result.set_weights(weights)
-                rows = evaluate(result, traffic, seeds=eval_seeds, name=method, **env_options).rows
-                curves.append(rows.assign(timesteps=steps))
-            result.set_weights(final)
-    result.learning_curve = _tidy(curves, seed)
-    result.training_episodes = episodes_frame(lockstep.episodes, seed)
-    if save_path is not None:
-        result.save(save_path)
-    return result
+        return finish(models, checkpoints, method=method, seed=seed, traffic=traffic, env_options=env_options,
+                      train_seconds=seconds, episodes=lockstep.episodes, curve_seeds=curve_seeds,
+                      validation_seeds=validation_seeds, validation_metric=validation_metric)

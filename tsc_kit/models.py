@@ -17,17 +17,12 @@ from pathlib import Path
 
 import numpy as np
 
-NOT_SAVED = ["learning_curve", "training_episodes", "train_seconds", "untrained_weights"]  # kept out of the .zip files
 PER_SIGNAL = {"shared_spaces": False}  # what these models need of the network env: each signal's own spaces
 MANIFEST = "signals.json"
 
 
 class IndependentModels(Mapping):
-    """One stable-baselines3 model per signal: ``models[agent]``; a policy of :func:`tsc_kit.evaluate`.
-
-    After :func:`train_independent` it also holds ``learning_curve``, ``training_episodes``,
-    ``train_seconds`` and ``untrained_weights`` (each signal's policy before the first step).
-    """
+    """One stable-baselines3 model per signal: ``models[agent]``; a policy of :func:`tsc_kit.evaluate`."""
 
     def __init__(self, models: Mapping, name: str = "idqn"):
         if not models:
@@ -77,7 +72,7 @@ class IndependentModels(Mapping):
             while f"{stem}.zip" in files.values():  # two ids that differ only in unsafe characters
                 stem += "_"
             files[agent] = f"{stem}.zip"
-            model.save(folder / files[agent], exclude=NOT_SAVED)
+            model.save(folder / files[agent])
         algo = type(next(iter(self.models.values()))).__name__
         (folder / MANIFEST).write_text(json.dumps({"name": self.name, "algo": algo, "signals": files}, indent=1))
         return folder

@@ -227,69 +227,6 @@ def checked_actions(actions, agents: Sequence[str], n_actions: dict[str, int]) -
     return checked
 
 
-def shared_policy_env(env: NetworkEnv):
-    """The network's signals as one stable-baselines3 VecEnv, one sub-env per signal: a single policy
-    learns from every signal's experience (parameter sharing). Notebook 08.
-
-    A thin wrapper of the kit's own (SuperSuit's PettingZoo-to-VecEnv conversion does the same, but
-    it copies the env and its SB3 wrapper lags behind stable-baselines3 2.x). It respects libsumo's
-    one simulation per process: all sub-envs are the one network env. Every signal needs the same
-    observation and action spaces (``shared_spaces=True`` makes them so). When the episode ends, the
-    env resets (SB3's convention) and the last observation is in ``infos[i]["terminal_observation"]``.
-    """
-    from stable_baselines3.common.vec_env import VecEnv  # lazy: SB3 and torch add ~1.4 s to import tsc_kit
-
-    spaces = {(env.observation_space(a).shape, int(env.action_space(a).n)) for a in env.possible_agents}
-    if len(spaces) > 1:
-        raise ValueError(f"one shared policy needs the same observation and action spaces at every signal; "
-                         f"this network has {sorted(spaces)} (observation shape, greens). Make the env with "
-                         "shared_spaces=True (padded observations, an action past a signal's greens keeps it).")
-    agents = env.possible_agents
-
-    class SharedPolicyVecEnv(VecEnv):
-        def __init__(self):
-            super().__init__(len(agents), env.observation_space(agents[0]), env.action_space(agents[0]))
-            self.network_env, self.reward_name = env, env.reward_name
-
-        def reset(self):
-            obs, infos = env.reset(seed=self._seeds[0])
-            self._reset_seeds()
-            self.reset_infos = [infos[a] for a in agents]
-            return np.stack([obs[a] for a in agents])
-
-        def step_async(self, actions):
-            self._actions = {a: int(g) for a, g in zip(agents, np.asarray(actions).reshape(-1))}
-
-        def step_wait(self):
-            obs, rewards, _, truncations, infos = env.step(self._actions)
-            infos = [dict(infos[a], **{"TimeLimit.truncated": truncations[a]}) for a in agents]
-            done = not env.agents
-            if done:
-                for info, a in zip(infos, agents):
-                    info["terminal_observation"] = obs[a]
-                observation = self.reset()
-            else:
-                observation = np.stack([obs[a] for a in agents])
-            return observation, np.array([rewards[a] for a in agents], np.float32), np.full(len(agents), done), infos
-
-        def close(self):
-            env.close()
-
-        def get_attr(self, name, indices=None):
-            return [getattr(env, name)] * len(self._get_indices(indices))
-
-        def set_attr(self, name, value, indices=None):
-            setattr(env, name, value)
-
-        def env_method(self, name, *args, indices=None, **kwargs):
-            return [getattr(env, name)(*args, **kwargs)] * len(self._get_indices(indices))
-
-        def env_is_wrapped(self, wrapper_class, indices=None):
-            return [False] * len(self._get_indices(indices))
-
-    return SharedPolicyVecEnv()
-
-
 def make_network_env(net: str | None = None, reward: str | Callable = "momentum",
                      traffic: str | dict | None = None, seed: int | None = None, **options) -> NetworkEnv:
     """A network of signals as a PettingZoo ParallelEnv; see :class:`NetworkEnv`. Notebook 08.

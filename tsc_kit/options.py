@@ -6,7 +6,7 @@
 ``demand_scale``), who runs the signal (``tls_program``), the sensing (``penetration_rate``,
 ``sensing_range_m``) and extra ``sumo_args``. Its fields are the keywords of :func:`tsc_kit.make_env`
 and :func:`tsc_kit.make_network_env` after ``reward``, ``traffic`` and ``seed``
-(``tsc_kit.env.EPISODE_KEYWORDS``), and an unknown keyword's did-you-mean comes from them. What needs
+(``OPTION_KEYWORDS``), and an unknown keyword's did-you-mean comes from them. What needs
 a file read (the .sumocfg, the net, the route files against its edges) is checked by the engine
 (:class:`tsc_kit.sim.simulation.SignalSimulation`), still before SUMO starts.
 

@@ -9,7 +9,8 @@ metric is negative). Every method has one colour and line style in every figure
 kit's intersection) share one line drawn in both their colours and one legend entry that says so.
 A figure has one legend. :func:`plot_differences` draws each method's paired difference to a
 reference at the end of the episode, with an interval. Functions return the matplotlib Axes or
-Figure, so a notebook can restyle or save them. Introduced in notebook 03.
+Figure, so a notebook can restyle or save them. :func:`plot_learning_curves` draws training
+results' learning curves. Introduced in notebook 03.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ..sim.metrics import METRIC_INFO, info
+from ..sim.metrics import METRIC_INFO, METRICS, info
 from .methods import label as method_label
 from .methods import style
 from .tables import TABLE_METRICS, paired_difference
@@ -176,4 +177,51 @@ def plot_differences(rows: pd.DataFrame, reference: str = "max-pressure", metric
     n = int(diffs["seeds"].max())
     fig.supxlabel(f"difference to {method_label(reference, labels)} on the same {n} demand seeds ({unit}); "
                   "dot: mean, bar: 95 % interval over training seeds and demands", fontsize=9)
+    return fig
+
+
+def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = None,
+                         labels: dict | None = None, band: bool = True):
+    """Learning curves: each metric against training steps, one line per method, one legend; the Figure.
+
+    `curves` is a training result's ``learning_curve`` (several concatenated, or the
+    ``learning_curves.csv`` of a study). The line is the mean over evaluation episodes (and training
+    seeds); the band +- one standard deviation over training seeds (of each seed's mean), or over
+    evaluation episodes for a method with a single training seed, clipped at 0; the legend says which.
+    """
+    import matplotlib.pyplot as plt
+
+    metrics = [m.name for m in TABLE_METRICS if m.name in curves] if metrics is None else list(metrics)
+    unknown = [m for m in metrics if m not in METRICS]
+    if unknown:
+        raise ValueError(f"unknown metrics {unknown}; choose from {list(METRICS)}.")
+    columns = min(len(metrics), 3)
+    rows = -(-len(metrics) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns + 2, 3.5 * rows), squeeze=False,
+                             layout="constrained")
+    over = set()
+    for ax, metric in zip(axes.flat, metrics):
+        means, stds = {}, {}
+        for method, df in curves.groupby("method", sort=False):
+            per_seed = df.groupby(["timesteps", "train_seed"])[metric].mean().unstack()
+            if per_seed.shape[1] > 1:
+                means[method], stds[method] = per_seed.mean(axis=1), per_seed.std(axis=1, ddof=1)
+                over.add(f"{per_seed.shape[1]} training seeds")
+            else:
+                by_step = df.groupby("timesteps")[metric]
+                means[method], stds[method] = by_step.mean(), by_step.std(ddof=1).fillna(0.0)
+                if df["eval_seed"].nunique() > 1:
+                    over.add(f"{df['eval_seed'].nunique()} evaluation episodes")
+        draw_lines(ax, means, stds if band else None, labels, marker=".")
+        about = METRIC_INFO[metric]
+        ax.set_xlabel("training steps")
+        ax.set_ylabel(f"{about.label} ({about.unit})" if about.unit else about.label)
+        ax.set_title(about.header or about.label, fontsize=10)
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[len(metrics):]:
+        ax.set_visible(False)
+    note = "greedy policy on held-out demand; line: mean"
+    if band and over:
+        note += f"\nband: ±1 std over {' or '.join(sorted(over))}, clipped at 0"
+    figure_legend(fig, axes.flat, note)
     return fig

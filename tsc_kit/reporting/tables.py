@@ -4,41 +4,25 @@ Every table of the kit (evaluate(), the reproduction CSVs, learning curves, the 
 same columns: ``method`` (``"max-pressure"``, ``"dqn-momentum"``...), ``traffic``, ``train_seed``
 (empty for controllers, which are not trained), ``eval_seed`` and the metrics of
 :data:`tsc_kit.METRICS` (what the kit knows of each: :data:`tsc_kit.sim.metrics.METRIC_INFO`).
-The methods' row names and colours are :mod:`tsc_kit.reporting.methods` (``LABELS``, ``STYLES``;
-also importable from here); the paper's own numbers are :mod:`tsc_kit.reporting.paper`.
+The methods' row names and colours are :mod:`tsc_kit.reporting.methods` (``LABELS``, ``STYLES``);
+the paper's own numbers are :mod:`tsc_kit.reporting.paper`.
 
 * :func:`summary_stats` / :func:`summary_table`: Table I's layout, mean +- std over episodes;
 * :func:`seed_means`, :func:`seed_stats` / :func:`seed_table`: the paper's averaging, mean +- std
   over training seeds of each seed's mean over its evaluation episodes;
-* :func:`interval`: a 95 % bootstrap interval (scipy BCa) of the mean of a list of numbers;
-  :func:`paired_difference` and :func:`interval_table`: the seed-aware intervals of :mod:`tsc_kit.reporting.stats`
+* :func:`paired_difference` and :func:`interval_table`: the seed-aware intervals of :mod:`tsc_kit.reporting.stats`
   (training seeds and demands both vary) of a difference between two methods and of Tables I/II;
 * :func:`markdown_table`: any of them as markdown. Introduced in notebook 03.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 
-import numpy as np
 import pandas as pd
-from scipy.stats import bootstrap
 
-from ..sim.metrics import METRIC_INFO, METRICS, PAPER_METRICS  # noqa: F401  (PAPER_METRICS: importable here as before)
-from .methods import (  # noqa: F401  (the methods' vocabulary, importable from here as before)
-    DIFF,
-    LABELS,
-    LQF,
-    MBRF,
-    MP,
-    PAPER_METHODS,
-    QUEUE,
-    SPEED,
-    STYLES,
-    WAIT,
-    label,
-    style,
-)
+from ..sim.metrics import METRIC_INFO, METRICS
+from .methods import label
 from .stats import difference_interval, mean_interval
 
 TABLE_METRICS = tuple(m for m in METRIC_INFO.values() if m.header)  # the columns of Tables I/II, in order
@@ -124,23 +108,7 @@ def seed_table(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) -> p
     return format_stats(seed_stats(rows, labels))
 
 
-# ----------------------------------------------------------------------------- confidence intervals
-CONFIDENCE = 0.95
-RESAMPLES = 2000
-
-
-def interval(values: Sequence[float], seed: int = 0) -> tuple[float, float]:
-    """95 % bootstrap confidence interval (BCa, scipy) of the mean of `values`; (nan, nan) for fewer than 2."""
-    values = np.asarray(values, dtype=float)
-    if len(values) == 0:
-        return np.nan, np.nan
-    if len(values) < 2 or np.ptp(values) <= 1e-9 * max(1.0, abs(values.mean())):  # nothing to resample
-        return float(values.mean()), float(values.mean())
-    result = bootstrap((values,), np.mean, confidence_level=CONFIDENCE, n_resamples=RESAMPLES,
-                       rng=np.random.default_rng(seed))
-    return float(result.confidence_interval.low), float(result.confidence_interval.high)
-
-
+# ----------------------------------------------------------------------------- intervals
 def paired_difference(rows: pd.DataFrame, a: str, b: str, metric: str) -> dict:
     """Mean of `a` minus mean of `b` on `metric`, paired on the evaluation demands, with its 95 % interval.
 

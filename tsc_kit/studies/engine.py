@@ -35,12 +35,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..episode import scenario_env
+from ..checkpoints import TrainingResult, set_weights
+from ..env_factory import scenario_env
 from ..evaluate import evaluate
-from ..independent import IDQN, train_independent
+from ..models import torch_threads
 from ..sim.metrics import METRICS
 from ..sim.paths import PACKAGE
-from ..train import _torch_threads, train_agent
+from ..train import train_agent
 from .report import write_report
 from .study import CONSTANT, KEYS, Cell, ConstantAction, Scenario, Study, checkpoint_path, declaration
 
@@ -63,7 +64,7 @@ def run_cell(cell: Cell, study: Study) -> dict:
         return result.rows, result.series, result.by_signal
 
     start = time.perf_counter()
-    with _ONE_SIMULATION, _torch_threads(1), tempfile.TemporaryDirectory(prefix="tsc_kit_cell_") as tmp:
+    with _ONE_SIMULATION, torch_threads(1), tempfile.TemporaryDirectory(prefix="tsc_kit_cell_") as tmp:
         if m is CONSTANT or m.name == CONSTANT.name:
             n = _actions(sc)
             out["checks"] = pd.concat([evaluate(ConstantAction(k), sc.env_traffic, seeds=study.eval_seeds,
@@ -71,27 +72,19 @@ def run_cell(cell: Cell, study: Study) -> dict:
                                       ignore_index=True)
         elif m.trained:
             steps = sc.train_steps or study.total_timesteps
-            keywords = dict(eval_freq=study.curve_every, eval_seeds=study.curve_seeds, progress_bar=False,
-                            env_options=options, **study.training_options(m))
-            if m.algo == IDQN:  # one DQN per signal, saved as a folder of one .zip per signal
-                path = Path(tmp) / "models"
-                model = train_independent(m.reward, traffic=sc.env_traffic, seed=cell.train_seed,
-                                          total_timesteps=steps, save_path=path, **keywords)
-                out["model_files"] = {f.name: f.read_bytes() for f in sorted(path.iterdir())}
-            else:
-                path = Path(tmp) / "model.zip"
-                model = train_agent(m.algo, m.reward, sc.env_traffic, cell.train_seed, steps, save_path=path,
-                                    **keywords)
-                out["model"] = path.read_bytes()
-            out.update(curve=model.learning_curve.assign(method=m.name),
-                       episodes=model.training_episodes.assign(method=m.name), train_s=model.train_seconds)
+            result = train_agent(m.algo, m.reward, sc.env_traffic, cell.train_seed, steps, env_options=options,
+                                 checkpoint_every=study.checkpoint_every, curve_seeds=study.curve_seeds,
+                                 validation_seeds=study.validation_seeds, progress_bar=False,
+                                 **study.training_options(m))
+            path = TrainingResult.model_path(result.save(tmp), per_signal=m.algo == "idqn")
+            out["model"] = {f.relative_to(tmp).as_posix(): f.read_bytes() for f in [path, *sorted(path.glob("*"))]
+                            if f.is_file()}
+            out.update(curve=result.learning_curve.assign(method=m.name), train_s=result.train_seconds,
+                       episodes=result.training_episodes.assign(method=m.name), steps_per_s=result.steps_per_second)
             out["rows"], out["series"], out["signals"] = episodes(path, m.name)  # the saved file, as a user gets it
-            if m.algo == IDQN:
-                model.set_weights(model.untrained_weights)
-            else:
-                model.policy.load_state_dict(model.untrained_weights)
-            out["checks"] = evaluate(model, sc.env_traffic, seeds=study.eval_seeds, name=f"untrained {m.name}",
-                                     **options).rows
+            set_weights(result.model, result.untrained_weights)
+            out["checks"] = evaluate(result.model, sc.env_traffic, seeds=study.eval_seeds,
+                                     name=f"untrained {m.name}", **options).rows
         else:
             out["rows"], out["series"], out["signals"] = episodes(m.name, m.name)
     out["wall_s"] = time.perf_counter() - start
@@ -125,17 +118,16 @@ def save_cell(result: dict, out: Path) -> None:
         if frame is not None:
             frame = frame.assign(**cell.scenario.columns, train_seed=seed)
             frame.to_csv(tmp / (f"{name}.csv.gz" if name == "series" else f"{name}.csv"), index=False)
-    if result.get("model") is not None:
-        (tmp / "model.zip").write_bytes(result["model"])
-    if result.get("model_files"):  # one model per signal: a folder
-        (tmp / "models").mkdir()
-        for name, data in result["model_files"].items():
-            (tmp / "models" / name).write_bytes(data)
+    for name, data in (result.get("model") or {}).items():  # model.zip, or models/ (one .zip per signal)
+        (tmp / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp / name).write_bytes(data)
     (tmp / "cell.json").write_text(json.dumps({"key": cell.key, "method": cell.method.name,
                                                "train_seed": cell.train_seed, "scenario": asdict(cell.scenario),
                                                "wall_s": round(result["wall_s"], 2),
                                                "train_s": None if result.get("train_s") is None
-                                               else round(result["train_s"], 2)}))
+                                               else round(result["train_s"], 2),
+                                               "train_steps_per_s": None if result.get("steps_per_s") is None
+                                               else round(result["steps_per_s"], 1)}))
     shutil.rmtree(final, ignore_errors=True)
     tmp.rename(final)
 
@@ -338,7 +330,7 @@ def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), w
     tasks = [json.loads((out / "cells" / c.key / "cell.json").read_text()) for c in done]
     pd.DataFrame([{"cell": t["key"], "method": t["method"], "train_seed": t["train_seed"], "wall_s": t["wall_s"],
                    "train_s": t["train_s"],
-                   "train_steps_per_s": round(study.total_timesteps / t["train_s"], 1) if t["train_s"] else None}
+                   "train_steps_per_s": t.get("train_steps_per_s") or _rate(study, t)}
                   for t in tasks]).astype({"train_seed": "Int64"}).to_csv(out / "tasks.csv", index=False)
     missing = [c.key for c in cells if c not in done]
     if np.isnan(wall_s) and (out / "run.json").is_file():  # rewritten from the cells: keep the run's own record
@@ -348,6 +340,12 @@ def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), w
     info = run_info(study, wall_s, where, tasks, missing, this_run=this_run)
     (out / "run.json").write_text(json.dumps(info, indent=1) + "\n")
     return rows
+
+
+def _rate(study: Study, task: dict) -> float | None:
+    """Training steps per second of a cell the trainer did not time (written before it did)."""
+    steps = task.get("scenario", {}).get("train_steps") or study.total_timesteps
+    return round(steps / task["train_s"], 1) if task.get("train_s") else None
 
 
 def _at(frame: pd.DataFrame, sc: Scenario) -> pd.Series:
@@ -363,7 +361,7 @@ def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = ()
     packages = ("tsc_kit", "stable-baselines3", "torch", "gymnasium", "eclipse-sumo", "libsumo", "numpy")
     preset = {"name": study.preset or study.name, "total_timesteps": study.total_timesteps,
               "train_seeds": list(study.train_seeds), "n_eval_seeds": len(study.eval_seeds),
-              "n_curve_seeds": len(study.curve_seeds), "eval_freq": study.curve_every,
+              "n_curve_seeds": len(study.curve_seeds), "checkpoint_every": study.checkpoint_every,
               "episode_s": study.scenarios[0].episode_s, "purpose": study.purpose}
     return {"study": declaration(study), "preset": preset, "wall_s": round(wall_s, 1),
             "eval_seeds": list(study.eval_seeds), "curve_seeds": list(study.curve_seeds),

@@ -32,11 +32,10 @@ import pandas as pd
 from ..env import EVAL_SEEDS
 from ..reporting.methods import label
 from ..reporting.paper import paper_table
-from ..reporting.plots import FIGURES, plot_all_series, plot_differences, plot_series
+from ..reporting.plots import FIGURES, plot_all_series, plot_differences, plot_learning_curves, plot_series
 from ..reporting.tables import interval_table, markdown_table, seed_table, summary_table
 from ..sim.metrics import METRICS
 from ..sim.paths import SHIPPED_RESULTS
-from ..train import plot_learning_curves
 from .engine import run_study
 from .shipped import load_curves, load_rows, load_series, run_info
 from .study import TRAFFICS, Scenario, Study, grid
@@ -53,23 +52,23 @@ METHODS = (*(f"dqn-{r}" for r in GRID_REWARDS["heterogeneous"]), *GRID_CONTROLLE
 PAIRS = tuple(("dqn-momentum", m) for m in METHODS if m != "dqn-momentum")  # MBRF against every other row
 
 
-def paper_study(preset: str, total_timesteps: int, eval_freq: int, n_eval_seeds: int, n_curve_seeds: int,
+def paper_study(preset: str, total_timesteps: int, checkpoint_every: int, n_eval_seeds: int, n_curve_seeds: int,
                 episode_s: int = 1000, train_seeds: Sequence[int] = TRAIN_SEEDS, purpose: str = "") -> Study:
     """The paper's grid at one size; the paper does not give its number of training steps."""
     return Study("paper", grid(TRAFFICS, episode_s=episode_s), METHODS, train_seeds=tuple(train_seeds),
-                 eval_seeds=EVAL_SEEDS[:n_eval_seeds], total_timesteps=total_timesteps, curve_every=eval_freq,
+                 eval_seeds=EVAL_SEEDS[:n_eval_seeds], total_timesteps=total_timesteps, checkpoint_every=checkpoint_every,
                  curve_seeds=EVAL_SEEDS[:n_curve_seeds], series=True, pairs=PAIRS,
                  pair_metrics=("waiting_time_s", "co2_g", "co2_per_trip_g", "delay_s"), claims=True,
                  purpose=purpose, preset=preset)
 
 
 PRESETS = {
-    "smoke": paper_study("smoke", 600, 200, 2, 1, 100, (0, 1),
+    "smoke": paper_study("smoke", 600, 10, 2, 1, 100, (0, 1),
                          "CI: every code path in under a minute on 2 cores; the numbers mean nothing "
                          "(600 steps, 100 s episodes, 2 training seeds)"),
-    "class": paper_study("class", 12_000, 3_000, 5, 2,
+    "class": paper_study("class", 12_000, 5, 5, 2,
                          purpose="a lecture break: an estimated 10-17 minutes on 2 cores"),
-    "paper": paper_study("paper", 50_000, 10_000, 10, 3, purpose="the full grid: 39.4 minutes measured on 2 cores"),
+    "paper": paper_study("paper", 50_000, 5, 10, 3, purpose="the full grid: 39.4 minutes measured on 2 cores"),
 }
 # Steps: the paper does not say how many. Its reference configuration trains 100,000; here the
 # learning curves flatten by about 10,000 steps (50 episodes), so `paper` trains 50,000 (250

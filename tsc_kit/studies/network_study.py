@@ -45,7 +45,7 @@ def network_study(net: str = "arterial3", total_timesteps: int = 30_000, train_s
     names = {a: f"shared {algo.upper()} ({a.split('-', 1)[1]})" for a in agents}
     return Study("network", grid(traffics, nets=(net,), episode_s=episode_s), (*agents, *controllers),
                  train_seeds=tuple(train_seeds), eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=total_timesteps,
-                 curve_every=max(total_timesteps // 3, 1), curve_seeds=EVAL_SEEDS[:1], per_intersection=True,
+                 curve_seeds=EVAL_SEEDS[:1], per_intersection=True,
                  pairs=tuple(pairs), pair_metrics=("waiting_time_s", "delay_s", "co2_per_trip_g"),
                  purpose=f"controllers and shared {algo.upper()} agents on {net}", labels=tuple(names.items()))
 

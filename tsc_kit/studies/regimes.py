@@ -49,7 +49,7 @@ def regime_study(name: str, levels, train_seeds, n_eval: int, steps: int, episod
     """The regime study at one size (the presets below)."""
     return Study("regimes", grid(traffics, levels, episode_s=episode_s), (*AGENTS, *CONTROLLERS),
                  train_seeds=tuple(train_seeds), eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=steps,
-                 curve_every=max(steps // 4, 1), train_options=NORMALIZED, pairs=PAIRS,
+                 train_options=NORMALIZED, pairs=PAIRS,
                  purpose=f"preset {name}: {purpose}")
 
 
@@ -83,7 +83,7 @@ def collapse_study(train_seeds=range(3), steps: int = 20_000, n_eval: int = 10,
             labels.append((f"{name}+explore", f"DQN-{reward}, more exploration"))
             pairs.append((f"{name}+explore", name))
     return Study("collapse", grid(("heterogeneous",)), tuple(methods), train_seeds=tuple(train_seeds),
-                 eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=steps, curve_every=steps // 4, pairs=tuple(pairs),
+                 eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=steps, pairs=tuple(pairs),
                  pair_metrics=("delay_s", "phase_switches"), labels=tuple(labels), preset="collapse",
                  purpose="reward scale and exploration against collapse to a constant action: DQN, 20,000 steps, "
                          "heterogeneous traffic at the kit's demand")

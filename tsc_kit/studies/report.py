@@ -27,9 +27,9 @@ import numpy as np
 import pandas as pd
 
 from ..reporting import stats
+from ..reporting.plots import plot_learning_curves
 from ..reporting.tables import TABLE_METRICS, markdown_table
 from ..sim.metrics import METRIC_INFO, info, with_derived
-from ..train import plot_learning_curves
 from .claims import check_claims
 from .study import KEYS, Study, from_declaration, learned_counts
 

@@ -73,7 +73,7 @@ def resco_study(preset: str = "full", maps=tuple(MAPS)):
     pairs = [("dqn-momentum", "dqn-waiting"), ("dqn-co2", "dqn-waiting"), ("dqn-waiting", "max-pressure"),
              ("idqn-waiting", "dqn-waiting"), ("idqn-waiting", "max-pressure")]
     return Study("resco", tuple(scenarios), (*CONTROLLERS, *agents), train_seeds=tuple(range(n_train)),
-                 eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=1, curve_every=10_000,
+                 eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=1,
                  curve_seeds=EVAL_SEEDS[:1], train_options=(("normalize_reward", True),),
                  pairs=tuple((a, b) for a, b in pairs if {a, b} <= {*agents, *CONTROLLERS}),
                  pair_metrics=("delay_s", "co2_per_trip_g", "throughput"),

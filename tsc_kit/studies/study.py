@@ -26,12 +26,13 @@ from pathlib import Path
 import pandas as pd
 
 from ..controllers import CONTROLLERS
+from ..checkpoints import CHECKPOINT_EVERY
 from ..env import EVAL_SEEDS
 from ..independent import IDQN
-from ..reporting import tables
+from ..reporting.methods import label
 from ..sim.resco_maps import MAPS as RESCO_MAPS
 from ..sim.resco_maps import resco_scenario
-from ..train import ALGO_DEFAULTS
+from ..settings import ALGO_DEFAULTS
 
 TRAFFICS = ("homogeneous", "heterogeneous")
 KEYS = ("net", "traffic", "demand_scale")  # the columns that name a scenario in every table
@@ -152,9 +153,10 @@ class Study:
     train_seeds: tuple[int, ...] = (0, 1, 2, 3, 4)
     eval_seeds: tuple[int, ...] = EVAL_SEEDS
     total_timesteps: int = 20_000
-    curve_every: int = 5_000  # training steps between learning-curve points
+    checkpoint_every: int = CHECKPOINT_EVERY  # training episodes between checkpoints (learning-curve points)
     curve_seeds: tuple[int, ...] = EVAL_SEEDS[:2]
     train_options: tuple[tuple[str, object], ...] = ()
+    validation_seeds: tuple[int, ...] = ()  # () keeps each agent's final weights (tsc_kit.checkpoints)
     series: bool = False  # keep the per-second curves of the evaluation episodes
     per_intersection: bool = False  # keep each signal's metrics (networks)
     pairs: tuple[tuple[str, str], ...] = ()  # the paired comparisons of the report
@@ -166,7 +168,7 @@ class Study:
 
     def __post_init__(self):
         object.__setattr__(self, "methods", tuple(method(m) for m in self.methods))
-        for name in ("scenarios", "train_seeds", "eval_seeds", "curve_seeds", "pairs", "pair_metrics"):
+        for name in ("scenarios", "train_seeds", "eval_seeds", "curve_seeds", "validation_seeds", "pairs", "pair_metrics"):
             object.__setattr__(self, name, tuple(getattr(self, name)))
         names = [m.name for m in self.methods]
         if len(set(names)) != len(names):
@@ -213,7 +215,7 @@ class Study:
         return {**dict(self.train_options), **dict(m.options)}
 
     def label(self, name: str) -> str:
-        return tables.label(name, dict(self.labels))
+        return label(name, dict(self.labels))
 
 
 CONSTANT = Method("constant")  # the cell of a scenario's constant-action policies
@@ -267,6 +269,7 @@ def from_declaration(data: Mapping) -> Study:
                             for m in data["methods"])
     for key in ("train_options", "labels", "pairs"):
         data[key] = tuple(tuple(x) for x in data.get(key, ()))
+    data.pop("curve_every", None)  # studies run before checkpoints were counted in episodes (their run.json says so)
     return Study(**data)
 
 
