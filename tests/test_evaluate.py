@@ -26,8 +26,6 @@ def test_one_row_per_episode_with_the_metric_columns():
     assert results["eval_seed"].tolist() == list(SEEDS)
     assert (results["method"] == "max-pressure").all() and (results["traffic"] == "homogeneous").all()
     assert (results["throughput"] > 0).all() and (results["phase_switches"] > 0).all()
-    with pytest.raises(TypeError, match=r"its rows are \.rows \(evaluation\.rows\['delay_s'\]\)"):
-        evaluation["delay_s"]  # code written when evaluate() returned the table itself
 
 
 def test_default_seeds_are_the_evaluation_seeds_disjoint_from_training():
@@ -178,7 +176,7 @@ def test_plot_all_series_has_the_papers_five_figures():
 
 
 def test_every_figure_has_one_legend_and_one_colour_per_method():
-    from tsc_kit.reporting.tables import STYLES
+    from tsc_kit.reporting.methods import STYLES
 
     fig = tsc_kit.plot_all_series(fake_curves())
     assert len(fig.legends) == 1 and not [ax for ax in fig.axes if ax.get_legend()]

@@ -9,14 +9,16 @@ import pytest
 import torch
 
 import tsc_kit
-from tsc_kit.independent import IndependentModels, _Lockstep, _signal_env, run_lockstep, train_independent
-from tsc_kit.network import shared_policy_env
+from tsc_kit.independent import Lockstep, run_lockstep, train_independent
+from tsc_kit.models import IndependentModels
 from tsc_kit.sim.metrics import METRICS
 from tsc_kit.sim.scenario import NET_FILE
 from tsc_kit.studies import resco
 from tsc_kit.studies.engine import run_study
 from tsc_kit.studies.study import ConstantAction, Scenario, Study, checkpoint_path
-from tsc_kit.train import TABLE_I, _normalized
+from tsc_kit.settings import TABLE_I
+from tsc_kit.train import normalized
+from tsc_kit.vec_envs import shared_policy_env, signal_env
 
 SEEDS = tsc_kit.EVAL_SEEDS[:2]
 SHORT = {"episode_s": 100}  # 20 decisions of 5 s on the kit's nets
@@ -33,13 +35,14 @@ def same_weights(a: dict, b: dict) -> bool:
 @pytest.fixture(scope="module")
 def arterial():
     """Three signals, 120 decisions of all signals (40 each, two episodes), the learning curve on one seed."""
-    return train_independent("queue", net="arterial3", seed=7, total_timesteps=120, eval_freq=60,
-                             eval_seeds=SEEDS[:1], env_options=SHORT, progress_bar=False)
+    return train_independent("queue", net="arterial3", seed=7, total_timesteps=120, checkpoint_every=1,
+                             curve_seeds=SEEDS[:1], validation_seeds=(), env_options=SHORT, progress_bar=False)
 
 
 def test_every_signal_has_its_own_dqn_with_its_own_spaces():
-    models = train_independent("waiting", env_options=cologne3(), seed=0, total_timesteps=60, eval_seeds=(),
-                               progress_bar=False)
+    result = train_independent("waiting", env_options=cologne3(), seed=0, total_timesteps=60, curve_seeds=(),
+                               validation_seeds=(), progress_bar=False)
+    models = result.model
     env = tsc_kit.make_network_env(**cologne3())
     try:
         assert list(models) == env.possible_agents
@@ -53,8 +56,8 @@ def test_every_signal_has_its_own_dqn_with_its_own_spaces():
     assert models.name == "idqn-waiting" and models.num_timesteps == 60
     for model in models.values():  # 20 decisions each, Table I's schedules on its own steps
         assert model.num_timesteps == 20 and model._n_updates == 20 and model.replay_buffer.pos == 20
-        assert model.exploration_rate == TABLE_I["exploration_final_eps"]
-    assert len(models.training_episodes) == 2  # 10 decisions of 10 s per 100 s episode
+        assert model.exploration_rate == TABLE_I.exploration_final_eps
+    assert len(result.training_episodes) == 2  # 10 decisions of 10 s per 100 s episode
 
 
 @pytest.mark.parametrize("normalize", [False, True])
@@ -63,17 +66,17 @@ def test_the_lockstep_loop_is_sb3_learn_step_for_step(normalize):
     across episode ends (20 decisions each), with a train_freq of 3 and the reward normalization."""
     from stable_baselines3 import DQN
 
-    options = {**TABLE_I, "buffer_size": 100, "target_update_interval": 20, "train_freq": 3}
+    options = {**TABLE_I.sb3_keywords(), "buffer_size": 100, "target_update_interval": 20, "train_freq": 3}
     scenario = dict(net_file=NET_FILE, reward="queue", **SHORT)
     env = tsc_kit.make_network_env(**scenario)
     venv = shared_policy_env(env)
-    learned = DQN("MlpPolicy", _normalized(venv, 0.99) if normalize else venv, seed=3, device="cpu", **options)
+    learned = DQN("MlpPolicy", normalized(venv, 0.99) if normalize else venv, seed=3, device="cpu", **options)
     learned.learn(45)
     env.close()
     env = tsc_kit.make_network_env(**scenario)
-    lockstep = _Lockstep(env, 3)
-    venv = _signal_env(lockstep, "C")
-    mine = DQN("MlpPolicy", _normalized(venv, 0.99) if normalize else venv, seed=3, device="cpu", **options)
+    lockstep = Lockstep(env, 3)
+    venv = signal_env(lockstep, "C")
+    mine = DQN("MlpPolicy", normalized(venv, 0.99) if normalize else venv, seed=3, device="cpu", **options)
     run_lockstep({"C": mine}, lockstep, 45)
     env.close()
     assert mine.num_timesteps == learned.num_timesteps == 45 and mine._n_updates == learned._n_updates == 15
@@ -84,35 +87,37 @@ def test_the_lockstep_loop_is_sb3_learn_step_for_step(normalize):
 
 
 def test_the_same_seed_gives_the_same_weights(arterial):
-    again = train_independent("queue", net="arterial3", seed=7, total_timesteps=120, eval_seeds=(),
-                              env_options=SHORT, progress_bar=False)
-    other = train_independent("queue", net="arterial3", seed=8, total_timesteps=120, eval_seeds=(),
-                              env_options=SHORT, progress_bar=False)
-    for agent in arterial:
-        assert same_weights(arterial.weights()[agent], again.weights()[agent])
-        assert not same_weights(arterial.weights()[agent], other.weights()[agent])
+    again = train_independent("queue", net="arterial3", seed=7, total_timesteps=120, curve_seeds=(),
+                              validation_seeds=(), env_options=SHORT, progress_bar=False)
+    other = train_independent("queue", net="arterial3", seed=8, total_timesteps=120, curve_seeds=(),
+                              validation_seeds=(), env_options=SHORT, progress_bar=False)
+    for agent in arterial.model:
+        assert same_weights(arterial.model.weights()[agent], again.model.weights()[agent])
+        assert not same_weights(arterial.model.weights()[agent], other.model.weights()[agent])
     start = arterial.untrained_weights  # the signals start from different weights (seeded by their index)
-    assert not same_weights(start["A1"], start["A2"]) and not same_weights(start["A1"], arterial.weights()["A1"])
+    assert not same_weights(start["A1"], start["A2"]) and not same_weights(start["A1"], arterial.model.weights()["A1"])
     pd.testing.assert_frame_equal(arterial.training_episodes, again.training_episodes)
     assert list(arterial.training_episodes["episode_seed"])[0] == 7  # the first demand seed is the seed
 
 
 def test_the_learning_curve_is_the_networks_metrics_at_each_point(arterial):
     curve = arterial.learning_curve
-    assert list(curve["timesteps"]) == [0, 60, 120] and set(curve["method"]) == {"idqn-queue"}
+    assert list(curve["timesteps"]) == [0, 60, 120] and set(curve["method"]) == {"idqn-queue"}  # every episode
     assert set(METRICS) <= set(curve.columns) and (curve["train_seed"] == 7).all()
-    final = arterial.weights()
-    arterial.set_weights(arterial.untrained_weights)  # the curve's first point is the untrained models
+    models = arterial.model
+    final = models.weights()
+    models.set_weights(arterial.untrained_weights)  # the curve's first point is the untrained models
     try:
-        start = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS[:1], **SHORT).rows
+        start = tsc_kit.evaluate(models, net="arterial3", seeds=SEEDS[:1], **SHORT).rows
     finally:
-        arterial.set_weights(final)
+        models.set_weights(final)
     assert start["delay_s"].iloc[0] == pytest.approx(curve["delay_s"].iloc[0], rel=1e-12)
-    end = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS[:1], **SHORT).rows
+    end = tsc_kit.evaluate(models, net="arterial3", seeds=SEEDS[:1], **SHORT).rows
     assert end["delay_s"].iloc[0] == pytest.approx(curve["delay_s"].iloc[-1], rel=1e-12)
 
 
 def test_evaluate_runs_one_model_per_signal_and_saved_folders_give_the_same_actions(arterial, tmp_path):
+    arterial = arterial.model
     rows = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS, **SHORT).rows
     assert list(rows.columns) == ["method", "traffic", "eval_seed", *METRICS]
     assert list(rows["method"]) == ["idqn-queue"] * 2 and (rows["throughput"] > 0).all()
@@ -130,6 +135,7 @@ def test_evaluate_runs_one_model_per_signal_and_saved_folders_give_the_same_acti
 
 
 def test_saved_file_names_are_safe_for_any_traffic_light_id(arterial, tmp_path):
+    arterial = arterial.model
     ids = ["cluster_1234_5678", "GS:cluster/1#2", "GS_cluster_1_2"]
     models = IndependentModels(dict(zip(ids, arterial.models.values())))
     folder = models.save(tmp_path / "odd")
@@ -146,6 +152,7 @@ def test_a_constant_action_runs_on_signals_with_different_greens():
 
 
 def test_bad_inputs_name_the_problem_and_the_fix_before_sumo_starts(arterial):
+    arterial = arterial.model
     with pytest.raises(ValueError, match=r"unknown algo 'ppo'.*train_network"):
         train_independent("queue", "ppo", net="arterial3")
     with pytest.raises(ValueError, match="which network"):
@@ -182,7 +189,7 @@ def test_the_rescos_study_has_idqn_beside_the_shared_dqn_on_networks():
 
 def test_the_study_engine_trains_checks_and_checkpoints_an_idqn(tmp_path):
     study = Study("tiny", (Scenario("homogeneous", 1.0, "arterial3", 40),), ("idqn-queue", "max-pressure"),
-                  train_seeds=(0,), eval_seeds=SEEDS, total_timesteps=48, curve_every=24, curve_seeds=SEEDS[:1],
+                  train_seeds=(0,), eval_seeds=SEEDS, total_timesteps=48, checkpoint_every=1, curve_seeds=SEEDS[:1],
                   pairs=(("idqn-queue", "max-pressure"),))
     rows = run_study(study, tmp_path, progress=False)
     agent = rows[rows["method"] == "idqn-queue"]
@@ -200,6 +207,7 @@ def test_the_study_engine_trains_checks_and_checkpoints_an_idqn(tmp_path):
 
 @pytest.mark.slow  # two processes
 def test_parallel_evaluation_gives_the_serial_rows(arterial):
+    arterial = arterial.model
     serial = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS, **SHORT).rows
     parallel = tsc_kit.evaluate(arterial, net="arterial3", seeds=SEEDS, jobs=2, **SHORT).rows
     pd.testing.assert_frame_equal(parallel, serial)

@@ -21,7 +21,7 @@ import pandas as pd
 import pytest
 
 import tsc_kit
-from tsc_kit.reporting import tables
+from tsc_kit.reporting import methods
 
 ROOT = Path(__file__).resolve().parent.parent
 LESSONS = sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
@@ -57,7 +57,7 @@ def test_no_unformatted_braces_in_markdown(path):
 
 
 def test_every_styled_method_has_a_label():
-    assert set(tables.STYLES) <= set(tsc_kit.LABELS), set(tables.STYLES) - set(tsc_kit.LABELS)
+    assert set(methods.STYLES) <= set(tsc_kit.LABELS), set(methods.STYLES) - set(tsc_kit.LABELS)
 
 
 @pytest.mark.parametrize("csv", sorted(ROOT.glob("results/*/*.csv")) + sorted(ROOT.glob("results/networks/*/*.csv")),
@@ -198,5 +198,5 @@ def test_legends_name_methods_by_their_labels(executed):
     raw = set(tsc_kit.LABELS) - set(tsc_kit.LABELS.values())
     found = [f"{where(path, cells, k)}: {entry!r}" for k, r in enumerate(records) for f in r["figures"]
              for entry in f["legend"] if entry in raw]
-    assert not found, "legend entries that are raw method ids (use tsc_kit.LABELS / tables.label):\n" \
+    assert not found, "legend entries that are raw method ids (use tsc_kit.LABELS / methods.label):\n" \
                       + "\n".join(found)

@@ -98,7 +98,7 @@ def test_every_metric_column_has_one_entry_and_the_old_constants_follow_it():
 
     assert set(tsc_kit.METRICS) | {"co2_per_trip_g"} == set(METRIC_INFO)
     assert all(name == m.name for name, m in METRIC_INFO.items())
-    assert PAPER_METRICS == tables.PAPER_METRICS == tuple(plots.FIGURES) == (
+    assert PAPER_METRICS == tuple(plots.FIGURES) == (
         "waiting_time_s", "queue_length", "throughput", "travel_time_s", "co2_g")
     assert tables.TABLE_COLUMNS[2] == ("throughput", "Throughput", 0, True)
     assert [c for c, *_ in tables.TABLE_COLUMNS] == [*PAPER_METRICS, "delay_s"]

@@ -189,13 +189,14 @@ def test_an_agent_view_is_one_signal_as_a_single_env_shows_its_own():
 
 
 def test_shared_policy_training_runs_and_evaluates_on_the_network():
-    model = tsc_kit.train_network("queue", "ppo", "arterial3", total_timesteps=240, eval_freq=120,
-                                  eval_seeds=SEEDS[:1], env_options={"episode_s": 40}, progress_bar=False,
-                                  n_steps=8, batch_size=24)
-    assert list(model.learning_curve["timesteps"]) == [0, 120, 240]
-    assert model.learning_curve["method"].unique().tolist() == ["ppo-queue"]
-    assert len(model.training_episodes) == 240 // (3 * 8)
-    rows = tsc_kit.evaluate(model, net="arterial3", seeds=SEEDS[:1], episode_s=40).rows
+    result = tsc_kit.train_network("queue", "ppo", "arterial3", total_timesteps=240, checkpoint_every=5,
+                                   curve_seeds=SEEDS[:1], validation_seeds=(), env_options={"episode_s": 40},
+                                   progress_bar=False, n_steps=8, batch_size=24)
+    assert list(result.learning_curve["timesteps"]) == [0, 120, 240]  # 5 episodes of 3 signals x 8 decisions
+    assert result.learning_curve["method"].unique().tolist() == ["ppo-queue"]
+    assert len(result.training_episodes) == 240 // (3 * 8)
+    assert result.steps_per_second == pytest.approx(240 / result.train_seconds)
+    rows = tsc_kit.evaluate(result.model, net="arterial3", seeds=SEEDS[:1], episode_s=40).rows
     assert rows["throughput"].iloc[0] > 0
     with pytest.raises(ValueError, match="train_agent"):
         tsc_kit.train_network(net=None, total_timesteps=10)

@@ -9,7 +9,7 @@ import pytest
 import tsc_kit
 import tsc_kit.studies.study
 from tsc_kit.__main__ import main
-from tsc_kit.reporting import tables
+from tsc_kit.reporting import methods, tables
 from tsc_kit.studies import regimes
 from tsc_kit.studies.regimes import SWEEP_PRESETS, collapse_study, load_regimes, sweep
 
@@ -93,6 +93,6 @@ def test_the_intervals_of_a_table_include_the_training_seeds():
     rows = load_regimes()
     one = rows[(rows["demand_scale"] == 1.0) & rows["learned"].fillna(True).astype(bool)]
     table = tables.interval_table(one.drop(columns=["net", "traffic", "demand_scale"]))
-    cell = table.loc[tables.MBRF, "Delay (s)"]
+    cell = table.loc[methods.MBRF, "Delay (s)"]
     mean, low, high = (float(v) for v in cell.replace("[", "").replace("]", "").replace(",", "").split())
     assert low <= mean <= high

@@ -20,7 +20,7 @@ def tiny(**changes) -> Study:
     """A study small enough for a test: 40 s episodes, PPO on 48 steps, one controller."""
     given = dict(name="tiny", scenarios=grid(("heterogeneous",), (1.0, 1.5), episode_s=40),
                  methods=("ppo-queue", "max-pressure"), train_seeds=(0,), eval_seeds=SEEDS, total_timesteps=48,
-                 curve_every=24, curve_seeds=SEEDS[:1], pairs=(("ppo-queue", "max-pressure"),))
+                 checkpoint_every=1, curve_seeds=SEEDS[:1], pairs=(("ppo-queue", "max-pressure"),))
     return Study(**{**given, **changes})
 
 

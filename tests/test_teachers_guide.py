@@ -90,7 +90,7 @@ def network_step_after_the_end():
 
 def shared_policy_without_shared_spaces():
     tsc_kit.train_network(net=None, env_options=tsc_kit.resco_scenario("cologne3"), total_timesteps=10,
-                          eval_seeds=(), progress_bar=False)
+                          curve_seeds=(), validation_seeds=(), progress_bar=False)
 
 
 def resco_without_sumo_rl():
