@@ -40,8 +40,8 @@ def agent(seed: int) -> Cell:
 def estimate_s(preset, jobs: int, steps_per_s: float, episode_s: float, controller_episode_s: float,
                task_overhead_s: float) -> float:
     """Wall time of a preset: its tasks, longest first, each to the process that frees up first."""
-    every = preset.curve_every
-    curve_points = preset.total_timesteps // every + 1 + bool(preset.total_timesteps % every)
+    episodes = preset.total_timesteps // (preset.scenarios[0].episode_s // 5)
+    curve_points = episodes // preset.checkpoint_every + 1 + bool(episodes % preset.checkpoint_every)
     scale = preset.scenarios[0].episode_s / 1000
     n_eval = len(preset.eval_seeds)
     dqn = (preset.total_timesteps / steps_per_s + task_overhead_s  # + the untrained self's episodes
@@ -66,13 +66,14 @@ def main() -> None:
     print(f"training steps/s, {args.steps:,} steps, momentum reward, homogeneous traffic, 1000 s episodes, "
           "one torch thread:")
     for algo in tsc_kit.ALGO_DEFAULTS:
-        model = tsc_kit.train_agent(algo, "momentum", "homogeneous", seed=0, total_timesteps=args.steps, eval_seeds=(),
-                                    progress_bar=False)
-        print(f"  {algo.upper():4s}: {args.steps / model.train_seconds:6.0f} steps/s")
+        result = tsc_kit.train_agent(algo, "momentum", "homogeneous", seed=0, total_timesteps=args.steps,
+                                     curve_seeds=(), validation_seeds=(), progress_bar=False)
+        print(f"  {algo.upper():4s}: {result.steps_per_second:6.0f} steps/s")
     if args.algos_only:
         return
 
-    bench = replace(PRESETS["paper"], name="bench", total_timesteps=args.steps, curve_every=args.steps // 2,
+    bench = replace(PRESETS["paper"], name="bench", total_timesteps=args.steps,
+                    checkpoint_every=max(args.steps // 400, 1),
                     eval_seeds=tsc_kit.EVAL_SEEDS[:3], curve_seeds=tsc_kit.EVAL_SEEDS[:2], series=False)
     episodes = 3 * len(bench.curve_seeds) + 2 * len(bench.eval_seeds)  # curve points, evaluation, untrained self
     alone, _ = timed_tasks([agent(0)], bench, 1)

@@ -105,7 +105,7 @@ def test_every_metric_column_has_one_entry_and_the_old_constants_follow_it():
     assert [m for m in METRIC_INFO if METRIC_INFO[m].larger_better] == ["throughput"]
     assert {m for m in METRIC_INFO if METRIC_INFO[m].backlog_blind} == {"co2_g", "co2_per_trip_g", "throughput"}
     assert regimes.MAP_METRICS["throughput"] == ("throughput (vehicles)", True)
-    assert set(report.COLUMNS) <= set(METRIC_INFO) and report.with_per_trip is tsc_kit.sim.metrics.with_derived
+    assert set(report.COLUMNS) <= set(METRIC_INFO)
     assert info("unknown") == tsc_kit.sim.metrics.Metric("unknown", "unknown")  # named by itself, 1 decimal, smaller
 
 

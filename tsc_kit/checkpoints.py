@@ -1,23 +1,18 @@
 """Every trainer's pipeline after ``learn()``: checkpoints, the learning curve, the checkpoint chosen on validation.
 
-A trainer keeps the policy's weights (:class:`Checkpoints`) at the start, every `checkpoint_every`
-finished training episodes (default 5) and at the end; :func:`finish` then evaluates every
-checkpoint greedily, on the learning curve's held-out seeds (`curve_seeds`, a subset of
-:data:`tsc_kit.EVAL_SEEDS`) and on validation demands (`validation_seeds`, default
-:data:`VALIDATION_SEEDS`: disjoint from the evaluation seeds and from the training seeds below
-1,000,000), and returns a :class:`TrainingResult` whose model holds the checkpoint with the best mean
-validation score (`validation_metric`, ``delay_s`` by default), as a practitioner picks a policy
-without looking at the test demands. ``validation_seeds=()`` skips the choice and keeps the final
-weights; ``curve_seeds=()`` skips the curve.
-
-**Why after training.** libsumo runs one simulation per process, so an evaluation episode cannot run
-beside the training episode. The weights are copied at each checkpoint and evaluated once training
-is over: the numbers an evaluation during training would give, without a second process.
+Trainers keep the weights (:class:`Checkpoints`) at the start, every `checkpoint_every` training episodes
+and at the end. :func:`finish` evaluates each greedily on the curve's held-out `curve_seeds` and on
+`validation_seeds` (:data:`VALIDATION_SEEDS`, apart from the evaluation seeds and the training seeds
+< 1,000,000) and returns a :class:`TrainingResult` holding the checkpoint with the best mean
+`validation_metric`, as a practitioner picks a policy without the test demands (``validation_seeds=()``:
+the final weights). libsumo runs one simulation per process, so the copies are evaluated after training:
+the numbers an evaluation during training would give, without a second process.
 """
 
 from __future__ import annotations
 
 import json
+from collections import namedtuple
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -49,11 +44,6 @@ def set_weights(model, state: dict) -> None:
         model.policy.load_state_dict(state)
 
 
-def _model_file(model, folder: Path, stem: str) -> Path:
-    """Where `model` is saved: ``<stem>.zip``, or a folder ``<stem>/`` of one .zip per signal."""
-    return folder / (stem if isinstance(model, IndependentModels) else f"{stem}.zip")
-
-
 def check_pipeline(checkpoint_every: int, curve_seeds: Sequence[int], validation_seeds: Sequence[int],
                    validation_metric: str) -> None:
     """The pipeline's keywords, checked before SUMO starts."""
@@ -68,11 +58,7 @@ def check_pipeline(checkpoint_every: int, curve_seeds: Sequence[int], validation
                          "tsc_kit.checkpoints.VALIDATION_SEEDS, or () to keep the final weights.")
 
 
-@dataclass
-class Checkpoint:
-    timesteps: int
-    episodes: int
-    weights: dict
+Checkpoint = namedtuple("Checkpoint", "timesteps episodes weights")
 
 
 class Checkpoints:
@@ -92,7 +78,8 @@ class Checkpoints:
             return
         self.kept.append(Checkpoint(int(timesteps), int(episodes), weights(self.model)))
         if self.folder is not None:
-            self.model.save(_model_file(self.model, self.folder, f"{self.name}_{timesteps}_steps"))
+            per_signal = isinstance(self.model, IndependentModels)  # a folder of one .zip per signal
+            self.model.save(self.folder / f"{self.name}_{timesteps}_steps{'' if per_signal else '.zip'}")
 
     def episode_finished(self, timesteps: int, episodes: int) -> None:
         if episodes % self.every == 0:
@@ -135,14 +122,11 @@ class TrainingResult:
         folder = Path(folder)
         folder.mkdir(parents=True, exist_ok=True)
         self.model.save(self.model_path(folder, isinstance(self.model, IndependentModels)))
-        self.learning_curve.to_csv(folder / "learning_curve.csv", index=False)
-        self.training_episodes.to_csv(folder / "training_episodes.csv", index=False)
-        self.validation.to_csv(folder / "validation.csv", index=False)
+        for table in _TABLES:
+            getattr(self, table).to_csv(folder / f"{table}.csv", index=False)
         torch.save(self.untrained_weights, folder / "untrained.pt")
-        (folder / "training.json").write_text(json.dumps({
-            "method": self.method, "train_seconds": self.train_seconds, "timesteps": self.timesteps,
-            "steps_per_second": self.steps_per_second, "chosen": self.chosen,
-            "validation_seeds": list(self.validation_seeds), "validation_metric": self.validation_metric}, indent=1))
+        about = {k: getattr(self, k) for k in _ABOUT}
+        (folder / "training.json").write_text(json.dumps({**about, "steps_per_second": self.steps_per_second}))
         return folder
 
     @staticmethod
@@ -158,13 +142,15 @@ class TrainingResult:
         if not (folder / "training.json").is_file():
             raise FileNotFoundError(f"{folder} holds no training result (training.json is missing); write one with "
                                     "TrainingResult.save(folder).")
-        about = json.loads((folder / "training.json").read_text())
-        per_signal = (folder / "models").is_dir()
-        return cls(load_model(cls.model_path(folder, per_signal)), about["method"],
-                   pd.read_csv(folder / "learning_curve.csv"), pd.read_csv(folder / "training_episodes.csv"),
-                   about["train_seconds"], about["timesteps"], torch.load(folder / "untrained.pt"), about["chosen"],
-                   pd.read_csv(folder / "validation.csv"), tuple(about["validation_seeds"]),
-                   about["validation_metric"])
+        about = {k: v for k, v in json.loads((folder / "training.json").read_text()).items() if k in _ABOUT}
+        return cls(load_model(cls.model_path(folder, (folder / "models").is_dir())),
+                   untrained_weights=torch.load(folder / "untrained.pt"),
+                   **{t: pd.read_csv(folder / f"{t}.csv") for t in _TABLES},
+                   **{**about, "validation_seeds": tuple(about["validation_seeds"])})
+
+
+_TABLES = ("learning_curve", "training_episodes", "validation")
+_ABOUT = ("method", "train_seconds", "timesteps", "chosen", "validation_seeds", "validation_metric")
 
 
 def episodes_frame(episodes: list[dict], seed: int) -> pd.DataFrame:

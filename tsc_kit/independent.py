@@ -9,14 +9,9 @@ and ``tsc_kit.load_model(folder)`` or ``evaluate(folder, ...)`` read it back. In
 is ``"idqn-<reward>"`` (e.g. ``"idqn-waiting"``), beside ``"dqn-<reward>"``, the policy shared by every signal.
 
 What it is: RESCO's IDQN (Ault and Sharon 2021), independent learners that share neither weights nor
-experience, each with the kit's Table I DQN (:data:`tsc_kit.TABLE_I`, two layers of 64), the kit's
-observation (:func:`tsc_kit.observe`) and a reward of :data:`tsc_kit.REWARDS`. What differs from
-RESCO's ``pfrl_dqn.py``: the observation and reward (RESCO's ``drq_norm`` state through a 2x2
-convolution, reward ``wait_norm``); exploration (Table I: 0.05 -> 0.01 over the first 10 % of the
-steps; RESCO 1.0 -> 0.0 linearly), the replay buffer (every step; RESCO 10,000), learning from the
-first step (RESCO after 32); PyTorch's Adam at 1e-3, gamma 0.99, batch 32 and a target copy every
-500 of its own steps are as in RESCO. ``settings="resco"`` (:data:`tsc_kit.settings.RESCO_DQN`) trains
-with RESCO's own DQN settings instead; the observation and reward stay the kit's.
+experience, each with the kit's observation (:func:`tsc_kit.observe`), a reward of :data:`tsc_kit.REWARDS`
+and Table I's DQN, or RESCO's own with ``settings="resco"`` (:data:`tsc_kit.settings.RESCO_DQN`, which says
+what differs). RESCO's ``drq_norm`` state and ``wait_norm`` reward are not reproduced.
 
 **The lockstep loop.** libsumo runs one simulation per process, so the models cannot each run
 ``learn()``. At every decision each model picks its action epsilon-greedily (SB3's ``_sample_action``),

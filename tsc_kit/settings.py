@@ -5,22 +5,11 @@ Every trainer (:func:`tsc_kit.train_agent`, :func:`tsc_kit.train_network`,
 ``settings="resco"``) and keyword overrides of its fields (``learning_rate=3e-4``); an unknown
 keyword is a TypeError naming the closest field. Defaults: :data:`ALGO_DEFAULTS`.
 
-:data:`TABLE_I` is the paper's Table I as the public reference configuration it follows (sumo-rl's
-``experiments/dqn_2way-single-intersection.py``) spells it in stable-baselines3's names; what both
-leave out is stable-baselines3's default:
-
-| Table I                         | stable-baselines3                                                  |
-|---------------------------------|--------------------------------------------------------------------|
-| learning rate 0.001             | ``learning_rate=1e-3`` (Adam)                                      |
-| discount factor 0.99            | ``gamma=0.99``                                                     |
-| target network every 500 steps  | ``target_update_interval=500`` (a hard copy, ``tau=1``)            |
-| epsilon-greedy 0.05 -> 0.01     | ``exploration_initial_eps=0.05``, ``exploration_final_eps=0.01``,  |
-|                                 | linear over the first ``exploration_fraction=0.1`` of the steps    |
-| replay buffer                   | ``buffer_size=1_000_000`` (holds every step), ``batch_size=32``    |
-| (reference) learn from step 0   | ``learning_starts=0``, ``train_freq=1``, ``gradient_steps=1``      |
-| MLP 2 x 64, ReLU                | ``net_arch=(64, 64)``, ReLU                                        |
-
-Adam runs as PyTorch's fused kernel (the same algorithm, about 15 % faster here); A2C runs RMSprop.
+:data:`TABLE_I` is the paper's Table I (learning rate 0.001, discount 0.99, a target network every 500
+steps, epsilon-greedy 0.05 -> 0.01, a replay buffer, an MLP of 2 x 64 ReLU) as the public reference
+configuration it follows (sumo-rl's ``experiments/dqn_2way-single-intersection.py``) spells it in
+stable-baselines3's names; what both leave out is stable-baselines3's default (lesson 03 sets them side
+by side). Adam runs as PyTorch's fused kernel (the same algorithm, about 15 % faster here); A2C runs RMSprop.
 """
 
 from __future__ import annotations
@@ -36,13 +25,8 @@ _NOT_SB3 = ("net_arch", "normalize_reward")  # fields the kit applies itself, no
 
 @dataclass(frozen=True)
 class Settings:
-    """What every algorithm's settings have: the policy's hidden layers and reward normalization.
-
-    ``normalize_reward=True`` trains on the reward divided by a running estimate of the standard
-    deviation of the discounted return (stable-baselines3's ``VecNormalize``, rewards only). Not in
-    the paper: rewards of a few hundred per step (``co2``, ``waiting``) otherwise leave DQN's
-    Q-values far from the Huber loss's linear zone (results/collapse).
-    """
+    """Every algorithm's: the hidden layers, and ``normalize_reward`` (the reward divided by a running std of
+    the return, SB3's ``VecNormalize``; not in the paper: without it ``co2`` agents collapse, results/collapse)."""
 
     algo: ClassVar[str] = ""
     net_arch: tuple[int, ...] = (64, 64)  # two hidden layers of 64, ReLU (PPO, A2C: policy and value)
@@ -100,15 +84,11 @@ class A2CSettings(Settings):
 
 
 TABLE_I = DQNSettings()
-RESCO_DQN = DQNSettings(
-    # RESCO's IDQN (Pi-Star-Lab/RESCO, resco_benchmark/agents/pfrl_dqn.py and config/agent_config.py,
-    # commit fc65e91): pfrl's DQN with LinearDecayEpsilonGreedy(1.0, 0.0) over 80 % of the steps
-    # (main.py: "schedulers decay over 80% of steps"), ReplayBuffer(10000), replay_start_size = minibatch
-    # = 32, target_update_interval 500 (a hard copy), gamma 0.99, torch's Adam at its default 1e-3, an
-    # update every step (pfrl's update_interval=1) and no gradient clipping (pfrl clips none). Its Q-network
-    # is a 2x2 convolution of 64 then 64 and 64 units over RESCO's drq_norm state; the kit's MLP of two
-    # layers of 64 on the kit's observation stands in for it. RESCO's reward (wait_norm) is scaled by hand,
-    # not normalized.
+RESCO_DQN = DQNSettings(  # RESCO's IDQN: Pi-Star-Lab/RESCO fc65e91, agents/pfrl_dqn.py, config/agent_config.py
+    # pfrl's DQN: epsilon 1.0 -> 0.0 over 80 % of the steps (main.py), ReplayBuffer(10000), replay_start_size =
+    # minibatch = 32, a hard target copy every 500, gamma 0.99, torch's Adam at its default 1e-3, an update every
+    # step, no gradient clipping. Its Q-network (a 2x2 convolution of 64, then 64 and 64 units over RESCO's
+    # drq_norm state) is stood in for by the kit's MLP of two layers of 64 on the kit's observation.
     learning_rate=1e-3, gamma=0.99, target_update_interval=500, exploration_initial_eps=1.0,
     exploration_final_eps=0.0, exploration_fraction=0.8, learning_starts=32, train_freq=1, gradient_steps=1,
     buffer_size=10_000, batch_size=32, max_grad_norm=float("inf"), normalize_reward=False)

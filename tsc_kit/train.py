@@ -1,15 +1,10 @@
 """Training: DQN with the paper's Table I (and PPO, A2C, one DQN per signal), one pipeline. Notebook 03.
 
-:func:`train_agent` trains ``"dqn"``, ``"ppo"`` or ``"a2c"`` on one intersection or, one policy shared
-by every signal, on a network (:func:`train_network`); ``"idqn"`` trains one DQN per signal
-(:func:`tsc_kit.independent.train_independent`). Every trainer returns a
-:class:`~tsc_kit.checkpoints.TrainingResult`: the model (the checkpoint chosen on validation
-demands), its learning curve, training episodes, time and untrained weights
-(:mod:`tsc_kit.checkpoints`). The settings are :mod:`tsc_kit.settings` (DQN: Table I by default,
-``settings="resco"`` RESCO's).
-
-Training uses one torch thread (``torch_threads=1``), so parallel runs do not fight over the
-cores, and ``seed`` fixes everything: the same seed gives the same weights.
+:func:`train_agent` trains ``"dqn"``, ``"ppo"`` or ``"a2c"`` on one intersection, or one policy shared by
+every signal of a network (:func:`train_network`); ``"idqn"`` one DQN per signal (:mod:`tsc_kit.independent`).
+Every trainer returns a :class:`~tsc_kit.checkpoints.TrainingResult`; settings: :mod:`tsc_kit.settings`.
+Training uses one torch thread, so parallel runs do not fight over the cores, and the same seed gives
+the same weights.
 """
 
 from __future__ import annotations

@@ -1,9 +1,7 @@
 """A network env as stable-baselines3 VecEnvs: one shared policy over all signals, or one signal of a lockstep.
 
-Both respect libsumo's one simulation per process: every sub-env is the one network env, so they share
-the boilerplate below (:func:`one_simulation_vec_env`). SuperSuit's PettingZoo-to-VecEnv conversion
-does the same for shared policies, but it copies the env and its SB3 wrapper lags behind
-stable-baselines3 2.x.
+Every sub-env is the one network env (libsumo's one simulation per process; SuperSuit's conversion copies
+the env and lags behind stable-baselines3 2.x), so both share :func:`one_simulation_vec_env`.
 """
 
 from __future__ import annotations

@@ -13,7 +13,8 @@ from tsc_kit.evaluate import evaluate
 from tsc_kit.studies.engine import _actions, save_cell
 from tsc_kit.studies.network_study import network_study
 from tsc_kit.studies.study import CONSTANT, ConstantAction
-from tsc_kit.train import _torch_threads, train_agent
+from tsc_kit.models import torch_threads
+from tsc_kit.train import train_agent
 
 src, out = Path(sys.argv[1]), Path(sys.argv[2])
 given = json.loads((src / "study.json").read_text())
@@ -26,7 +27,7 @@ for c in study.cells():
     if (out / "cells" / c.key / "cell.json").is_file():
         continue
     result = {"cell": c, "wall_s": float("nan")}
-    with _torch_threads(1):
+    with torch_threads(1):
         if m == CONSTANT:
             result["checks"] = pd.concat([evaluate(ConstantAction(k), sc.traffic, seeds=study.eval_seeds,
                                                    name=f"constant-{k}", **sc.env_options) for k in range(_actions(sc))])
@@ -37,10 +38,11 @@ for c in study.cells():
             result["signals"] = pick(signals).drop(columns="train_seed")
             assert len(result["rows"]) == len(study.eval_seeds), c.key
             if m.trained:
-                start = train_agent(m.algo, m.reward, sc.traffic, seed, 1, eval_seeds=(), progress_bar=False,
+                start = train_agent(m.algo, m.reward, sc.traffic, seed, 1, curve_seeds=(), validation_seeds=(),
+                                    progress_bar=False,
                                     env_options={"episode_s": sc.episode_s, "net": sc.net})
-                start.policy.load_state_dict(start.untrained_weights)
-                result["checks"] = evaluate(start, sc.traffic, seeds=study.eval_seeds, name=f"untrained {m.name}",
+                start.model.policy.load_state_dict(start.untrained_weights)
+                result["checks"] = evaluate(start.model, sc.traffic, seeds=study.eval_seeds, name=f"untrained {m.name}",
                                             **sc.env_options)
     save_cell(result, out)
     print(c.key, flush=True)

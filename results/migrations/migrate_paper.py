@@ -12,7 +12,8 @@ from tsc_kit.evaluate import evaluate
 from tsc_kit.studies.engine import _actions, save_cell
 from tsc_kit.studies.experiments import PRESETS
 from tsc_kit.studies.study import CONSTANT, ConstantAction
-from tsc_kit.train import _torch_threads, train_agent
+from tsc_kit.models import torch_threads
+from tsc_kit.train import train_agent
 
 src, out = Path(sys.argv[1]), Path(sys.argv[2])
 study = PRESETS["paper"]
@@ -26,7 +27,7 @@ for c in study.cells():
     if (out / "cells" / c.key / "cell.json").is_file():
         continue
     result = {"cell": c, "wall_s": float("nan")}
-    with _torch_threads(1):
+    with torch_threads(1):
         if m == CONSTANT:
             result["checks"] = pd.concat([evaluate(ConstantAction(k), sc.traffic, seeds=study.eval_seeds,
                                                    name=f"constant-{k}", **sc.env_options) for k in range(_actions(sc))])
@@ -42,14 +43,15 @@ for c in study.cells():
             if m.trained:
                 result["train_s"] = float(task["train_s"])
                 ckpt = src / "checkpoints" / sc.traffic / f"{m.name}_seed{seed}.zip"
-                result["model"] = ckpt.read_bytes()
+                result["model"] = {"model.zip": ckpt.read_bytes()}
                 pc = lambda df: df[(df["traffic"] == sc.traffic) & (df["method"] == m.name) & (df["train_seed"] == seed)]
                 result["curve"] = pc(curves).drop(columns=["traffic", "train_seed"]).assign(traffic=sc.traffic)
                 result["episodes"] = pc(episodes).drop(columns=["traffic", "train_seed"])
-                start = train_agent(m.algo, m.reward, sc.traffic, seed, 1, eval_seeds=(), progress_bar=False,
+                start = train_agent(m.algo, m.reward, sc.traffic, seed, 1, curve_seeds=(), validation_seeds=(),
+                                    progress_bar=False,
                                     env_options=sc.env_options)
-                start.policy.load_state_dict(start.untrained_weights)
-                result["checks"] = evaluate(start, sc.traffic, seeds=study.eval_seeds, name=f"untrained {m.name}",
+                start.model.policy.load_state_dict(start.untrained_weights)
+                result["checks"] = evaluate(start.model, sc.traffic, seeds=study.eval_seeds, name=f"untrained {m.name}",
                                             **sc.env_options)
     save_cell(result, out)
     print(c.key, flush=True)

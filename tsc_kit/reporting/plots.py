@@ -105,20 +105,25 @@ def plot_series(curves: pd.DataFrame, metric: str = "throughput", ax=None, band:
     return ax
 
 
+def _panels(n: int):
+    """A figure of `n` panels, three a row; the panels past `n` hidden."""
+    import matplotlib.pyplot as plt
+
+    columns = min(n, 3)
+    rows = -(-n // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns + 2, 3.5 * rows), squeeze=False, layout="constrained")
+    for ax in list(axes.flat)[n:]:
+        ax.set_visible(False)
+    return fig, axes
+
+
 def plot_all_series(curves: pd.DataFrame, metrics: Sequence[str] | None = None, band: bool = True,
                     labels: dict | None = None):
     """The paper's Figs. 3-7 side by side, one panel per metric (default: all five), one legend; the Figure."""
-    import matplotlib.pyplot as plt
-
     metrics = list(FIGURES) if metrics is None else list(metrics)
-    columns = min(len(metrics), 3)
-    rows = -(-len(metrics) // columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns + 2, 3.5 * rows), squeeze=False,
-                             layout="constrained")
+    fig, axes = _panels(len(metrics))
     for ax, metric in zip(axes.flat, metrics):
         plot_series(curves, metric, ax=ax, band=band, labels=labels, legend=False)
-    for ax in list(axes.flat)[len(metrics):]:
-        ax.set_visible(False)
     figure_legend(fig, axes.flat, BAND if band else None)
     return fig
 
@@ -189,16 +194,11 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
     seeds); the band +- one standard deviation over training seeds (of each seed's mean), or over
     evaluation episodes for a method with a single training seed, clipped at 0; the legend says which.
     """
-    import matplotlib.pyplot as plt
-
     metrics = [m.name for m in TABLE_METRICS if m.name in curves] if metrics is None else list(metrics)
     unknown = [m for m in metrics if m not in METRICS]
     if unknown:
         raise ValueError(f"unknown metrics {unknown}; choose from {list(METRICS)}.")
-    columns = min(len(metrics), 3)
-    rows = -(-len(metrics) // columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns + 2, 3.5 * rows), squeeze=False,
-                             layout="constrained")
+    fig, axes = _panels(len(metrics))
     over = set()
     for ax, metric in zip(axes.flat, metrics):
         means, stds = {}, {}
@@ -218,8 +218,6 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
         ax.set_ylabel(f"{about.label} ({about.unit})" if about.unit else about.label)
         ax.set_title(about.header or about.label, fontsize=10)
         ax.grid(alpha=0.3)
-    for ax in list(axes.flat)[len(metrics):]:
-        ax.set_visible(False)
     note = "greedy policy on held-out demand; line: mean"
     if band and over:
         note += f"\nband: ±1 std over {' or '.join(sorted(over))}, clipped at 0"

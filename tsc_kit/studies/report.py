@@ -35,7 +35,6 @@ from .study import KEYS, Study, from_declaration, learned_counts
 
 BACKLOG_VEHICLES = 1.0  # a mean backlog at or above this many vehicles makes totals unlike
 COLUMNS = (*(m.name for m in TABLE_METRICS), "co2_per_trip_g", "backlog")  # the columns of a scenario table
-with_per_trip = with_derived  # the name lesson 07 uses
 
 
 def usable(rows: pd.DataFrame) -> pd.DataFrame:
