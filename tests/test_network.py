@@ -11,9 +11,8 @@ from pettingzoo.test import parallel_api_test
 
 import tsc_kit
 from tsc_kit.__main__ import main
-from tsc_kit.policies import as_policy
 from tsc_kit.network import NETWORKS, make_network_env
-from tsc_kit.vec_envs import shared_policy_env
+from tsc_kit.policies import as_policy
 from tsc_kit.sim import demand, paths, scenario
 from tsc_kit.sim.demand import write_demand
 from tsc_kit.sim.scenario import NET_FILE, Network
@@ -21,6 +20,7 @@ from tsc_kit.sim.sumo import binary
 from tsc_kit.studies.engine import run_cell
 from tsc_kit.studies.network_study import network_study, run, write_tables
 from tsc_kit.studies.study import Cell, load_study
+from tsc_kit.vec_envs import shared_policy_env
 
 SEEDS = [1_000_000, 1_000_001]
 slow = pytest.mark.slow

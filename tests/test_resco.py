@@ -9,10 +9,10 @@ import pytest
 
 import tsc_kit
 from tsc_kit.controllers import webster_plan
-from tsc_kit.vec_envs import shared_policy_env
 from tsc_kit.sim.paths import SHIPPED_RESCO
 from tsc_kit.sim.scenario import Intersection
 from tsc_kit.studies import resco
+from tsc_kit.vec_envs import shared_policy_env
 
 SHORT = 120  # seconds: enough for every controller to act on every map
 

@@ -5,9 +5,9 @@ import pytest
 import torch
 
 import tsc_kit
-from tsc_kit.sim.metrics import METRICS
 from tsc_kit.checkpoints import VALIDATION_SEEDS, TrainingResult
 from tsc_kit.settings import RESCO_DQN, TABLE_I
+from tsc_kit.sim.metrics import METRICS
 from tsc_kit.train import train_dqn
 
 SHORT = {"episode_s": 100}  # 20 decisions per episode keep the file fast

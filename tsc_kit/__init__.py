@@ -5,22 +5,23 @@
 
 import gymnasium as gym
 
+from .checkpoints import VALIDATION_SEEDS, TrainingResult
 from .controllers import CONTROLLERS, Controller, make_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
-from .checkpoints import VALIDATION_SEEDS, TrainingResult
 from .episode import run_episode
 from .evaluate import Evaluation, evaluate
 from .independent import train_independent
 from .models import IndependentModels, load_model
 from .network import NETWORKS, NetworkEnv, make_network_env
 from .options import SimOptions
+from .policies import as_policy
 from .reporting.methods import LABELS
 from .reporting.paper import paper_table
-from .policies import as_policy
 from .reporting.plots import plot_all_series, plot_differences, plot_learning_curves, plot_series
 from .reporting.render import FrameRecorder, animate_episode, draw_intersection, draw_network, record_episode
 from .reporting.tables import markdown_table, seed_table, summary_stats, summary_table
 from .rewards import REWARDS, combine, score, score_table
+from .settings import ALGO_DEFAULTS, RESCO_DQN, TABLE_I
 from .sim.demand import MIXES
 from .sim.metrics import METRICS
 from .sim.resco_maps import resco_scenario
@@ -28,7 +29,6 @@ from .sim.scenario import Intersection
 from .state import Snapshot, observe
 from .studies.experiments import PRESETS, reproduce
 from .timing import SignalClock, Timing
-from .settings import ALGO_DEFAULTS, RESCO_DQN, TABLE_I
 from .train import train_agent, train_dqn, train_network
 
 __all__ = ["EVAL_SEEDS", "METRICS", "MIXES", "REWARDS", "Intersection", "SignalClock", "SimOptions", "Snapshot",

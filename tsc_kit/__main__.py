@@ -25,9 +25,9 @@ import pandas as pd
 
 from .controllers import CONTROLLERS
 from .env import EVAL_SEEDS
-from .policies import as_policy
 from .evaluate import evaluate
 from .network import NETWORKS
+from .policies import as_policy
 from .reporting.tables import markdown_table, summary_table
 from .sim.demand import MIXES
 from .sim.paths import PACKAGE

@@ -17,6 +17,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from .env import EVAL_SEEDS
@@ -62,10 +63,8 @@ Checkpoint = namedtuple("Checkpoint", "timesteps episodes weights")
 
 
 class Checkpoints:
-    """The weights kept during training: at the start, every `every` training episodes, at the end.
-
-    With `folder`, each is also saved there (``<name>_<timesteps>_steps.zip``, or a folder of one .zip
-    per signal)."""
+    """The weights kept at the start, every `every` training episodes and at the end (with `folder`, saved
+    there too: ``<name>_<timesteps>_steps.zip``, or a folder of one .zip per signal)."""
 
     def __init__(self, model, every: int = CHECKPOINT_EVERY, folder: str | Path | None = None, name: str = "model"):
         self.model, self.every, self.name, self.kept = model, int(every), name, []
@@ -107,9 +106,7 @@ class TrainingResult:
     validation_seeds: tuple[int, ...] = ()
     validation_metric: str = "delay_s"
 
-    @property
-    def steps_per_second(self) -> float:
-        return self.timesteps / self.train_seconds if self.train_seconds else float("nan")
+    steps_per_second = property(lambda self: self.timesteps / self.train_seconds if self.train_seconds else np.nan)
 
     def __repr__(self) -> str:
         return (f"TrainingResult({self.method!r}, {self.timesteps:,} steps in {self.train_seconds:.1f} s, "

@@ -2,10 +2,9 @@
 
 :func:`train_independent` trains one DQN per signal of a network (:func:`tsc_kit.make_network_env` with
 each signal's own spaces: its own observation size and its own number of greens) and returns an
-:class:`~tsc_kit.checkpoints.TrainingResult` whose model is an
-:class:`~tsc_kit.models.IndependentModels`, a mapping signal -> model. :func:`tsc_kit.evaluate` runs it (every signal acts
-greedily with its own model); ``save(folder)`` writes one SB3 ``.zip`` per signal and ``signals.json``,
-and ``tsc_kit.load_model(folder)`` or ``evaluate(folder, ...)`` read it back. In a study the method
+:class:`~tsc_kit.checkpoints.TrainingResult` whose model is an :class:`~tsc_kit.models.IndependentModels`,
+a mapping signal -> model that :func:`tsc_kit.evaluate` runs (each signal greedy with its own model); ``save(folder)``
+writes a ``.zip`` per signal and ``signals.json``, read back by ``tsc_kit.load_model(folder)`` or ``evaluate(folder)``. In a study the method
 is ``"idqn-<reward>"`` (e.g. ``"idqn-waiting"``), beside ``"dqn-<reward>"``, the policy shared by every signal.
 
 What it is: RESCO's IDQN (Ault and Sharon 2021), independent learners that share neither weights nor
@@ -25,14 +24,13 @@ step (tests/test_independent.py checks that on one signal it gives ``learn()``'s
 from __future__ import annotations
 
 import time
-from dataclasses import replace
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
-from .checkpoints import CHECKPOINT_EVERY, CURVE_SEEDS, VALIDATION_SEEDS, Checkpoints, TrainingResult, \
-    check_pipeline, finish
+from . import checkpoints as ck
 from .env_factory import is_network
 from .models import PER_SIGNAL, IndependentModels, torch_threads
 from .network import make_network_env
@@ -109,23 +107,18 @@ def run_lockstep(models: Mapping, lockstep: Lockstep, decisions: int, on_decisio
 def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", net: str | None = None,
                       traffic: str | dict | None = None, seed: int = 0, total_timesteps: int = 100_000, *,
                       settings: Settings | str | None = None, env_options: dict | None = None,
-                      checkpoint_every: int = CHECKPOINT_EVERY, curve_seeds: Sequence[int] = CURVE_SEEDS,
-                      validation_seeds: Sequence[int] = VALIDATION_SEEDS, validation_metric: str = "delay_s",
+                      checkpoint_every: int = ck.CHECKPOINT_EVERY, curve_seeds: Sequence[int] = ck.CURVE_SEEDS,
+                      validation_seeds: Sequence[int] = ck.VALIDATION_SEEDS, validation_metric: str = "delay_s",
                       checkpoint_dir: str | Path | None = None, progress_bar: bool = True,
-                      **overrides) -> TrainingResult:
-    """Train one DQN per signal of a network, all in one simulation (RESCO's IDQN); a TrainingResult
-    whose model is an :class:`~tsc_kit.models.IndependentModels`.
+                      **overrides) -> ck.TrainingResult:
+    """Train one DQN per signal of a network in one simulation (RESCO's IDQN); a TrainingResult whose model
+    is an :class:`~tsc_kit.models.IndependentModels`, each signal with its own spaces.
 
-    `net` names a shipped network (``"arterial3"``, ``"grid2x2"``), or `env_options` bring the files
-    (``env_options=tsc_kit.resco_scenario("cologne3")``). Every signal has its own observation and
-    action space (``shared_spaces`` is always False here). ``total_timesteps`` counts the decisions of
-    all signals, as in :func:`tsc_kit.train_network` (the same simulated hours for the same budget):
-    each model makes ``total_timesteps / signals`` decisions (rounded up), and the schedules
-    (exploration, target copy) run on its own steps. `settings` (Table I by default, ``"resco"``
-    RESCO's own DQN), overrides and the checkpoint keywords as in :func:`tsc_kit.train_agent`
-    (``normalize_reward``: each signal its own running scale; the learning curve: the network's
-    metrics, ``timesteps`` in decisions of all signals). The same seed gives the same weights; each
-    signal's model is seeded from (`seed`, its index).
+    `net` names a shipped network, or `env_options` bring the files (``tsc_kit.resco_scenario("cologne3")``).
+    ``total_timesteps`` counts the decisions of all signals, as :func:`tsc_kit.train_network` does: each
+    model makes ``total_timesteps / signals`` (rounded up), its schedules on its own steps. The other keywords
+    as in :func:`tsc_kit.train_agent` (the curve: the network's metrics). Each signal's model is seeded from
+    (`seed`, its index): the same seed gives the same weights.
     """
     from tqdm.auto import tqdm
 
@@ -141,7 +134,7 @@ def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", ne
     if net is not None:
         env_options["net"] = net
     check_keywords("train_independent(env_options=...)", env_options, ENV_OPTIONS)
-    check_pipeline(checkpoint_every, curve_seeds, validation_seeds, validation_metric)
+    ck.check_pipeline(checkpoint_every, curve_seeds, validation_seeds, validation_metric)
     if not {"net", "net_file", "sumocfg"} & set(env_options):
         raise ValueError("which network? Pass net= (a shipped network: 'arterial3', 'grid2x2') or env_options with "
                          "net_file=/sumocfg= (a RESCO map: env_options=tsc_kit.resco_scenario('cologne3')).")
@@ -162,7 +155,7 @@ def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", ne
         models = IndependentModels({agent: sb3_model(settings, signal_env(lockstep, agent),
                                                      int(np.random.SeedSequence([int(seed), k]).generate_state(1)[0]))
                                     for k, agent in enumerate(agents)}, method)
-        checkpoints = Checkpoints(models, checkpoint_every, checkpoint_dir, f"{method}_seed{seed}")
+        checkpoints = ck.Checkpoints(models, checkpoint_every, checkpoint_dir, f"{method}_seed{seed}")
         bar = tqdm(total=decisions * n, desc=f"{method}: {n} signals", unit="decision", disable=not progress_bar)
         done = [0]
 
@@ -182,6 +175,6 @@ def train_independent(reward: str | Callable = "momentum", algo: str = "dqn", ne
         env.close()
         for m in models.values():
             forget_last_observation(m)  # the evaluation below replaces the simulation
-        return finish(models, checkpoints, method=method, seed=seed, traffic=traffic, env_options=env_options,
+        return ck.finish(models, checkpoints, method=method, seed=seed, traffic=traffic, env_options=env_options,
                       train_seconds=seconds, episodes=lockstep.episodes, curve_seeds=curve_seeds,
                       validation_seeds=validation_seeds, validation_metric=validation_metric)

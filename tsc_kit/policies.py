@@ -1,15 +1,9 @@
-"""Every kind of policy under one protocol (:class:`Policy`). Notebook 00.
+"""Every kind of policy under one protocol (:class:`Policy`): :func:`as_policy` makes one of four small classes.
 
-A *policy* picks the green phase at every decision step. :func:`as_policy` turns what a user passes
-into one of four small classes behind one protocol, each giving what it is made for:
-
-* a controller name (``"max-pressure"``, ``"lqf"``, ``"fixed-time"``, ``"actuated"``) or a
-  :class:`~tsc_kit.controllers.Controller`: ``act(snapshot)`` (:class:`ControllerPolicy`);
-* a plain function: ``f(snapshot) -> green phase``, like the controllers (it sees the
-  :class:`~tsc_kit.state.Snapshot`; ``tsc_kit.observe(snapshot)`` is what an agent sees) (:class:`FunctionPolicy`);
-* a stable-baselines3 model, or the path of a saved one: ``predict(observation)``, greedily (:class:`ModelPolicy`);
-* on a network, one model per signal (a dict signal -> model, :class:`tsc_kit.models.IndependentModels`
-  or the folder it saves): each signal's own ``predict``, on its own observation (:class:`PerSignalModels`).
+A controller name or :class:`~tsc_kit.controllers.Controller` (:class:`ControllerPolicy`); a function
+``f(snapshot) -> green phase`` (:class:`FunctionPolicy`); a stable-baselines3 model or the path of a saved
+one, greedy on the observation (:class:`ModelPolicy`); on a network, one model per signal (a dict, an
+:class:`~tsc_kit.models.IndependentModels` or the folder it saves: :class:`PerSignalModels`). Notebook 00.
 """
 
 from __future__ import annotations

@@ -13,8 +13,7 @@ import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from .checkpoints import CHECKPOINT_EVERY, CURVE_SEEDS, VALIDATION_SEEDS, Checkpoints, TrainingResult, \
-    check_pipeline, finish
+from . import checkpoints as ck
 from .env import make_env
 from .env_factory import is_network
 from .models import torch_threads as use_torch_threads
@@ -27,7 +26,7 @@ from .vec_envs import shared_policy_env
 ENV_OPTIONS = ("net", *OPTION_KEYWORDS, "shared_spaces")  # what env_options= may hold
 
 
-def _recorder(checkpoints: Checkpoints, episodes: list):
+def _recorder(checkpoints: ck.Checkpoints, episodes: list):
     """The SB3 callback that logs the training episodes and keeps the checkpoints."""
     from stable_baselines3.common.callbacks import BaseCallback
 
@@ -93,33 +92,27 @@ def sb3_model(settings: Settings, env, seed: int, verbose: int = 0):
 
 
 def train_dqn(reward: str | Callable = "momentum", traffic: str | dict | None = None, seed: int = 0,
-              total_timesteps: int = 100_000, **options) -> TrainingResult:
+              total_timesteps: int = 100_000, **options) -> ck.TrainingResult:
     """Train a DQN agent with the paper's Table I settings: ``train_agent("dqn", ...)``. Notebook 03."""
     return train_agent("dqn", reward, traffic, seed, total_timesteps, **options)
 
 
 def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic: str | dict | None = None,
                 seed: int = 0, total_timesteps: int = 100_000, *, settings: Settings | str | None = None,
-                env_options: dict | None = None, checkpoint_every: int = CHECKPOINT_EVERY,
-                curve_seeds: Sequence[int] = CURVE_SEEDS, validation_seeds: Sequence[int] = VALIDATION_SEEDS,
+                env_options: dict | None = None, checkpoint_every: int = ck.CHECKPOINT_EVERY,
+                curve_seeds: Sequence[int] = ck.CURVE_SEEDS, validation_seeds: Sequence[int] = ck.VALIDATION_SEEDS,
                 validation_metric: str = "delay_s", checkpoint_dir: str | Path | None = None,
-                progress_bar: bool = True, **overrides) -> TrainingResult:
-    """Train a stable-baselines3 agent on the kit's env; a :class:`~tsc_kit.checkpoints.TrainingResult`.
+                progress_bar: bool = True, **overrides) -> ck.TrainingResult:
+    """Train ``"dqn"``, ``"ppo"``, ``"a2c"`` or ``"idqn"`` (one DQN per signal) on the kit's env; a TrainingResult.
 
-    `algo`: ``"dqn"``, ``"ppo"``, ``"a2c"`` or ``"idqn"`` (one DQN per signal of a network,
-    :func:`tsc_kit.independent.train_independent`). `reward` is a name of :data:`tsc_kit.REWARDS` or your
-    own ``f(now, before)``; `traffic` a mix name or a mix. Every training episode draws a new demand seed
-    (below 1,000,000; the first one is `seed`). `settings`: :mod:`tsc_kit.settings` (default
-    :data:`tsc_kit.ALGO_DEFAULTS`; ``settings="resco"`` RESCO's DQN); other keywords override its fields
-    (``learning_rate=3e-4``, ``normalize_reward=True``; an unknown one is a TypeError naming the closest).
-    `env_options` go to :func:`tsc_kit.make_env` (or, with ``net=``, :func:`tsc_kit.make_network_env`)
-    for training and evaluation alike (e.g. ``{"episode_s": 200}``).
-
-    Checkpoints every `checkpoint_every` training episodes (and at the start and the end) make the
-    learning curve (greedy, on `curve_seeds`) and the choice of the model (the best mean
-    `validation_metric` on `validation_seeds`; ``()``: the final weights); see :mod:`tsc_kit.checkpoints`.
-    `checkpoint_dir` keeps a ``.zip`` of every checkpoint. Save the result with ``result.save(folder)``,
-    the model alone with ``result.model.save(path)``. Training starts SUMO in this process.
+    `reward`: a name of :data:`tsc_kit.REWARDS` or your ``f(now, before)``; `traffic`: a mix. Every training
+    episode draws a new demand seed (below 1,000,000; the first is `seed`). `settings`: :mod:`tsc_kit.settings`
+    (``settings="resco"``: RESCO's DQN); other keywords override its fields (``learning_rate=3e-4``,
+    ``normalize_reward=True``; an unknown one is a TypeError naming the closest). `env_options` go to
+    :func:`tsc_kit.make_env` (with ``net=``, :func:`tsc_kit.make_network_env`) for training and evaluation.
+    Checkpoints every `checkpoint_every` training episodes make the learning curve (on `curve_seeds`) and
+    the model (the best `validation_metric` on `validation_seeds`; ``()``: the final weights), see
+    :mod:`tsc_kit.checkpoints`; `checkpoint_dir` keeps a ``.zip`` of each. Training starts SUMO in this process.
     """
     algo = str(algo).lower()
     if algo == "idqn":
@@ -135,7 +128,7 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
         raise ValueError(f"total_timesteps={total_timesteps} must be positive.")
     env_options = dict(env_options or {})
     check_keywords(f"train_agent({algo!r}, env_options=...)", env_options, ENV_OPTIONS)
-    check_pipeline(checkpoint_every, curve_seeds, validation_seeds, validation_metric)
+    ck.check_pipeline(checkpoint_every, curve_seeds, validation_seeds, validation_metric)
     if is_network(env_options):  # one policy shared by every signal
         from stable_baselines3.common.vec_env import VecMonitor
 
@@ -148,27 +141,25 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
 
     with use_torch_threads(1):
         model = sb3_model(settings, env, seed)
-        checkpoints, episodes = Checkpoints(model, checkpoint_every, checkpoint_dir, f"{method}_seed{seed}"), []
+        checkpoints, episodes = ck.Checkpoints(model, checkpoint_every, checkpoint_dir, f"{method}_seed{seed}"), []
         start = time.perf_counter()
         model.learn(int(total_timesteps), callback=_recorder(checkpoints, episodes), progress_bar=progress_bar)
         seconds = time.perf_counter() - start
         env.close()
         forget_last_observation(model)  # the evaluation below replaces the simulation
-        return finish(model, checkpoints, method=method, seed=seed, traffic=traffic, env_options=env_options,
+        return ck.finish(model, checkpoints, method=method, seed=seed, traffic=traffic, env_options=env_options,
                       train_seconds=seconds, episodes=episodes, curve_seeds=curve_seeds,
                       validation_seeds=validation_seeds, validation_metric=validation_metric)
 
 
 def train_network(reward: str | Callable = "momentum", algo: str = "dqn", net: str | None = "arterial3",
                   traffic: str | dict | None = None, seed: int = 0, total_timesteps: int = 100_000, *,
-                  env_options: dict | None = None, **options) -> TrainingResult:
-    """Train one policy shared by every signal of a network (parameter sharing). Notebook 08.
+                  env_options: dict | None = None, **options) -> ck.TrainingResult:
+    """:func:`train_agent` of one policy shared by every signal of a network (parameter sharing). Notebook 08.
 
-    :func:`train_agent` on :func:`tsc_kit.make_network_env`: `net` names a shipped network (or pass
-    ``net=None, env_options={"net_file": ...}``). Every signal's experience trains the same network of
-    weights (:func:`tsc_kit.vec_envs.shared_policy_env`), so ``total_timesteps`` counts decisions of
-    all signals: 100,000 on the three-signal arterial is about 33,000 per signal. The other keywords
-    as in :func:`train_agent`. The model then runs every signal: ``evaluate(result.model, net="arterial3")``.
+    `net`: a shipped network (or ``net=None, env_options={"net_file": ...}``). ``total_timesteps`` counts
+    the decisions of all signals (:func:`tsc_kit.vec_envs.shared_policy_env`): 100,000 on the arterial is
+    about 33,000 per signal. The model runs every signal: ``evaluate(result.model, net="arterial3")``.
     """
     env_options = dict(env_options or {})
     if net is not None:

@@ -30,12 +30,9 @@ def one_simulation_vec_env(env, n: int, observation_space, action_space, methods
 
 
 def shared_policy_env(env):
-    """The network's signals as one VecEnv, one sub-env per signal: a single policy learns from every
-    signal's experience (parameter sharing). Notebook 08.
-
-    Every signal needs the same observation and action spaces (``shared_spaces=True`` makes them so).
-    When the episode ends, the env resets (SB3's convention) and the last observation is in
-    ``infos[i]["terminal_observation"]``.
+    """The network's signals as one VecEnv, a sub-env per signal: one policy learns from every signal
+    (parameter sharing; the same spaces at every signal: ``shared_spaces=True``). At the episode's end the
+    env resets (SB3's convention), the last observation in ``infos[i]["terminal_observation"]``. Notebook 08.
     """
     spaces = {(env.observation_space(a).shape, int(env.action_space(a).n)) for a in env.possible_agents}
     if len(spaces) > 1:

@@ -10,10 +10,10 @@ from pathlib import Path
 import pandas as pd
 
 from tsc_kit.evaluate import evaluate
+from tsc_kit.models import torch_threads
 from tsc_kit.studies.engine import _actions, save_cell
 from tsc_kit.studies.network_study import network_study
 from tsc_kit.studies.study import CONSTANT, ConstantAction
-from tsc_kit.models import torch_threads
 from tsc_kit.train import train_agent
 
 src, out = Path(sys.argv[1]), Path(sys.argv[2])

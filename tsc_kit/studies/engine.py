@@ -126,8 +126,7 @@ def save_cell(result: dict, out: Path) -> None:
                                                "wall_s": round(result["wall_s"], 2),
                                                "train_s": None if result.get("train_s") is None
                                                else round(result["train_s"], 2),
-                                               "train_steps_per_s": None if result.get("steps_per_s") is None
-                                               else round(result["steps_per_s"], 1)}))
+                                               "train_steps_per_s": round(result.get("steps_per_s") or 0, 1) or None}))
     shutil.rmtree(final, ignore_errors=True)
     tmp.rename(final)
 
@@ -342,8 +341,7 @@ def write_results(study: Study, out: str | Path, wall_s: float = float("nan"), w
     return rows
 
 
-def _rate(study: Study, task: dict) -> float | None:
-    """Training steps per second of a cell the trainer did not time (written before it did)."""
+def _rate(study: Study, task: dict) -> float | None:  # a cell written before trainers reported their rate
     steps = task.get("scenario", {}).get("train_steps") or study.total_timesteps
     return round(steps / task["train_s"], 1) if task.get("train_s") else None
 

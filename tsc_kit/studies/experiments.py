@@ -56,7 +56,8 @@ def paper_study(preset: str, total_timesteps: int, checkpoint_every: int, n_eval
                 episode_s: int = 1000, train_seeds: Sequence[int] = TRAIN_SEEDS, purpose: str = "") -> Study:
     """The paper's grid at one size; the paper does not give its number of training steps."""
     return Study("paper", grid(TRAFFICS, episode_s=episode_s), METHODS, train_seeds=tuple(train_seeds),
-                 eval_seeds=EVAL_SEEDS[:n_eval_seeds], total_timesteps=total_timesteps, checkpoint_every=checkpoint_every,
+                 eval_seeds=EVAL_SEEDS[:n_eval_seeds], total_timesteps=total_timesteps,
+                 checkpoint_every=checkpoint_every,
                  curve_seeds=EVAL_SEEDS[:n_curve_seeds], series=True, pairs=PAIRS,
                  pair_metrics=("waiting_time_s", "co2_g", "co2_per_trip_g", "delay_s"), claims=True,
                  purpose=purpose, preset=preset)

@@ -25,14 +25,14 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..controllers import CONTROLLERS
 from ..checkpoints import CHECKPOINT_EVERY
+from ..controllers import CONTROLLERS
 from ..env import EVAL_SEEDS
 from ..independent import IDQN
 from ..reporting.methods import label
+from ..settings import ALGO_DEFAULTS
 from ..sim.resco_maps import MAPS as RESCO_MAPS
 from ..sim.resco_maps import resco_scenario
-from ..settings import ALGO_DEFAULTS
 
 TRAFFICS = ("homogeneous", "heterogeneous")
 KEYS = ("net", "traffic", "demand_scale")  # the columns that name a scenario in every table
@@ -168,7 +168,8 @@ class Study:
 
     def __post_init__(self):
         object.__setattr__(self, "methods", tuple(method(m) for m in self.methods))
-        for name in ("scenarios", "train_seeds", "eval_seeds", "curve_seeds", "validation_seeds", "pairs", "pair_metrics"):
+        for name in ("scenarios", "train_seeds", "eval_seeds", "curve_seeds", "validation_seeds", "pairs",
+                     "pair_metrics"):
             object.__setattr__(self, name, tuple(getattr(self, name)))
         names = [m.name for m in self.methods]
         if len(set(names)) != len(names):
