@@ -1,11 +1,10 @@
 """Independent DQN per signal (RESCO's IDQN): one stable-baselines3 DQN per traffic light, one simulation.
 
 :func:`train_independent` trains one DQN per signal of a network (:func:`tsc_kit.make_network_env` with
-each signal's own spaces: its own observation size and its own number of greens) and returns an
-:class:`~tsc_kit.checkpoints.TrainingResult` whose model is an :class:`~tsc_kit.models.IndependentModels`,
-a mapping signal -> model that :func:`tsc_kit.evaluate` runs (each signal greedy with its own model); ``save(folder)``
-writes a ``.zip`` per signal and ``signals.json``, read back by ``tsc_kit.load_model(folder)`` or ``evaluate(folder)``. In a study the method
-is ``"idqn-<reward>"`` (e.g. ``"idqn-waiting"``), beside ``"dqn-<reward>"``, the policy shared by every signal.
+each signal's own spaces) and returns a :class:`~tsc_kit.checkpoints.TrainingResult` whose model is an
+:class:`~tsc_kit.models.IndependentModels` (signal -> model) that :func:`tsc_kit.evaluate` runs; its
+``save(folder)`` writes a ``.zip`` per signal and ``signals.json`` (``tsc_kit.load_model(folder)`` reads them).
+In a study the method is ``"idqn-<reward>"``, beside ``"dqn-<reward>"``, the policy shared by every signal.
 
 What it is: RESCO's IDQN (Ault and Sharon 2021), independent learners that share neither weights nor
 experience, each with the kit's observation (:func:`tsc_kit.observe`), a reward of :data:`tsc_kit.REWARDS`
