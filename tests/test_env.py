@@ -165,11 +165,28 @@ def test_snapshot_masses_come_from_sumo():
     env.close()
 
 
-def test_a_second_env_takes_over_and_the_first_says_why():
-    first = tsc_kit.make_env(episode_s=50)
+def test_envs_live_side_by_side_each_in_its_own_process():
+    first, second = tsc_kit.make_env(episode_s=50), tsc_kit.make_env(episode_s=50)
+    alone = tsc_kit.make_env(episode_s=50)
+    rollout(alone, [0, 1, 1, 0] * 2, seed=1)
+    expected = (list(alone.rewards), alone.metrics())
+    alone.close()
+    first.reset(seed=1)
+    second.reset(seed=2)
+    for action in [0, 1, 1, 0] * 2:  # in turn, as SB3's EvalCallback or PettingZoo's seed test do
+        first.step(action)
+        second.step(1 - action)
+    assert (first.rewards, first.metrics()) == expected
+    assert first.in_simulation(os.getpid) != second.in_simulation(os.getpid) != os.getpid()
+    first.close()
+    second.close()
+
+
+def test_a_second_env_in_this_process_takes_over_and_the_first_says_why():
+    first = tsc_kit.make_env(episode_s=50, isolated=False)
     first.reset(seed=1)
     first.step(0)
-    second = tsc_kit.make_env(episode_s=50)
+    second = tsc_kit.make_env(episode_s=50, isolated=False)
     second.reset(seed=2)
     with pytest.raises(sumo.SimulationTakenOver, match="libsumo runs one per process.*env.resume"):
         first.step(0)
@@ -181,13 +198,13 @@ def test_a_second_env_takes_over_and_the_first_says_why():
 
 
 def test_resume_replays_the_episode_to_where_it_was():
-    env = tsc_kit.make_env(traffic="heterogeneous", episode_s=100)
+    env = tsc_kit.make_env(traffic="heterogeneous", episode_s=100, isolated=False)
     env.reset(seed=8)
     for a in [0, 1, 1, 0, 1]:
         env.step(a)
     before = (list(env.rewards), env.snapshots[-1], env.metrics(), env.series())
     assert env.resume() is False  # it still owns the simulation
-    other = tsc_kit.make_env(episode_s=50)
+    other = tsc_kit.make_env(episode_s=50, isolated=False)
     other.reset(seed=1)
     assert env.resume() is True
     assert env.rewards == before[0] and env.metrics() == before[2] and env.series().equals(before[3])
@@ -197,6 +214,25 @@ def test_resume_replays_the_episode_to_where_it_was():
         other.step(0)
     env.close()
     other.close()
+
+
+def test_an_interrupted_step_ends_only_the_worker_and_resume_replays_it(monkeypatch):
+    env = tsc_kit.make_env(traffic="heterogeneous", episode_s=100)
+    rollout(env, [0, 1, 1], seed=8)
+    before = (list(env.rewards), env.metrics())
+    pid = env.in_simulation(os.getpid)
+
+    def interrupted(*args):
+        raise KeyboardInterrupt  # as if the user pressed stop while SUMO ran
+    monkeypatch.setattr(env._run._conn, "recv_bytes", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        env.step(0)
+    monkeypatch.undo()
+    with pytest.raises(sumo.SimulationGone, match="env.resume"):
+        env.step(0)
+    assert env.resume() is True and (env.rewards, env.metrics()) == before
+    assert env.in_simulation(os.getpid) != pid
+    env.close()
 
 
 def test_bring_your_own_intersection(tmp_path):
@@ -309,7 +345,7 @@ def test_the_libsumo_fast_path_is_in_use_and_agrees_with_the_public_api():
 
     raw = sumo.fast()
     assert raw is libsumo._libsumo, "libsumo changed: tsc_kit.sim.sumo.fast() falls back to the slow public API"
-    env = tsc_kit.make_env(episode_s=50)
+    env = tsc_kit.make_env(episode_s=50, isolated=False)  # SUMO in this process, to read it here
     env.reset(seed=1)
     for _ in range(6):
         env.step(0)
@@ -345,7 +381,8 @@ def test_demand_scale_multiplies_every_rate_and_is_checked():
     for scale in (1.0, 1.6):
         env = tsc_kit.make_env(episode_s=1000, demand_scale=scale)
         info = tsc_kit.run_episode(env, "max-pressure", seed=1_000_002)
-        counts[scale] = info["throughput"] + info["backlog"] + len(__import__("libsumo").vehicle.getIDList())
+        counts[scale] = info["throughput"] + info["backlog"] + env.in_simulation(
+            lambda: __import__("libsumo").vehicle.getIDCount())
         env.close()
     assert 1.45 < counts[1.6] / counts[1.0] < 1.75
     for bad in (0, -1, "2", True):

@@ -20,8 +20,8 @@ def episode(tmp_path_factory):
     truncated = False
     while not truncated:
         _, _, _, truncated, info = env.step(int(rng.integers(2)))
-    inside = libsumo.vehicle.getIDList()
-    waiting_inside = sum(libsumo.vehicle.getAccumulatedWaitingTime(v) for v in inside)
+    inside, waiting_inside = env.in_simulation(lambda: (  # where the env's SUMO runs
+        libsumo.vehicle.getIDList(), sum(map(libsumo.vehicle.getAccumulatedWaitingTime, libsumo.vehicle.getIDList()))))
     series = env.series()
     env.close()  # SUMO writes and closes its output files
     trips = ET.parse(out / "trips.xml").getroot().findall("tripinfo")
@@ -79,8 +79,9 @@ def test_delay_counts_every_vehicle_due_and_matches_tripinfo(tmp_path):
     env = tsc_kit.make_env(traffic="heterogeneous", episode_s=400, demand_scale=2.0, sumo_args=(
         "--tripinfo-output", str(trips_file), "--tripinfo-output.write-unfinished"))
     info = tsc_kit.run_episode(env, lambda s: 0, seed=1_000_001)  # East-West starves: a backlog builds up
-    pending = libsumo.simulation.getPendingVehicles()
-    pending_delay = sum(libsumo.vehicle.getDepartDelay(v) for v in pending)
+    pending, pending_delay = env.in_simulation(lambda: (  # where the env's SUMO runs
+        libsumo.simulation.getPendingVehicles(),
+        sum(map(libsumo.vehicle.getDepartDelay, libsumo.simulation.getPendingVehicles()))))
     env.close()  # SUMO writes the trips, the unfinished ones included
     trips = ET.parse(trips_file).getroot().findall("tripinfo")
     on_road = [t for t in trips if t.get("vaporized") or float(t.get("arrival")) < 0]

@@ -95,7 +95,8 @@ def test_vehicles_of_a_route_file_carry_their_vtype_mass():
 
     masses = {(t, m) for s in env.snapshots for t, m in zip(s.veh_type, s.mass)}
     assert {t for t, _ in masses} == {"commuter", "delivery", "citybus"}
-    assert all(m == libsumo.vehicletype.getMass(t) for t, m in masses)  # SUMO's default for the vClass
+    sumo_mass = env.in_simulation(lambda types: {t: libsumo.vehicletype.getMass(t) for t in types}, {t for t, _ in masses})
+    assert all(m == sumo_mass[t] for t, m in masses)  # SUMO's default for the vClass
     assert dict(masses)["citybus"] > dict(masses)["delivery"] > dict(masses)["commuter"] == 1500
     env.close()
 
@@ -193,10 +194,11 @@ def test_a_detector_range_sees_only_the_last_metres_before_the_stop_line():
         env.step(0)  # East-West waits: long queues
     s = env.snapshots[-1]
     x = env.intersection
-    for vid, lane in zip(s.veh_id, s.veh_lane):
-        distance = libsumo.lane.getLength(x.in_lanes[lane]) - libsumo.vehicle.getLanePosition(vid)
-        assert distance <= 50
-    everyone = sum(libsumo.lane.getLastStepVehicleNumber(lane) for lane in x.in_lanes)
+    distances, everyone = env.in_simulation(lambda: (  # where the env's SUMO runs
+        [libsumo.lane.getLength(x.in_lanes[lane]) - libsumo.vehicle.getLanePosition(vid)
+         for vid, lane in zip(s.veh_id, s.veh_lane)],
+        sum(libsumo.lane.getLastStepVehicleNumber(lane) for lane in x.in_lanes)))
+    assert all(distance <= 50 for distance in distances)
     assert 0 < len(s.veh_id) < everyone
     assert np.allclose(s.lane_capacity, 50 / 7.5)  # density is over the covered stretch
     assert tsc_kit.observe(s).max() <= 1.0

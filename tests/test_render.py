@@ -126,7 +126,7 @@ def test_record_episode_captures_every_second_and_matches_the_env():
     assert [speeds[v] for v in snapshot.veh_id] == pytest.approx(list(snapshot.speed))
     import libsumo
 
-    assert last.n_vehicles == libsumo.vehicle.getIDCount()
+    assert last.n_vehicles == env.in_simulation(libsumo.vehicle.getIDCount)
     sizes = dict(zip(last.veh_class, last.length))
     assert sizes.get("bus", 12.0) == 12.0 and sizes.get("passenger", 5.0) == 5.0
     env.close()

@@ -87,15 +87,16 @@ def test_phase_stepper_buttons():
 
 # ----------------------------------------------------------------------------- after other cells ran
 def takeover(seed=9):
-    """What a later notebook cell does: another env starts (and steps) its own simulation."""
-    other = tsc_kit.make_env(seed=seed, episode_s=100)
+    """What a later notebook cell does: another env starts (and steps) its own simulation; in this
+    process (isolated=False), where it replaces the one running."""
+    other = tsc_kit.make_env(seed=seed, episode_s=100, isolated=False)
     other.reset()
     other.step(1)
     return other
 
 
 def test_manual_step_after_a_takeover_goes_on_with_its_own_episode():
-    env, alone = tsc_kit.make_env(seed=3, episode_s=100), tsc_kit.make_env(seed=3, episode_s=100)
+    env, alone = tsc_kit.make_env(seed=3, episode_s=100, isolated=False), tsc_kit.make_env(seed=3, episode_s=100)
     for action in (0, 1, 1):
         widgets.manual_step(alone, action)
     expected = list(alone.rewards)
@@ -111,7 +112,7 @@ def test_manual_step_after_a_takeover_goes_on_with_its_own_episode():
 
 
 def test_state_figure_draws_its_own_env_not_the_live_simulation():
-    env = tsc_kit.make_env(seed=3, traffic="heterogeneous", episode_s=100)
+    env = tsc_kit.make_env(seed=3, traffic="heterogeneous", episode_s=100, isolated=False)
     env.reset()
     for _ in range(8):
         env.step(0)
@@ -130,7 +131,7 @@ def test_phase_stepper_after_a_takeover(monkeypatch):
     shown = []
     real = widgets.state_figure
     monkeypatch.setattr(widgets, "state_figure", lambda env, **k: shown.append(real(env, **k)) or shown[-1])
-    env = tsc_kit.make_env(seed=3, episode_s=100)
+    env = tsc_kit.make_env(seed=3, episode_s=100, isolated=False)
     box = widgets.phase_stepper(env)
     (*_, step_button, reset_button), status = box.children[0].children, box.children[1]
     step_button.click()

@@ -50,6 +50,7 @@ class SimOptions:
     sensing_range_m: float | None = None
     demand_scale: float = 1.0
     sumo_args: tuple[str, ...] = ()
+    isolated: bool = True  # each episode's SUMO in a clean process of its own (tsc_kit.sim.worker)
 
     def __post_init__(self):
         timing = Timing(*(getattr(self, name) for name in TIMING_FIELDS))
@@ -75,6 +76,10 @@ class SimOptions:
                              "number > 0 (1: the kit's demand, 1.6: 60 % more).")
         object.__setattr__(self, "demand_scale", float(scale))
         object.__setattr__(self, "sumo_args", tuple(self.sumo_args))
+        if not isinstance(self.isolated, bool):
+            raise ValueError(f"isolated={self.isolated!r}: True (the default) runs each episode's SUMO in a clean "
+                             "process of its own, so the same seed gives the same episode and envs live side by "
+                             "side; False runs libsumo in this process (one env at a time).")
 
     @property
     def timing(self) -> Timing:

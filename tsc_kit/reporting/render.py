@@ -38,7 +38,7 @@ from matplotlib.patches import Polygon
 
 from ..episode import run_episode
 from ..sim.scenario import NET_FILE, Intersection, read_net
-from ..sim.sumo import StepHook, libsumo
+from ..sim.sumo import StepHook, current, libsumo
 from ..state import HALTING_SPEED
 
 SPEED_CMAP = "RdYlGn"  # red = stopped, green = at the speed limit
@@ -105,30 +105,33 @@ def make_frame(vehicles: Sequence[dict], time_s: float = 0.0, signal: str = "",
 
 
 def sumo_running() -> bool:
-    """True while a libsumo simulation is loaded in this process."""
-    try:
-        return bool(libsumo().simulation.isLoaded())
-    except Exception:
-        return False
+    """True while a simulation runs (the one started last, in this process or an env's worker process)."""
+    return current() is not None
 
 
 def capture_frame(tl_id: str | None = None, *, env=None) -> Frame:
     """The live simulation as a :class:`Frame`: every vehicle, the state of every signal, and
     ``signal``, the state of `tl_id` (the first traffic light if None). Needs a running simulation
-    (after ``env.reset()``).
+    (after ``env.reset()``): the one started last.
 
     With `env` (a single or a network env), the frame of that env's own episode, whatever ran
-    since: if another simulation took libsumo over, the episode is replayed first
-    (``env.resume()``); its time counts from the episode's start, as the env's snapshots do."""
+    since: if its simulation was lost, the episode is replayed first (``env.resume()``); its time
+    counts from the episode's start, as the env's snapshots do."""
     if env is not None:
         if not (any(env.snapshots.values()) if env.is_network else env.snapshots):
             raise RuntimeError("this environment has no episode to show yet; call env.reset() first.")
         env.resume()
-        frame = capture_frame(env.possible_agents[0] if env.is_network else env.intersection.tl_id)
+        frame = env.in_simulation(read_frame, env.possible_agents[0] if env.is_network else env.intersection.tl_id)
         return replace(frame, time_s=frame.time_s - env.begin_s)
-    ls = libsumo()
-    if not ls.simulation.isLoaded():
+    run = current()
+    if run is None:
         raise RuntimeError("no SUMO simulation is running; call env.reset() first, or pass a Frame.")
+    return run.call(read_frame, tl_id)
+
+
+def read_frame(tl_id: str | None = None) -> Frame:
+    """The :class:`Frame` of the simulation libsumo runs in this process (where SUMO runs)."""
+    ls = libsumo()
     lights = ls.trafficlight.getIDList()
     if tl_id is None:
         tl_id = lights[0] if lights else None
@@ -174,11 +177,10 @@ class FrameRecorder(StepHook):
 
     def on_step(self) -> None:
         if round(libsumo().simulation.getTime()) % self.every_s == 0:
-            self.frames.append(capture_frame(self.tl_id))
+            self.frames.append(read_frame(self.tl_id))
 
-    def __enter__(self) -> FrameRecorder:
-        self.frames.append(capture_frame(self.tl_id))  # the current second too
-        return super().__enter__()
+    def on_attach(self) -> None:
+        self.frames.append(read_frame(self.tl_id))  # the current second too
 
 
 def record_episode(env, policy, *, seed: int | None = None, every_s: int = 1,

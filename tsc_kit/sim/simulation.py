@@ -28,7 +28,10 @@ from .junction import Junction
 from .metrics import EpisodeRecorder
 from .programs import actuated_program
 from .routes import check_route_files, read_sumocfg
+from .run import SumoRun
 from .scenario import read_net
+from . import worker
+from .worker import SimulationProcess
 
 TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)
 
@@ -92,11 +95,14 @@ class SignalSimulation(ScenarioOptions):
         self._first_seed = seed
         self.junctions = [Junction(x, self.timing, self.tls_program, self.penetration_rate, self.sensing_range_m)
                           for x in self.scene.intersections]
+        if options.isolated:
+            worker.warm_up()  # the zygote starts importing the kit while this env is set up
         self._workdir = Path(tempfile.mkdtemp(prefix="tsc_kit_"))
         weakref.finalize(self, shutil.rmtree, self._workdir, True)  # removed with the env
         self._running = False
+        self._run: SumoRun | SimulationProcess | None = None  # the episode's simulation, where SUMO runs
+        self._record: EpisodeRecorder | None = None  # the finished episode's record, kept here
         self.episode_seed: int | None = None
-        self.recorder: EpisodeRecorder | None = None
         self._snapshots: list[list[Snapshot]] = [[] for _ in self.junctions]  # by junction: the reset one first
         self._rewards: list[list[float]] = [[] for _ in self.junctions]
         self.actions: list = []  # the env's actions, one per step (resume() replays them)
@@ -109,9 +115,9 @@ class SignalSimulation(ScenarioOptions):
         return seed
 
     def _start(self, seed: int | None, rng) -> tuple[list[np.ndarray], list[dict]]:
-        """Write the episode's files and start SUMO with them; every junction reset. Without a
-        seed, the demand's seed is drawn from `rng` (the env's np_random). Returns every junction's
-        first observation and info."""
+        """Write the episode's files and start SUMO with them (in a clean process of its own unless
+        ``isolated=False``); every junction reset. Without a seed, the demand's seed is drawn from `rng`
+        (the env's np_random). Returns every junction's first observation and info."""
         self.episode_seed = int(seed) if seed is not None else int(rng.integers(TRAIN_SEEDS_BELOW))
         self._workdir.mkdir(exist_ok=True)  # again, after a close()
         route_files = list(self.route_files)
@@ -125,55 +131,55 @@ class SignalSimulation(ScenarioOptions):
         if self.tls_program == "actuated":
             additional.append(self._workdir / "actuated.add.xml")
             additional[-1].write_text(actuated_program(self.scene.intersections, self.timing))
-        sumo.start(["-n", str(self.scene.net_file), "-r", ",".join(map(str, route_files)),
-                    *(["--additional-files", ",".join(map(str, additional))] if additional else []),
-                    "--begin", f"{self.begin_s:g}", "--seed", str(self.episode_seed % 2**31), "--step-length", "1",
-                    "--waiting-time-memory", str(self.episode_s + 1), "--time-to-teleport", "-1",
-                    "--device.tripinfo.probability", "1",  # SUMO's trip statistics, for delay_s
-                    *(["--scale", f"{self.demand_scale:g}"] if self.route_files and self.demand_scale != 1 else []),
-                    "--no-step-log", "--no-warnings", "--duration-log.disable",
-                    "--xml-validation", "never", *self.sumo_args], owner=self)
-        self._step = sumo.libsumo().simulationStep  # (it also runs the StepHooks' listeners)
-        self._raw = raw = sumo.fast()
-        self._edges = list(raw.edge_getIDList())  # internal edges included
-        self._edge_of = {f"{edge}_{i}": k for k, edge in enumerate(self._edges)  # lane -> its edge's index
-                         for i in range(raw.edge_getLaneNumber(edge))}
-        self._signal_of = {lane: j for j, junction in enumerate(self.junctions)  # incoming lane -> its signal
-                           for lane in junction.intersection.in_lanes}
-        self._depart: dict[str, float] = {}
-        self.recorder = EpisodeRecorder()
-        for junction in self.junctions:
-            junction.reset(raw, self.episode_seed)
-        self._time = int(self.begin_s)
+        args = ["-n", str(self.scene.net_file), "-r", ",".join(map(str, route_files)),
+                *(["--additional-files", ",".join(map(str, additional))] if additional else []),
+                "--begin", f"{self.begin_s:g}", "--seed", str(self.episode_seed % 2**31), "--step-length", "1",
+                "--waiting-time-memory", str(self.episode_s + 1), "--time-to-teleport", "-1",
+                "--device.tripinfo.probability", "1",  # SUMO's trip statistics, for delay_s
+                *(["--scale", f"{self.demand_scale:g}"] if self.route_files and self.demand_scale != 1 else []),
+                "--no-step-log", "--no-warnings", "--duration-log.disable",
+                "--xml-validation", "never", *self.sumo_args]
+        self._end_run()
+        self._record = None
+        self._running = False
+        run = SumoRun(self.junctions, self.begin_s, self.delta_t, self.episode_s)
+        self._run = SimulationProcess(run) if self.options.isolated else run
+        firsts = self._run.start(args, self.episode_seed)
         self._running = True
-        self._snapshots = [[junction.snapshot(0.0)] for junction in self.junctions]
+        self._snapshots = [[snapshot] for snapshot in firsts]
         self._rewards = [[] for _ in self.junctions]
         self.actions = []
         observations = [self._observe(k, snapshots[0]) for k, snapshots in enumerate(self._snapshots)]
         return observations, [{"time_s": 0.0, "episode_seed": self.episode_seed} for _ in self.junctions]
 
+    def _end_run(self) -> None:
+        """The episode's simulation closed (its process ended, if it has one)."""
+        run, self._run = self._run, None
+        if run is not None:
+            run.close()
+
     # ------------------------------------------------------------------ one decision
     def _decide(self, greens: Sequence[int]) -> tuple[list[np.ndarray], list[float], list[dict], bool]:
         """One decision step: each junction asked for its green of `greens` (the timing rules decide),
-        ``delta_t`` seconds run, then each junction's Snapshot, reward and observation. Returns the
-        observations, rewards and infos, by junction, and whether the episode is over (the infos then
-        hold its metrics)."""
-        refused = [junction.request(green) for junction, green in zip(self.junctions, greens)]
-        for _ in range(self.delta_t):
-            self._second()
-        self.recorder.phase_switches = sum(junction.clock.switches for junction in self.junctions)
-        time_s = self._time - self.begin_s
+        ``delta_t`` seconds run where SUMO runs, then each junction's Snapshot, reward and observation.
+        Returns the observations, rewards and infos, by junction, and whether the episode is over (the
+        infos then hold its metrics)."""
+        snapshots, refused, metrics, clocks = self._run.decide(greens)
+        for junction, clock in zip(self.junctions, clocks):
+            if clock is not junction.clock:  # SUMO ran in a worker: its clocks, here
+                junction.clock.__dict__.update(clock.__dict__)
         observations, rewards, infos = [], [], []
-        for k, junction in enumerate(self.junctions):
-            before, now = self._snapshots[k][-1], junction.snapshot(time_s)
+        for k, now in enumerate(snapshots):
+            before = self._snapshots[k][-1]
             self._snapshots[k].append(now)
             rewards.append(float(self.reward_fn(now, before)))
             self._rewards[k].append(rewards[-1])
             observations.append(self._observe(k, now))
             infos.append({"time_s": now.time_s, "green": now.green, "refused": refused[k]})
-        done = time_s >= self.episode_s
+        done = metrics is not None
         if done:
-            metrics = self._finish()
+            self._running = False
+            self._record = self._run.recorded(False)  # kept here: the episode's record is final
             for info in infos:
                 info.update(metrics)
         return observations, rewards, infos, done
@@ -182,74 +188,12 @@ class SignalSimulation(ScenarioOptions):
         """Junction k's observation of `snapshot` (a network with shared spaces pads it)."""
         return observe(snapshot)
 
-    # ------------------------------------------------------------------ one second
-    def _second(self) -> None:
-        """One simulation second: the signal clocks, SUMO's step, and the metrics' record."""
-        raw = self._raw
-        signals = [junction.before_second() for junction in self.junctions]
-        self._step()
-        self._time += 1
-
-        for vid in raw.simulation_getDepartedIDList():
-            self._depart[vid] = raw.vehicle_getDeparture(vid)
-        arrived = raw.simulation_getArrivedIDList()
-        travel = sum(self._time - 1 - self._depart.pop(vid) for vid in arrived)  # SUMO: arrival = step start
-        occupied = self._occupied_lanes()
-        if occupied is None:  # read every edge and every signal's lanes
-            edges, queues = self._edges, [junction.after_second() for junction in self.junctions]
-        else:  # only the occupied edges (in SUMO's order), each signal its own occupied lanes
-            edges = [self._edges[k] for k in sorted({self._edge_of[lane] for lane in occupied})]
-            by_signal = [[] for _ in self.junctions]
-            for lane in occupied:
-                if lane in self._signal_of:
-                    by_signal[self._signal_of[lane]].append(lane)
-            queues = [junction.after_second(lanes, occupied) for junction, lanes in zip(self.junctions, by_signal)]
-        self.recorder.second(
-            self._time - self.begin_s,
-            sum(queues),
-            sum(map(raw.edge_getLastStepHaltingNumber, edges)),
-            sum(map(raw.edge_getCO2Emission, edges)),  # an empty edge would add exactly 0
-            raw.simulation_getDepartedNumber(),
-            len(arrived), travel, signals[0] if len(signals) == 1 else " ".join(signals),
-            queues,
-        )
-
-    def _occupied_lanes(self) -> set[str] | None:
-        """The lanes with a vehicle on them when vehicles are fewer than edges (RESCO's maps: most lanes
-        are empty, and an empty one adds exactly 0), else None: read them all. A vehicle is on the lane
-        of its front, as SUMO's lane and edge sums count it."""
-        vehicles = self._raw.vehicle_getIDList()  # (SUMO's count costs as much as the list)
-        if len(vehicles) >= len(self._edges):
-            return None
-        lane_of = self._raw.vehicle_getLaneID
-        occupied = {lane_of(vehicle) for vehicle in vehicles}
-        occupied.discard("")  # (a vehicle off the road, e.g. parked, is on no lane's count either)
-        return occupied
-
-    def _finish(self) -> dict[str, float]:
-        """The episode is over: its metrics."""
-        self.recorder.backlog = len(self._raw.simulation_getPendingVehicles())
-        self.recorder.delay_s = self._delay_s()
-        self._running = False
-        return self.recorder.metrics()
-
-    def _delay_s(self) -> float:
-        """The delay_s metric (tsc_kit.sim.metrics): time loss + insertion delay of every vehicle due."""
-        raw = self._raw
-        stat = lambda key: float(raw.simulation_getParameter("", f"device.tripinfo.{key}"))
-        completed = int(stat("count"))
-        lost = completed * (stat("timeLoss") + stat("departDelay"))
-        running, pending = raw.vehicle_getIDList(), raw.simulation_getPendingVehicles()
-        lost += sum(raw.vehicle_getTimeLoss(v) + raw.vehicle_getDepartDelay(v) for v in running)
-        lost += sum(raw.vehicle_getDepartDelay(v) for v in pending)
-        due = completed + len(running) + len(pending)
-        return lost / due if due else 0.0
-
     def resume(self) -> bool:
-        """Take the simulation back after another one replaced it: this episode again (same seed),
-        its actions replayed to where it was, so snapshots, rewards and metrics are exactly as before
-        (the kit's episodes are deterministic). True if it had to replay, False if nothing was lost."""
-        if sumo.owns(self) or self.episode_seed is None:
+        """Take the simulation back after it was lost (another simulation replaced it in this process with
+        ``isolated=False``, or its process was interrupted): this episode again (same seed), its actions
+        replayed to where it was, so snapshots, rewards and metrics are exactly as before (the kit's
+        episodes are deterministic). True if it had to replay, False if nothing was lost."""
+        if self.episode_seed is None or (self._run is not None and self._run.owns()):
             return False
         actions, seed = list(self.actions), self.episode_seed
         self.reset(seed=seed)
@@ -257,35 +201,57 @@ class SignalSimulation(ScenarioOptions):
             self.step(action)
         return True
 
+    def in_simulation(self, function: Callable, *args):
+        """``function(*args)`` where this env's SUMO runs (its worker process, or this one), e.g. a function
+        that reads libsumo; its result. ``env.in_simulation(lambda: libsumo().vehicle.getIDCount())``."""
+        if self._run is None:
+            raise RuntimeError("no episode has run yet: call env.reset() first.")
+        if not self._run.owns():
+            self._lost()
+        return self._run.call(function, *args)
+
     # ------------------------------------------------------------------ results
     def metrics(self) -> dict[str, float]:
         """The metrics of the episode so far (final once the episode is over)."""
-        recorder = self._recorded()
-        if self._running and sumo.owns(self):
-            recorder.delay_s = self._delay_s()  # so far: over the vehicles due until now
-        return recorder.metrics()
+        return self._recorded().metrics()
 
     def series(self):
         """Per-second curves of the episode so far, a pandas DataFrame (see tsc_kit.sim.metrics)."""
         return self._recorded().series()
 
+    @property
+    def recorder(self) -> EpisodeRecorder | None:
+        """The episode's per-second record (None before the first reset)."""
+        return self._recorded() if self._run is not None or self._record is not None else None
+
     def _recorded(self) -> EpisodeRecorder:
-        if self.recorder is None:
+        if self._record is not None:
+            return self._record
+        if self._run is None:
             raise RuntimeError("no episode has run yet, so there are no metrics: call env.reset() first.")
-        return self.recorder
+        if not self._run.owns():
+            self._lost()
+        return self._run.recorded(self._running)  # so far: the delay over the vehicles due until now
 
     def close(self):
-        sumo.close(owner=self)
+        self._end_run()
         self._running = False
         shutil.rmtree(self._workdir, ignore_errors=True)  # reset() makes it again if needed
 
     def _check_running(self) -> None:
         if not self._running:
             raise RuntimeError("the episode is over (or never started); call env.reset() first.")
-        if not sumo.owns(self):
-            self._running = False
+        if not self._run.owns():
+            self._lost()
+
+    def _lost(self):
+        self._running = False
+        if isinstance(self._run, SumoRun):
             raise sumo.SimulationTakenOver(
                 "this environment's SUMO simulation was replaced: another environment (or this one's "
                 "evaluation or training) started a simulation in this process, and libsumo runs one per "
-                "process. Call env.resume() to replay this episode to where it was, or env.reset().")
-
+                "process (this env has isolated=False). Call env.resume() to replay this episode to where it "
+                "was, or env.reset().")
+        raise sumo.SimulationGone(
+            "this environment's SUMO process has ended (interrupted, or SUMO failed): call env.resume() to "
+            "replay the episode to where it was, or env.reset().")

@@ -3,22 +3,30 @@
 SUMO comes from the eclipse-sumo wheel, which knows its own home (`sumo.SUMO_HOME`): nobody has to
 set SUMO_HOME. libsumo is SUMO linked into this Python process; it is 10-45x faster than TraCI but
 runs only one simulation per process, and a second `start` silently replaces the first. So every
-start goes through :func:`start`, which remembers who owns the running simulation; an environment
-checks :func:`owns` before touching it and raises :class:`SimulationTakenOver` otherwise.
-Introduced in notebook 00.
+start goes through :func:`start`, which remembers who owns the running simulation; a run checks
+:func:`owns` before touching it, and an env in this process (``isolated=False``) raises
+:class:`SimulationTakenOver` otherwise. The kit's envs run each episode in a process of its own
+(:mod:`tsc_kit.sim.worker`); :func:`current` is the simulation started last, in this process or in
+such a worker, which :class:`StepHook` recorders and ``capture_frame()`` reach. Introduced in notebook 00.
 """
 
 from __future__ import annotations
 
 import contextlib
 import os
+import weakref
 from pathlib import Path
 
-_owner: object | None = None  # whoever started the simulation that is running now
+_owner: object | None = None  # whoever started the simulation that is running now in this process
+_current = None  # a weak reference to the simulation started last (here or in a worker process)
 
 
-class SimulationTakenOver(RuntimeError):
-    """Raised by an object whose libsumo simulation was replaced by a newer one."""
+class SimulationGone(RuntimeError):
+    """Raised by an environment whose simulation is no longer there (its process ended, or replaced)."""
+
+
+class SimulationTakenOver(SimulationGone):
+    """Raised by an object whose libsumo simulation (in this process) was replaced by a newer one."""
 
 
 def sumo_home() -> Path:
@@ -78,6 +86,19 @@ def start(args: list[str], owner: object) -> None:
     close()
     ls.start(["sumo", *args])
     _owner = owner
+    track(owner)
+
+
+def track(run) -> None:
+    """`run` (a :class:`~tsc_kit.sim.run.SumoRun` or a worker's) is the simulation started last."""
+    global _current
+    _current = weakref.ref(run)
+
+
+def current():
+    """The simulation started last, if it still runs (None otherwise): what a StepHook attaches to."""
+    run = _current() if _current is not None else None
+    return run if run is not None and run.owns() else None
 
 
 def owns(owner: object) -> bool:
@@ -86,8 +107,11 @@ def owns(owner: object) -> bool:
 
 
 def close(owner: object | None = None) -> None:
-    """Close the running simulation (only if `owner` owns it, when an owner is given)."""
-    global _owner
+    """Close the running simulation of this process (only if `owner` owns it, when an owner is given);
+    without an owner, no simulation is the current one any more."""
+    global _owner, _current
+    if owner is None:
+        _current = None
     if _owner is None or (owner is not None and _owner is not owner):
         return
     _owner = None
@@ -100,19 +124,44 @@ def close(owner: object | None = None) -> None:
 class StepHook:
     """Base of the recorders that run after every simulation second, used as a context manager.
 
-    A subclass writes ``on_step()``; it runs inside SUMO's own step (a libsumo StepListener), so it
-    sees every second inside ``env.step`` without changing the environment. An exception there is
-    kept and raised when the ``with`` block ends: it must not cross into SUMO's C++ step.
+    A subclass writes ``on_step()`` (and, if it needs to, ``on_attach()``, run once when it starts);
+    both run where SUMO runs, inside SUMO's own step (a libsumo StepListener), so the hook sees every
+    second inside ``env.step`` without changing the environment. It attaches to the simulation started
+    last (:func:`current`); the kit's envs run theirs in a process of their own, so the hook travels there
+    (pickled: keep its state plain data) and comes back with what it recorded when the ``with`` block
+    ends. An exception inside it is kept and raised then: it must not cross into SUMO's C++ step.
     """
 
     def on_step(self) -> None:
         raise NotImplementedError
 
+    def on_attach(self) -> None:
+        """Runs once where SUMO runs, when the hook starts (e.g. to record the current second)."""
+
     def __enter__(self):
-        ls = libsumo()
-        if not ls.simulation.isLoaded():
+        run = current()
+        if run is None:
             raise RuntimeError("no SUMO simulation is running; call env.reset() before recording.")
-        hook, self._error = self, None
+        self._error, self._listener, self._run = None, None, None
+        self._key = run.attach(self)
+        self._run = run
+        return self
+
+    def __exit__(self, *exc) -> None:
+        run, self._run = self._run, None
+        there = self
+        with contextlib.suppress(SimulationGone, KeyError):  # the simulation may be gone already
+            there = run.detach(self._key)
+        if there is not self:  # it ran in a worker process: what it recorded there
+            self.__dict__.update({k: v for k, v in vars(there).items() if k != "_run"})
+        if self._error is not None and exc[0] is None:
+            raise RuntimeError(f"{type(self).__name__} failed during a simulation step: {self._error}") \
+                from self._error
+
+    # where SUMO runs (tsc_kit.sim.run.SumoRun.attach / detach)
+    def _install(self) -> None:
+        ls = libsumo()
+        hook = self
 
         class _Listener(ls.StepListener):
             def step(self, t):
@@ -122,14 +171,17 @@ class StepHook:
                     hook._error = hook._error or error
                 return True
 
+        try:
+            self.on_attach()
+        except BaseException as error:
+            self._error = error
         self._listener = _Listener()
         self._listener_id = ls.addStepListener(self._listener)
-        return self
 
-    def __exit__(self, *exc) -> None:
+    def _uninstall(self) -> None:
         with contextlib.suppress(Exception):  # the simulation may be gone already
             libsumo().removeStepListener(self._listener_id)
         self._listener = None
-        if self._error is not None and exc[0] is None:
-            raise RuntimeError(f"{type(self).__name__} failed during a simulation step: {self._error}") \
-                from self._error
+
+    def __getstate__(self):
+        return {k: v for k, v in vars(self).items() if k not in ("_run", "_listener")}
