@@ -61,11 +61,11 @@ def lesson00_python_check() -> str:
     return f"AssertionError: {message.group(1)}"
 
 
-def taken_over():
-    first, second = tsc_kit.make_env(episode_s=50), tsc_kit.make_env(episode_s=50)
-    first.reset(seed=0)
-    second.reset(seed=0)
-    first.step(0)
+def interrupted():
+    env = tsc_kit.make_env(episode_s=50)
+    env.reset(seed=0)
+    env._run._end(kill=True)  # what an interrupt during a step does to the env's SUMO process
+    env.step(0)
 
 
 def step(env_options, action=0):
@@ -105,7 +105,7 @@ def messages(tmp_path_factory):
     net, routes = PROTECTED_LEFT / "protected_left.net.xml", PROTECTED_LEFT / "protected_left.rou.xml"
     triggers = {
         "00 python": lambda: lesson00_python_check(),
-        "00 taken over": lambda: raised(taken_over),
+        "00 interrupted": lambda: raised(interrupted),
         "00 out of order": lambda: raised(lambda: exec("frames", {})),
         "01 step before reset": lambda: raised(lambda: tsc_kit.make_env().step(0)),
         "01 action": lambda: raised(lambda: step({}, action=2)),
