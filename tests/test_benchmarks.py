@@ -34,8 +34,14 @@ def test_profile_engine_splits_an_episode():
 
 @pytest.mark.slow
 def test_check_repeat_counts_the_outcomes():
-    out = run("check_repeat.py", "--map", "ingolstadt1", "--starts", "2")
-    assert "counts:" in out and "ingolstadt1" in out, out
+    out = run("check_repeat.py", "--map", "cologne1", "--starts", "3")
+    assert "counts" in out and "cologne1" in out and "every start equal" in out, out
+
+
+@pytest.mark.slow
+def test_bench_isolation_prints_both_ways_and_the_peer():
+    out = run("bench_isolation.py", "--repeats", "1", "--rows", "intersection")
+    assert "isolated / in this process" in out and "per decision" in out and "nan" not in out, out
 
 
 @pytest.mark.slow

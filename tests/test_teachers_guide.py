@@ -19,7 +19,7 @@ from tsc_kit.studies import experiments, regimes, shipped
 
 ROOT = Path(__file__).resolve().parent.parent
 GUIDE = ROOT / "notebooks" / "README.md"
-OPENING = re.compile(r"`([A-Z]\w*(?:Error|Exception|TakenOver)): ")
+OPENING = re.compile(r"`([A-Z]\w*(?:Error|Exception|TakenOver|Gone)): ")
 
 
 def quotes(text: str) -> list[str]:

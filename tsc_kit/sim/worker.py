@@ -149,6 +149,25 @@ def _zygote() -> _Zygote:
     return _the_zygote
 
 
+def in_clean_process(function, *args):
+    """``function(*args)`` in a fresh child of the zygote, where SUMO never ran before; its result."""
+    process = SimulationProcess(_Caller())
+    try:
+        return process.call(function, *args)
+    finally:
+        process.close()
+
+
+class _Caller:
+    """What :func:`in_clean_process` runs: only calls."""
+
+    def call(self, function, *args):
+        return function(*args)
+
+    def close(self) -> None:
+        pass
+
+
 def warm_up() -> None:
     """Start this process's zygote now, if it is not running (it imports the kit, ~1.5 s, meanwhile)."""
     _zygote()
