@@ -68,14 +68,22 @@ def _digest(*arrays) -> str:
     return h.hexdigest()[:24]
 
 
+# the Snapshot's fields and the rewards the stored baseline was recorded with (later ones, e.g. RESCO's
+# resco_seen, resco_wait and resco-wait, have their own tests: tests/test_resco_recipe.py)
+RECORDED_FIELDS = ("time_s", "green", "n_green", "green_time_s", "min_green_ok", "lane_capacity", "out_vehicles",
+                   "out_halting", "veh_lane", "speed", "mass", "waiting", "veh_type", "veh_id", "out_capacity",
+                   "lane_co2_g")
+RECORDED_REWARDS = ("momentum", "speed", "waiting", "queue", "diff-waiting", "pressure", "co2")
+
+
 def _snapshots_digest(snapshots) -> str:
-    """Every field of every snapshot, its observation and every reward of the kit on it."""
+    """Every recorded field of every snapshot, its observation and every recorded reward of the kit on it."""
     parts = []
     for before, now in zip([None, *snapshots[:-1]], snapshots):
         parts += [np.asarray(getattr(now, f)) if isinstance(getattr(now, f), np.ndarray) else getattr(now, f)
-                  for f in now.__dataclass_fields__]
+                  for f in RECORDED_FIELDS]
         parts.append(observe(now))
-        parts += [float(fn(now, before)) for name, fn in REWARDS.items()
+        parts += [float(REWARDS[name](now, before)) for name in RECORDED_REWARDS
                   if before is not None or name != "diff-waiting"]
     return _digest(*parts)
 

@@ -20,7 +20,7 @@ import gymnasium as gym
 from .options import OPTION_KEYWORDS, SimOptions, check_keywords, sim_options
 from .sim.scenario import NET_FILE, Intersection
 from .sim.simulation import TRAIN_SEEDS_BELOW, SignalSimulation
-from .state import observation_space
+from .state import OBSERVATIONS, observation_space
 
 EVAL_SEEDS = tuple(range(TRAIN_SEEDS_BELOW, TRAIN_SEEDS_BELOW + 10))  # disjoint from training
 
@@ -29,7 +29,8 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
     """One signalised intersection in SUMO (libsumo) as a gymnasium environment.
 
     Observation: [green phase one-hot, min-green flag, density per incoming lane, queue per
-    incoming lane], all in [0, 1] (see :func:`tsc_kit.state.observe`). Action: the green phase to
+    incoming lane], all in [0, 1] (see :func:`tsc_kit.state.observe`); with ``observation="resco"``,
+    RESCO's state (:func:`tsc_kit.state.observe_resco`). Action: the green phase to
     run for the next ``delta_t`` seconds. Reward: a name of :data:`tsc_kit.REWARDS` or a callable.
     After each step ``env.snapshots`` holds the episode's Snapshots (the reset one first) and, at
     the end, ``info`` holds the episode metrics; ``env.series()`` gives per-second curves.
@@ -49,7 +50,7 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
         self.junction = self.junctions[0]
         self.intersection, self.clock = self.scene, self.junction.clock
         self.action_space = gym.spaces.Discrete(len(self.intersection.greens))
-        self.observation_space = observation_space(self.intersection)
+        self.observation_space = observation_space(self.intersection, self.options.observation)
 
     # the episode so far, the engine's record of the one junction: its Snapshots (the reset one first), rewards
     snapshots = property(lambda self: self._snapshots[0])
@@ -61,6 +62,9 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
         super().reset(seed=seed)
         (obs,), (info,) = self._start(seed, self.np_random)
         return obs, info
+
+    def _observe(self, k: int, snapshot):
+        return OBSERVATIONS[self.options.observation](snapshot)  # the kit's (observe) unless told
 
     def step(self, action):
         self._check_running()

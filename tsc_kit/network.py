@@ -30,7 +30,7 @@ from .env import ENV_KEYWORDS, NETWORK_KEYWORDS
 from .options import SimOptions, check_keywords, sim_options
 from .sim.scenario import NETS, Network, read_net
 from .sim.simulation import ScenarioOptions, SignalSimulation
-from .state import Snapshot, observation_space, observe
+from .state import OBSERVATIONS, Snapshot, observation_space
 
 NETWORKS = {name: NETS[name] / f"{name}.net.xml" for name in ("arterial3", "grid2x2")}  # the shipped networks
 
@@ -88,14 +88,15 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
         self.agents: list[str] = []
         self.render_mode = None
         self.by_agent = dict(zip(self.possible_agents, self.junctions))
-        self._observation_spaces = {a: observation_space(j.intersection) for a, j in self.by_agent.items()}
+        self._observation_spaces = {a: observation_space(j.intersection, self.options.observation)
+                                    for a, j in self.by_agent.items()}
         self._action_spaces = {a: gym.spaces.Discrete(len(j.intersection.greens)) for a, j in self.by_agent.items()}
         self.greens = {a: s.n for a, s in self._action_spaces.items()}  # each signal's own number of greens
         self.shared_spaces = bool(shared_spaces)
         if self.shared_spaces:  # one space for all: padded observations + the signal's one-hot, the most greens
             size = max(s.shape[0] for s in self._observation_spaces.values()) + len(self.by_agent)
-            most = max(self.greens.values())
-            self._observation_spaces = dict.fromkeys(self.by_agent, gym.spaces.Box(0.0, 1.0, (size,), np.float32))
+            most, high = max(self.greens.values()), max(s.high.max() for s in self._observation_spaces.values())
+            self._observation_spaces = dict.fromkeys(self.by_agent, gym.spaces.Box(0.0, high, (size,), np.float32))
             self._action_spaces = dict.fromkeys(self.by_agent, gym.spaces.Discrete(most))
         self._rng = np.random.default_rng()
 
@@ -105,7 +106,7 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
 
     def _observe(self, k: int, snapshot: Snapshot) -> np.ndarray:
         """Signal k's observation; with shared spaces zero-padded, ending with the signal's one-hot."""
-        obs = observe(snapshot)
+        obs = OBSERVATIONS[self.options.observation](snapshot)
         if not self.shared_spaces:
             return obs
         shared = np.zeros(self._observation_spaces[self.possible_agents[k]].shape, np.float32)

@@ -4,7 +4,8 @@
 (``net_file``, ``route_file``, ``sumocfg``, ``begin_s``), the timing rules (``delta_t`` ...
 ``episode_s``, checked by :class:`~tsc_kit.timing.Timing`), the kit's demand (``demand_ranges``,
 ``demand_scale``), who runs the signal (``tls_program``), the sensing (``penetration_rate``,
-``sensing_range_m``) and extra ``sumo_args``. Its fields are the keywords of :func:`tsc_kit.make_env`
+``sensing_range_m``), extra ``sumo_args`` and what the agent observes (``observation``: the kit's state
+or RESCO's, :data:`tsc_kit.state.OBSERVATIONS`). Its fields are the keywords of :func:`tsc_kit.make_env`
 and :func:`tsc_kit.make_network_env` after ``reward``, ``traffic`` and ``seed``
 (``tsc_kit.env.EPISODE_KEYWORDS``), and an unknown keyword's did-you-mean comes from them. What needs
 a file read (the .sumocfg, the net, the route files against its edges) is checked by the engine
@@ -22,6 +23,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
+from .state import OBSERVATIONS
 from .timing import Timing
 
 TIMING_FIELDS = tuple(f.name for f in fields(Timing))  # delta_t, yellow_s, min_green_s, max_green_s, episode_s
@@ -50,6 +52,7 @@ class SimOptions:
     sensing_range_m: float | None = None
     demand_scale: float = 1.0
     sumo_args: tuple[str, ...] = ()
+    observation: str = "kit"
 
     def __post_init__(self):
         timing = Timing(*(getattr(self, name) for name in TIMING_FIELDS))
@@ -75,6 +78,9 @@ class SimOptions:
                              "number > 0 (1: the kit's demand, 1.6: 60 % more).")
         object.__setattr__(self, "demand_scale", float(scale))
         object.__setattr__(self, "sumo_args", tuple(self.sumo_args))
+        if not isinstance(self.observation, str) or self.observation not in OBSERVATIONS:
+            raise ValueError(f"observation={self.observation!r}: choose one of {list(OBSERVATIONS)} ('kit': the "
+                             "paper's state, tsc_kit.observe; 'resco': RESCO's drq_norm, tsc_kit.state.observe_resco).")
 
     @property
     def timing(self) -> Timing:

@@ -68,6 +68,21 @@ def co2(now: Snapshot, before: Snapshot | None = None) -> float:
     return -now.co2_g
 
 
+RESCO_WAIT_SCALE = 224.0  # RESCO's wait_norm: the total wait in s / 224, clipped to [-4, 4]
+
+
+def resco_wait(now: Snapshot, before: Snapshot | None = None) -> float:
+    """RESCO's ``wait_norm`` (its IDQN's and IPPO's reward): r_t = clip(-sum_i wait_i / 224, -4, 4), float32.
+
+    wait_i is the time vehicle i has waited *at this signal* (``now.resco_wait``, RESCO's count): from its
+    first stop within 200 m of the stop line on an incoming lane, growing by each step's length while it
+    stays there (moving or not), gone when it leaves. Unlike :func:`waiting` (SUMO's accumulated waiting,
+    carried from upstream signals), nothing comes from elsewhere, and it saturates at -4 (896 s waited).
+    """
+    total = float(now.resco_wait.sum())
+    return float(np.float32(np.clip(-total / RESCO_WAIT_SCALE, -4.0, 4.0)))  # RESCO casts to float32
+
+
 def pressure(now: Snapshot, before: Snapshot | None = None) -> float:
     """PressLight: r_t = -|vehicles on incoming lanes - vehicles on outgoing lanes|."""
     return -abs(float(len(now.speed)) - float(now.out_vehicles.sum()))
@@ -81,21 +96,24 @@ REWARDS: dict[str, Reward] = {
     "diff-waiting": diff_waiting,
     "pressure": pressure,
     "co2": co2,
+    "resco-wait": resco_wait,
 }
 
 
-ALIASES = {"mbrf": "momentum"}  # the paper's own name of the momentum reward
+ALIASES = {"mbrf": "momentum", "wait-norm": "resco-wait"}  # the paper's and RESCO's own names
 
 
 def reward_key(name: str) -> str:
-    """The name of :data:`REWARDS` that `name` means: any case, ``_`` for ``-``, ``"MBRF"`` for the momentum."""
+    """The name of :data:`REWARDS` that `name` means: any case, ``_`` for ``-``, ``"MBRF"`` for the momentum,
+    ``"wait_norm"`` (RESCO's name) for ``"resco-wait"``."""
     key = name.strip().lower().replace("_", "-")
     key = ALIASES.get(key, key)
     if key not in REWARDS:
         close = difflib.get_close_matches(key, [*REWARDS, *ALIASES], n=1)
         hint = f"did you mean {ALIASES.get(close[0], close[0])!r}? " if close else ""
         raise ValueError(f"unknown reward {name!r}; {hint}choose one of {sorted(REWARDS)} (or 'MBRF', the "
-                         "paper's name of the momentum), or pass a function f(now, before) -> float.")
+                         "paper's name of the momentum, 'wait_norm' RESCO's of resco-wait), or pass a function "
+                         "f(now, before) -> float.")
     return key
 
 

@@ -14,6 +14,7 @@ import gymnasium as gym
 import numpy as np
 
 HALTING_SPEED = 0.1  # m/s; below it a vehicle counts as halting (SUMO's threshold)
+RESCO_RANGE_M = 200.0  # RESCO's detectors' reach from the stop line (its agents' max_distance)
 
 
 @dataclass(frozen=True)
@@ -38,6 +39,11 @@ class Snapshot:
     out_capacity: np.ndarray = field(default_factory=lambda: np.zeros(0))
     lane_co2_g: np.ndarray = field(default_factory=lambda: np.zeros(0))  # CO2 emitted on each incoming lane
     # during the step that ended here, in grams (SUMO's per-lane emission sums, second by second)
+    # RESCO's view of each vehicle (resco_reward, observe_resco); empty: every vehicle seen, none has waited
+    resco_seen: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))  # on the incoming lane itself,
+    # within RESCO_RANGE_M of the stop line (RESCO's detectors; a lane before a short one is not seen)
+    resco_wait: np.ndarray = field(default_factory=lambda: np.zeros(0))  # s waited at this signal (RESCO's
+    # count): from the vehicle's first stop while seen, + each step's length since; 0 when unseen or not stopped
 
     @property
     def co2_g(self) -> float:
@@ -89,10 +95,55 @@ def observe(snapshot: Snapshot) -> np.ndarray:
     return obs
 
 
-def observation_space(intersection) -> gym.spaces.Box:
-    """The space of :func:`observe`'s observations at `intersection` (a :class:`tsc_kit.Intersection`; both
-    environments build theirs here)."""
+RESCO_SCALE = 28.0  # RESCO's drq_norm: counts and waits per lane / 28, speeds / 20 / 28
+RESCO_SPEED = 20.0  # m/s
+
+
+def observe_resco(snapshot: Snapshot) -> np.ndarray:
+    """RESCO's state ``drq_norm`` (its IDQN's and IPPO's, ``resco_benchmark/states.py``), option
+    ``observation="resco"``: [green one-hot, then per incoming lane: approaching / 28, total wait / 28,
+    queue / 28, sum of speeds / 20 / 28], over the vehicles RESCO's detectors see (``resco_seen``).
+
+    As RESCO counts them: a vehicle that has waited at this signal (``resco_wait`` > 0, RESCO's queue)
+    adds its wait to the lane's total; one that has not is approaching, moving or not. Not bounded above.
+    The one difference is the phase: RESCO sets a 1 in the first column of lane i when i is the phase's
+    index (a one-hot over the lanes, lost when a signal has more greens than lanes); the kit gives the
+    same one-hot over the greens, once, before the lanes.
+    """
+    n_green, n_lanes, n = snapshot.n_green, snapshot.n_lanes, len(snapshot.speed)
+    seen = _per_vehicle(snapshot, "resco_seen", np.ones(n, bool))
+    wait = _per_vehicle(snapshot, "resco_wait", np.zeros(n))
+    lane, stopped = snapshot.veh_lane[seen], wait[seen] > 0
+    lanes = np.stack([np.bincount(lane[~stopped], minlength=n_lanes),  # approaching
+                      np.bincount(lane, wait[seen], minlength=n_lanes),  # total wait, s
+                      np.bincount(lane[stopped], minlength=n_lanes),  # queue
+                      np.bincount(lane, snapshot.speed[seen] / RESCO_SPEED, minlength=n_lanes)], axis=1)
+    obs = np.zeros(n_green + 4 * n_lanes, np.float32)
+    obs[snapshot.green] = 1.0
+    obs[n_green:] = (lanes / RESCO_SCALE).reshape(-1)  # lane by lane
+    return obs
+
+
+def _per_vehicle(snapshot: Snapshot, name: str, default: np.ndarray) -> np.ndarray:
+    """Field `name` of `snapshot`, one value per vehicle (`default` when left empty, as in hand-built ones)."""
+    values = getattr(snapshot, name)
+    if len(values) == len(snapshot.speed):
+        return values
+    if len(values) == 0:
+        return default
+    raise ValueError(f"Snapshot.{name} has {len(values)} values for {len(snapshot.speed)} vehicles: give one "
+                     "per vehicle (in the order of speed), or leave it empty.")
+
+
+OBSERVATIONS = {"kit": observe, "resco": observe_resco}  # SimOptions(observation=...) -> what the agent sees
+
+
+def observation_space(intersection, observation: str = "kit") -> gym.spaces.Box:
+    """The space of the observations named `observation` (:data:`OBSERVATIONS`) at `intersection` (a
+    :class:`tsc_kit.Intersection`; both environments build theirs here)."""
     n_green, n_lanes = len(intersection.greens), len(intersection.in_lanes)
+    if observation == "resco":
+        return gym.spaces.Box(0.0, np.inf, (n_green + 4 * n_lanes,), np.float32)
     return gym.spaces.Box(0.0, 1.0, (n_green + 1 + 2 * n_lanes,), np.float32)
 
 

@@ -5,7 +5,9 @@ greens) to the live simulation. Every second it tells SUMO the state its
 :class:`~tsc_kit.timing.SignalClock` shows (or follows SUMO's own program) and adds up the CO2 on
 its incoming lanes; at every decision it reads the :class:`~tsc_kit.state.Snapshot` the policy and
 the reward see: the vehicles on each incoming lane and, where that lane is short, on the lanes before
-it up to 200 m from the stop line (:func:`tsc_kit.sim.scenario.approach_lanes`). The single environment
+it up to 200 m from the stop line (:func:`tsc_kit.sim.scenario.approach_lanes`), and RESCO's view of
+them (:meth:`Junction._resco`: which ones its detectors see, and how long each has waited at this
+signal, a count it keeps per vehicle for the episode). The single environment
 has one junction, a network one per signal; both run the same code. What the signal senses
 (``penetration_rate``, ``sensing_range_m``) shapes the Snapshot, never the metrics. Introduced in
 notebook 06 (sensing) and notebook 08 (networks).
@@ -17,7 +19,7 @@ import zlib
 
 import numpy as np
 
-from ..state import HALTING_SPEED, Snapshot
+from ..state import HALTING_SPEED, RESCO_RANGE_M, Snapshot
 from ..timing import SignalClock, Timing
 from .scenario import CAR_SPACE_M, Intersection
 
@@ -48,6 +50,10 @@ class Junction:
         self._equipped: dict[str, bool] = {}
         self._type_mass: dict[str, tuple[str, float]] = {}  # a vehicle's type and mass, read once
         self._lane_co2_mg = [0.0] * len(self.intersection.in_lanes)  # during the current step
+        self._resco_waits: dict[str, float] = {}  # RESCO's wait at this signal of each vehicle that has stopped
+        self._resco_time = 0.0  # when they were counted
+        self._long_lanes = {lane: length for lane in self.intersection.in_lanes  # beyond RESCO's reach
+                            if (length := raw.lane_getLength(lane)) > RESCO_RANGE_M}
 
     def request(self, action: int) -> bool:
         """The green wanted for the next step; True if refused (min green). SUMO's program ignores it."""
@@ -86,15 +92,19 @@ class Junction:
     def snapshot(self, time_s: float) -> Snapshot:
         """What the signal senses now (episode time `time_s`); the step's CO2 count starts again."""
         raw, x, occupied = self._raw, self.intersection, self._occupied  # a lane seen empty holds no vehicle
-        ids, lanes = [], []
+        ids, lanes, resco_seen = [], [], []
         for k, lane in enumerate(x.in_lanes):
             on_lane = self._seen(raw.lane_getLastStepVehicleIDs(lane), lane, from_end=True) \
                 if occupied is None or lane in occupied else []
+            sees = self._resco_sees(on_lane, lane)
             for before, offset in x.approaches[k] if x.approaches else ():  # a short lane's approach
                 if occupied is None or before in occupied:
                     on_lane += self._seen(raw.lane_getLastStepVehicleIDs(before), before, True, offset)
+            resco_seen += sees + [False] * (len(on_lane) - len(sees))  # RESCO sees the incoming lane only
             ids.extend(on_lane)
             lanes.extend([k] * len(on_lane))
+        speed = np.array([raw.vehicle_getSpeed(i) for i in ids], dtype=float)
+        resco_seen = np.array(resco_seen, dtype=bool)
         if self._full_sensing:
             out_vehicles = self._out_counts(raw.lane_getLastStepVehicleNumber)
             out_halting = self._out_counts(raw.lane_getLastStepHaltingNumber)
@@ -117,14 +127,41 @@ class Junction:
             out_vehicles=out_vehicles,
             out_halting=out_halting,
             veh_lane=np.array(lanes, dtype=int),
-            speed=np.array([raw.vehicle_getSpeed(i) for i in ids], dtype=float),
+            speed=speed,
             mass=np.array([type_mass[i][1] for i in ids], dtype=float),
             waiting=np.array([raw.vehicle_getAccumulatedWaitingTime(i) for i in ids], dtype=float),
             veh_type=tuple(type_mass[i][0] for i in ids),
             veh_id=tuple(ids),
             out_capacity=self._capacity(x.out_capacity),
             lane_co2_g=self._step_co2_g(),
+            resco_seen=resco_seen,
+            resco_wait=self._resco(time_s, ids, resco_seen, speed),
         )
+
+    def _resco_sees(self, ids: list[str], lane: str) -> list[bool]:
+        """Which vehicles of `ids` (on incoming `lane`) RESCO's detectors see: those within 200 m of the stop
+        line (``Signal.get_vehicles``; its distance to the next signal is the lane's length minus the position)."""
+        length = self._long_lanes.get(lane)
+        if length is None:  # a lane of 200 m or less: all of it
+            return [True] * len(ids)
+        return [length - self._raw.vehicle_getLanePosition(i) <= RESCO_RANGE_M for i in ids]
+
+    def _resco(self, time_s: float, ids: list[str], seen: np.ndarray, speed: np.ndarray) -> np.ndarray:
+        """Each vehicle's wait at this signal as RESCO counts it (``Signal.observe`` in its
+        ``traffic_signal.py``), at each decision: a seen vehicle already counted adds the step's length
+        (moving or not); one not yet counted starts at SUMO's waiting time (its current stop) if it has
+        one; a vehicle no longer seen is forgotten (it left; back later, it starts again). 0 for the rest."""
+        step_s, self._resco_time = time_s - self._resco_time, time_s
+        before, waits = self._resco_waits, {}
+        for vid, is_seen, v in zip(ids, seen, speed):
+            if not is_seen:
+                continue
+            if vid in before:
+                waits[vid] = before[vid] + step_s
+            elif v <= HALTING_SPEED and (wait := self._raw.vehicle_getWaitingTime(vid)) > 0:  # SUMO counts
+                waits[vid] = wait  # waiting only at <= 0.1 m/s, so a faster vehicle needs no read
+        self._resco_waits = waits
+        return np.array([waits.get(vid, 0.0) for vid in ids], dtype=float)
 
     def _out_counts(self, read) -> np.ndarray:
         """`read` (SUMO's vehicle or halting count) of every outgoing lane; 0 on one seen empty."""
