@@ -3,7 +3,8 @@
 :func:`make_network_env` takes a shipped network (``net="arterial3"``, ``"grid2x2"``) or a user's
 (``net_file=``, ``route_file=``, ``sumocfg=``, ``begin_s=``) with any number of signals. The
 agents are the traffic-light ids. Each agent sees, does and earns what the single environment
-would on its own intersection: a :class:`~tsc_kit.state.Snapshot` per signal, the same observation,
+would on its own intersection: a :class:`~tsc_kit.state.Snapshot` per signal, the same observation
+(the kit's or, with ``observation="resco"``, RESCO's),
 the same rewards, the same timing rules (one :class:`~tsc_kit.timing.SignalClock` per signal) and
 the same options (timings, demand, mixes, ``penetration_rate``, ``sensing_range_m``). Both
 environments run on one engine, :class:`tsc_kit.sim.simulation.SignalSimulation`, whose decision step this

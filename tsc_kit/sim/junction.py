@@ -140,7 +140,8 @@ class Junction:
 
     def _resco_sees(self, ids: list[str], lane: str) -> list[bool]:
         """Which vehicles of `ids` (on incoming `lane`) RESCO's detectors see: those within 200 m of the stop
-        line (``Signal.get_vehicles``; its distance to the next signal is the lane's length minus the position)."""
+        line (``Signal.get_vehicles``; its distance to the next signal is the lane's length minus the position).
+        One difference: RESCO misses a vehicle whose route ends on the lane (no next signal); the kit sees it."""
         length = self._long_lanes.get(lane)
         if length is None:  # a lane of 200 m or less: all of it
             return [True] * len(ids)

@@ -28,6 +28,17 @@ Settings, from RESCO's ``resco_benchmark/config/map_config.py`` (and where the k
   maximum, so it is 120 s (the longest of RESCO's later max-green sweep). Choice of the kit.
 * the demand is the map's own route file (RESCO's), so there is no traffic mix to choose; the
   evaluation seed is SUMO's random seed (insertion and driver imperfection).
+* grid4x4 and arterial4x4: RESCO trains run r of an episode on ``<map>_<r>.rou.xml``, one route file per
+  episode from its ``grid4x4.zip`` (``multi_signal.py``, ``reset``); sumo-rl ships only the first,
+  ``grid4x4_1.rou.xml`` (and ``arterial4x4_1.rou.xml``), so the kit trains and evaluates on that one.
+
+RESCO's recipe, its IDQN's and IPPO's (``config/agent_config.py``): the reward ``wait_norm``
+(``reward="resco-wait"``, :func:`tsc_kit.rewards.resco_wait`) and the state ``drq_norm``
+(``observation="resco"``, :func:`tsc_kit.state.observe_resco`), over the vehicles its detectors see
+(``Snapshot.resco_seen``: the incoming lane itself, 200 m from the stop line) with its count of their
+wait at this signal (``Snapshot.resco_wait``)::
+
+    env = tsc_kit.make_env(**tsc_kit.resco_scenario("cologne1"), reward="resco-wait", observation="resco")
 """
 
 from __future__ import annotations
