@@ -112,8 +112,8 @@ def reward_key(name: str) -> str:
         close = difflib.get_close_matches(key, [*REWARDS, *ALIASES], n=1)
         hint = f"did you mean {ALIASES.get(close[0], close[0])!r}? " if close else ""
         raise ValueError(f"unknown reward {name!r}; {hint}choose one of {sorted(REWARDS)} (or 'MBRF', the "
-                         "paper's name of the momentum, 'wait_norm' RESCO's of resco-wait), or pass a function "
-                         "f(now, before) -> float.")
+                         "paper's name of the momentum; 'wait_norm', RESCO's name of resco-wait), or pass a "
+                         "function f(now, before) -> float.")
     return key
 
 
