@@ -1,15 +1,16 @@
 """The engine's bit-identical baseline: every metric, curve, snapshot and reward of a set of episodes.
 
     python tests/engine_baseline.py --write   # record tests/data/engine_baseline.json (once, before a change)
+    python tests/engine_baseline.py --add     # record only the cases added to CASES since
     python tests/engine_baseline.py           # compare the engine now with it
 
 Every case is a deterministic episode (controllers, fixed action sequences, saved checkpoints), so it repeats exactly on
 any machine: each controller on both mixes, the networks, sensing, RESCO route files, every reward.
 A fingerprint holds the episode's metrics as exact floats and a SHA-256 of its per-second series and
 of every signal's snapshots, observations and rewards. tests/test_engine_baseline.py keeps it.
-RESCO's cologne1 is left out: SUMO itself runs it differently now and then within one process (plain
-libsumo stepping, no kit code, gives a different time loss in about one run of five; the sumo binary
-does not), so it cannot be a bit-identical baseline.
+RESCO's cologne1 comes last, after every other episode in the same process: libsumo in one process ran it
+differently now and then (benchmarks/check_repeat.py); every episode's SUMO now runs in a clean process
+(tsc_kit.sim.worker), so it repeats like every other case.
 """
 
 from __future__ import annotations
@@ -58,6 +59,11 @@ CASES = {
                                 "heterogeneous", {}),
     "checkpoint/idqn-waiting-grid4x4": (RESULTS / "resco/checkpoints/grid4x4/idqn-waiting_seed0", None,
                                         {"resco": "grid4x4", "episode_s": 300}),
+    # last: after every other episode of this process (its SUMO used to keep state between simulations)
+    "max-pressure/cologne1": ("max-pressure", None, {"resco": "cologne1"}),
+    "static/cologne1": ("static", None, {"resco": "cologne1"}),
+    "checkpoint/dqn-momentum-cologne1": (RESULTS / "resco/checkpoints/cologne1/dqn-momentum_seed0.zip", None,
+                                         {"resco": "cologne1", "episode_s": 1800}),
 }
 
 
@@ -114,6 +120,12 @@ def record(names=None) -> dict:
 
 
 def main() -> int:
+    if "--add" in sys.argv:  # record only the cases the stored baseline lacks (a new case, never a changed one)
+        stored = json.loads(BASELINE.read_text())
+        stored.update(record([name for name in CASES if name not in stored]))
+        BASELINE.write_text(json.dumps(stored, indent=1, sort_keys=True) + "\n")
+        print(f"{BASELINE}: {len(stored)} cases")
+        return 0
     if "--write" in sys.argv:
         BASELINE.parent.mkdir(exist_ok=True)
         BASELINE.write_text(json.dumps(record(), indent=1, sort_keys=True) + "\n")
