@@ -3,7 +3,8 @@
 :func:`make_network_env` takes a shipped network (``net="arterial3"``, ``"grid2x2"``) or a user's
 (``net_file=``, ``route_file=``, ``sumocfg=``, ``begin_s=``) with any number of signals. The
 agents are the traffic-light ids. Each agent sees, does and earns what the single environment
-would on its own intersection: a :class:`~tsc_kit.state.Snapshot` per signal, the same observation,
+would on its own intersection: a :class:`~tsc_kit.state.Snapshot` per signal, the same observation
+(the kit's or, with ``observation="resco"``, RESCO's),
 the same rewards, the same timing rules (one :class:`~tsc_kit.timing.SignalClock` per signal) and
 the same options (timings, demand, mixes, ``penetration_rate``, ``sensing_range_m``). Both
 environments run on one engine, :class:`tsc_kit.sim.simulation.SignalSimulation`, whose decision step this
@@ -30,7 +31,7 @@ from .env import ENV_KEYWORDS, NETWORK_KEYWORDS
 from .options import SimOptions, check_keywords, sim_options
 from .sim.scenario import NETS, Network, read_net
 from .sim.simulation import ScenarioOptions, SignalSimulation
-from .state import Snapshot, observation_space, observe
+from .state import OBSERVATIONS, Snapshot, observation_space
 
 NETWORKS = {name: NETS[name] / f"{name}.net.xml" for name in ("arterial3", "grid2x2")}  # the shipped networks
 
@@ -88,14 +89,15 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
         self.agents: list[str] = []
         self.render_mode = None
         self.by_agent = dict(zip(self.possible_agents, self.junctions))
-        self._observation_spaces = {a: observation_space(j.intersection) for a, j in self.by_agent.items()}
+        self._observation_spaces = {a: observation_space(j.intersection, self.options.observation)
+                                    for a, j in self.by_agent.items()}
         self._action_spaces = {a: gym.spaces.Discrete(len(j.intersection.greens)) for a, j in self.by_agent.items()}
         self.greens = {a: s.n for a, s in self._action_spaces.items()}  # each signal's own number of greens
         self.shared_spaces = bool(shared_spaces)
         if self.shared_spaces:  # one space for all: padded observations + the signal's one-hot, the most greens
             size = max(s.shape[0] for s in self._observation_spaces.values()) + len(self.by_agent)
-            most = max(self.greens.values())
-            self._observation_spaces = dict.fromkeys(self.by_agent, gym.spaces.Box(0.0, 1.0, (size,), np.float32))
+            most, high = max(self.greens.values()), max(s.high.max() for s in self._observation_spaces.values())
+            self._observation_spaces = dict.fromkeys(self.by_agent, gym.spaces.Box(0.0, high, (size,), np.float32))
             self._action_spaces = dict.fromkeys(self.by_agent, gym.spaces.Discrete(most))
         self._rng = np.random.default_rng()
 
@@ -105,7 +107,7 @@ class NetworkEnv(SignalSimulation, ParallelEnv):
 
     def _observe(self, k: int, snapshot: Snapshot) -> np.ndarray:
         """Signal k's observation; with shared spaces zero-padded, ending with the signal's one-hot."""
-        obs = observe(snapshot)
+        obs = OBSERVATIONS[self.options.observation](snapshot)
         if not self.shared_spaces:
             return obs
         shared = np.zeros(self._observation_spaces[self.possible_agents[k]].shape, np.float32)
