@@ -14,6 +14,8 @@ import numpy as np
 import pytest
 
 import tsc_kit
+from tsc_kit.env_factory import policy_env
+from tsc_kit.policies import as_policy
 from tsc_kit.sim import sumo
 from tsc_kit.sim.paths import SHIPPED_RESCO
 from tsc_kit.sim.resco_maps import MAPS
@@ -23,8 +25,8 @@ SEED = tsc_kit.EVAL_SEEDS[1]
 
 def _episode(policy, options, seed=SEED):
     """Every metric and per-second curve of one episode, as exact values."""
-    pol = tsc_kit.episode.as_policy(policy)
-    with tsc_kit.episode.policy_env(pol, **options) as env:
+    pol = as_policy(policy)
+    with policy_env(pol, **options) as env:
         info = tsc_kit.run_episode(env, pol, seed=seed)
         series = env.series()
     return {"metrics": {k: repr(float(info[k])) for k in tsc_kit.METRICS},

@@ -52,10 +52,12 @@ def check_pipeline(checkpoint_every: int, curve_seeds: Sequence[int], validation
         raise ValueError(f"checkpoint_every={checkpoint_every}: give a positive number of training episodes.")
     if validation_metric not in METRICS:
         raise ValueError(f"unknown validation_metric {validation_metric!r}; choose one of {list(METRICS)}.")
-    bad = sorted(set(map(int, validation_seeds)) & {*EVAL_SEEDS, *map(int, curve_seeds)})
+    # the curve may be drawn on the validation demands themselves (the same episodes, once); never on test ones
+    curve_only = set(map(int, curve_seeds)) - set(map(int, validation_seeds))
+    bad = sorted(set(map(int, validation_seeds)) & {*EVAL_SEEDS, *curve_only})
     if bad or any(int(s) < TRAIN_SEEDS_BELOW for s in validation_seeds):
         raise ValueError(f"validation_seeds {list(validation_seeds)} must be demands held apart from the training "
-                         f"seeds (< {TRAIN_SEEDS_BELOW:,}) and from the evaluation and curve seeds {bad or ''}; use "
+                         f"seeds (< {TRAIN_SEEDS_BELOW:,}) and from the evaluation seeds {bad or ''}; use "
                          "tsc_kit.checkpoints.VALIDATION_SEEDS, or () to keep the final weights.")
 
 

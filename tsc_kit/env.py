@@ -75,8 +75,7 @@ class TrafficSignalEnv(SignalSimulation, gym.Env):
         return obs, reward, False, truncated, info
 
 
-EPISODE_KEYWORDS = OPTION_KEYWORDS  # SimOptions' fields: what evaluate(), train_dqn(env_options=) and runners pass on
-ENV_KEYWORDS = ("reward", "traffic", "seed", *EPISODE_KEYWORDS)  # make_env's keywords
+ENV_KEYWORDS = ("reward", "traffic", "seed", *OPTION_KEYWORDS)  # make_env's keywords
 NETWORK_KEYWORDS = ("shared_spaces",)  # what only a network env takes besides them (tsc_kit.NetworkEnv)
 
 

@@ -14,7 +14,6 @@ import contextlib
 import itertools
 from collections.abc import Sequence
 
-from .env_factory import policy_env  # noqa: F401  (reporting/emissions.py, another engineer's file, imports it here)
 from .policies import as_policy, one_torch_thread
 
 

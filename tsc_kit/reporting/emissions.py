@@ -22,7 +22,9 @@ from collections.abc import Sequence
 import pandas as pd
 
 from ..env import EVAL_SEEDS
-from ..episode import as_policy, policy_env, run_episode
+from ..env_factory import policy_env
+from ..episode import run_episode
+from ..policies import as_policy
 from ..sim.demand import resolve_mix
 from ..sim.metrics import METRICS
 from ..sim.sumo import StepHook, fast

@@ -288,15 +288,3 @@ def build_net(name: str = "intersection", out_file: str | Path | None = None) ->
     args += ["--output-file", str(out_file), "--no-warnings", "--xml-validation", "never"]
     subprocess.run(args, check=True, capture_output=True, text=True)
     return Path(out_file)
-
-
-_DEMAND = ("DEMAND_RANGES", "MIXES", "VTYPES_FILE", "draw_rates", "resolve_mix", "vehicle_types", "write_demand")
-
-
-def __getattr__(name: str):
-    """The demand's names, which moved to :mod:`tsc_kit.sim.demand`, still found here for one release."""
-    if name in _DEMAND:
-        from . import demand  # (lazy: the demand needs nothing of the nets; no import both ways)
-
-        return getattr(demand, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

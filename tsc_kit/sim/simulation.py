@@ -191,7 +191,7 @@ class SignalSimulation(ScenarioOptions):
     def resume(self) -> bool:
         """Take the simulation back after it was lost (another simulation replaced it in this process with
         ``isolated=False``, or its process was interrupted): this episode again (same seed), its actions
-        replayed to where it was, so snapshots, rewards and metrics are exactly as before (the kit's
+        replayed to where it was, so snapshots, rewards and metrics are the same again (the kit's
         episodes are deterministic). True if it had to replay, False if nothing was lost."""
         if self.episode_seed is None or (self._run is not None and self._run.owns()):
             return False

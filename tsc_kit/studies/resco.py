@@ -39,7 +39,11 @@ PRESETS = {  # name -> (maps with agents, training seeds, evaluation seeds, epis
     "controllers": ((), 0, 3, 1.0),
     "full": (TRAINED_MAPS, 3, 3, 1.0),
     "smoke": (("cologne1", "cologne3"), 1, 1, 0.02),
+    "recipe": (("cologne1", "ingolstadt1", "cologne3", "grid4x4"), 3, 3, 1.0),  # see recipe_study
 }
+# RESCO's recipe and budget (recipe_study): its reward and the momentum one, 100 one-hour episodes per agent
+RECIPE_REWARDS = ("resco-wait", "momentum")
+RECIPE_EPISODES = 100
 
 
 def map_agents(name: str) -> tuple[str, ...]:
@@ -58,6 +62,8 @@ def resco_study(preset: str = "full", maps=tuple(MAPS)):
     all signals): the same simulated hours for the shared and the independent agents."""
     if preset not in PRESETS:
         raise ValueError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}.")
+    if preset == "recipe":  # its own maps (of those asked for), in its order: the cheap ones first
+        return recipe_study(tuple(m for m in PRESETS["recipe"][0] if m in maps))
     trained, n_train, n_eval, factor = PRESETS[preset]
     for name in maps:
         resco_scenario(name)  # names checked, files found, before anything runs
@@ -79,6 +85,40 @@ def resco_study(preset: str = "full", maps=tuple(MAPS)):
                  pair_metrics=("delay_s", "co2_per_trip_g", "throughput"),
                  purpose="RESCO's eight maps: the controllers everywhere, DQN agents (one per signal and shared) on "
                          f"{', '.join(trained) or 'none'}", preset=preset)
+
+
+def recipe_study(maps=PRESETS["recipe"][0]):
+    """RESCO's recipe at RESCO's budget on its maps (the issue "agents that hold their own"): every agent learns
+    from RESCO's state (``observation="resco"``, drq_norm) with RESCO's DQN (``settings="resco"``: exploration
+    1.0 -> 0.0 over 80 %, a 10,000-step buffer, no reward normalization) for :data:`RECIPE_EPISODES` one-hour
+    episodes, on RESCO's reward (``resco-wait``, wait_norm) and on the momentum reward; one DQN per signal on a
+    network (``idqn-``, RESCO's IDQN). A checkpoint every 5 episodes is evaluated on the validation demands
+    (:data:`tsc_kit.checkpoints.VALIDATION_SEEDS`, which are also the learning curve's), the best is the agent,
+    and the test demands (``EVAL_SEEDS[:3]``) are played by it alone. The controllers run on the same maps."""
+    from ..checkpoints import VALIDATION_SEEDS
+
+    maps = tuple(maps)
+    for name in maps:
+        resco_scenario(name)
+    scenarios, agents = [], []
+    for name in maps:
+        begin_s, step, _, n = MAPS[name]
+        kind = "idqn" if n > 1 else "dqn"
+        mine = tuple(f"{kind}-{r}" for r in RECIPE_REWARDS)
+        agents += [a for a in mine if a not in agents]
+        options = (("observation", "resco"), *((("shared_spaces", True),) if n > 1 else ()))
+        scenarios.append(Scenario(ROUTE_FILE, 1.0, name, EPISODE_S, options, agents=mine,
+                                  train_steps=RECIPE_EPISODES * (EPISODE_S // step) * n))
+    pairs = [(f"{k}-momentum", f"{k}-resco-wait") for k in AGENT_KINDS] + \
+        [(f"{k}-resco-wait", "max-pressure") for k in AGENT_KINDS] + [(f"{k}-momentum", "max-pressure") for k in AGENT_KINDS]
+    return Study("resco", tuple(scenarios), (*CONTROLLERS, *agents), train_seeds=(0, 1, 2),
+                 eval_seeds=EVAL_SEEDS[:3], total_timesteps=1, checkpoint_every=5, curve_seeds=VALIDATION_SEEDS,
+                 validation_seeds=VALIDATION_SEEDS, train_options=(("settings", "resco"),),
+                 pairs=tuple((a, b) for a, b in pairs if {a, b} <= {*agents, *CONTROLLERS}),
+                 pair_metrics=("delay_s", "co2_per_trip_g", "throughput"),
+                 purpose="RESCO's recipe and budget on " + ", ".join(maps) + ": RESCO's state, DQN and reward, and the "
+                         "momentum reward, 100 one-hour episodes, checkpoints chosen on validation demands",
+                 preset="recipe")
 
 
 # ----------------------------------------------------------------------------- the summary and its README
