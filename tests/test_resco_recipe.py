@@ -201,7 +201,8 @@ def test_the_kits_count_is_rescos_own_loop_run_beside_it():
     with SUMO's public API after every decision: the same vehicles seen and the same waits."""
     import libsumo
 
-    env = tsc_kit.make_env(**{**tsc_kit.resco_scenario("cologne1"), "episode_s": 600}, reward="resco-wait",
+    env = tsc_kit.make_env(**{**tsc_kit.resco_scenario("cologne1"), "episode_s": 600}, isolated=False,  # read here
+                           reward="resco-wait",
                            observation="resco")
     waiting_times, last_step = {}, set()
 
