@@ -285,15 +285,12 @@ def write_readme(out: str | Path) -> Path:
               + ". With teleporting off (as in RESCO) a junction can lock up for the rest of the hour, vehicles "
               "blocking each other inside it, and one such episode moves a mean: read the range beside it "
               "(`delay_min`, `delay_max` in `summary.csv`).", "",
-              "Known issue: on cologne1 SUMO itself does not always repeat an episode after another simulation "
-              "in the same process. Plain libsumo stepping of the map's own files with its static program, no kit "
-              "code, gave an hour's mean time loss of 38.54 s in 11 of 16 repeated starts in one process and "
-              "39.04 s in 5; the first start of a fresh process gave 38.54 s 8 times in 8, and so did the sumo "
-              "binary 10 times in 10 (checks of 2026-12-18; `python benchmarks/check_repeat.py` repeats the "
-              "first). The other maps tried (ingolstadt1, "
-              "ingolstadt7, cologne3, grid4x4) and the kit's own nets repeat exactly (`tests/engine_baseline.py`), "
-              "and `tests/test_resco.py` regenerates shipped ingolstadt1 rows; a cologne1 row is not promised to "
-              "regenerate.", ""]
+              "Same seed, same episode: every episode runs SUMO in a clean process of its own (tsc_kit.sim.worker). "
+              "libsumo kept state between the simulations of one process, and on cologne1 the same seed then gave "
+              "another hour (plain libsumo, no kit code: 38.54 s or 39.04 s of time loss; `python "
+              "benchmarks/check_repeat.py` shows both ways). The shipped cologne1 rows were made that way and were "
+              "re-evaluated with the shipped policies (results/migrations/reevaluate_cologne1.py); "
+              "`tests/test_repeat.py` repeats every map in one process and in a fresh one.", ""]
     # beside RESCO
     lines += ["## Beside RESCO's published delays", "",
               "RESCO's Table 1 reports the learners only, on the six real maps, and as the best training episode "
