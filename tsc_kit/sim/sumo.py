@@ -92,7 +92,7 @@ def start(args: list[str], owner: object) -> None:
 def track(run) -> None:
     """`run` (a :class:`~tsc_kit.sim.run.SumoRun` or a worker's) is the simulation started last."""
     global _current
-    _current = weakref.ref(run)
+    _current = weakref.ref(run) if hasattr(run, "owns") else None  # a plain start (a benchmark's) is no run
 
 
 def current():
