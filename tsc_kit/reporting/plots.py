@@ -173,7 +173,7 @@ def plot_differences(rows: pd.DataFrame, reference: str = "max-pressure", metric
             ax.errorbar(mean, y[k], xerr=[[mean - low], [high - mean]], fmt="o", capsize=3,
                         color=style(method).get("color"))
         ax.axvline(0, color="black", linewidth=0.8)
-        ax.set_title(info(metric).header or metric, fontsize=10)
+        ax.set_title(info(metric).header or info(metric).label, fontsize=10)
         ax.grid(alpha=0.3, axis="x")
     same = diffs.groupby("method", sort=False).apply(lambda d: bool((d[["mean", "low", "high"]] == 0).all().all()))
     names = [method_label(m, labels) + (f"\n(= {method_label(reference, labels)})" if same[m] else "") for m in methods]

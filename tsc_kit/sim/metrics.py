@@ -75,7 +75,7 @@ METRIC_INFO: dict[str, Metric] = {m.name: m for m in (  # the order of the table
     Metric("delay_s", "delay", "s", "Delay (s)"),  # not in the paper; shown when the rows have it
     Metric("co2_per_trip_g", "CO2 per completed trip", "g", backlog_blind=True, derive=_per_trip),
     Metric("backlog", "backlog", "vehicles"),
-    Metric("phase_switches", "phase_switches"),  # the reports name it by its column
+    Metric("phase_switches", "phase switches"),
 )}
 PAPER_METRICS = tuple(m.name for m in METRIC_INFO.values() if m.figure)  # the paper's five: its tables, Figs. 3-7
 

@@ -115,7 +115,7 @@ def verdict(p: dict, label=str) -> str:
         why = f"no agent of {' or '.join(gone)} learned" if gone else f"no {what} to compare"
         return f"{a} vs {b}, {what}: not compared ({why})."
     d = about.decimals + 1
-    numbers = f"{p['difference']:+.{d}f} {unit} [{p['low']:+.{d}f}, {p['high']:+.{d}f}]"
+    numbers = f"{p['difference']:+.{d}f}{' ' + unit if unit else ''} [{p['low']:+.{d}f}, {p['high']:+.{d}f}]"
     if not p["separated"]:
         return f"{a} and {b} cannot be told apart on {what}: {a} - {b} = {numbers}."
     better = (p["difference"] > 0) == about.larger_better
