@@ -18,6 +18,8 @@ import pandas as pd
 from ..env import EVAL_SEEDS
 from ..reporting.stats import mean_interval
 from ..sim.resco_maps import EPISODE_S, INSTALL, MAPS, resco_folder, resco_scenario, signals
+from .beside_resco import FAIR_TABLE, LOCKUP_BACKLOG, SOURCE, write_fair_table
+from .beside_resco import markdown as fair_markdown
 from .engine import run_study
 from .report import compare, load, usable, verdict
 from .study import ROUTE_FILE, Scenario, Study, load_study
@@ -194,6 +196,7 @@ def run(preset: str = "full", out: str | Path = "runs/resco", jobs: int = 1, sch
     """Run (or resume) the RESCO study into `out`, then write ``summary.csv`` and ``README.md``."""
     run_study(resco_study(preset, maps), out, jobs, scheduler, progress, force)
     write_summary(out)
+    write_fair_table(out)
     write_readme(out)
     return pd.read_csv(Path(out) / "summary.csv")
 
@@ -291,7 +294,18 @@ def write_readme(out: str | Path) -> Path:
               "benchmarks/check_repeat.py` shows both ways). The shipped cologne1 rows were made that way and were "
               "re-evaluated with the shipped policies (results/migrations/reevaluate_cologne1.py); "
               "`tests/test_repeat.py` repeats every map in one process and in a fresh one.", ""]
-    # beside RESCO
+    # beside RESCO, on the same footing (beside_resco.csv) and as published
+    fair = out / FAIR_TABLE
+    if fair.is_file():
+        lines += ["## Beside RESCO on the same footing", "",
+                  "RESCO publishes a learner's best training episode (per episode the mean over its trials, then the "
+                  "minimum over 100 episodes, exploration on); its own curves are in its repository "
+                  f"({SOURCE}, extracted into `resco_curves.csv`). Here both footings stand side by side, from "
+                  "`beside_resco.csv` (`tsc_kit.studies.beside_resco`): RESCO's best and last-10 mean (IDQN for every "
+                  "learner, its Fixed for the net's program, its MaxPressure for Max Pressure); the kit's training "
+                  "episodes computed the same way; and the kit's chosen policies on held-out demands, every agent "
+                  f"counted. A lock-up is a held-out hour that left >= {LOCKUP_BACKLOG} vehicles outside.", ""]
+        lines += fair_markdown(pd.read_csv(fair), name) + [""]
     lines += ["## Beside RESCO's published delays", "",
               "RESCO's Table 1 reports the learners only, on the six real maps, and as the best training episode "
               "(of the mean over 5 seeds): an optimistic figure beside the kit's final greedy policy. Source: "
@@ -355,8 +369,11 @@ def write_readme(out: str | Path) -> Path:
                            for sc in study.scenarios if sc.agents)
         kinds = ("one DQN per signal (`idqn-`, RESCO's IDQN) and one shared by every signal (`dqn-`)"
                  if any(m.algo == "idqn" for m in trained) else "one DQN shared by every signal (`dqn-`)")
+        recipe = ("RESCO's DQN settings (`settings=\"resco\"`, `tsc_kit.settings.RESCO_DQN`) and its state "
+                  "(`observation=\"resco\"`)" if dict(study.train_options).get("settings") == "resco"
+                  else "Table I's settings, reward-normalized")
         lines += ["", "## Agents", "",
-                  f"DQN with Table I's settings, reward-normalized: on one signal one DQN (`dqn-`), on a network "
+                  f"DQN with {recipe}: on one signal one DQN (`dqn-`), on a network "
                   f"{kinds}. Training seeds {list(seeds)}: {budget} (decisions of all signals: the same simulated "
                   "hours for every agent of a map). RESCO trains IDQN for 100 episodes per map.", ""]
         for sc in study.scenarios:

@@ -1,0 +1,208 @@
+"""The kit beside RESCO on the same footing: RESCO's own learning curves and the fair table. Notebook 09.
+
+RESCO publishes the best *training* episode of a learner: per episode the mean over its trials, then the
+minimum over its 100 episodes, with exploration on. Its curves for every method and map are in its
+repository (:data:`SOURCE`); :func:`read_resco_curves` reads that file (a dict literal, parsed, never
+executed) into ``results/resco/resco_curves.csv`` (:data:`CURVES`).
+
+:func:`fair_table` sets both footings side by side, one row per (map, method):
+
+* ``resco_best_s``, ``resco_last10_s``: RESCO's curve of the matching method (:data:`RESCO_METHOD`: IDQN
+  for every learner, its Fixed and MaxPressure for the net's program and Max Pressure), its minimum and
+  the mean of its last 10 episodes;
+* ``kit_best_training_s``, ``kit_last10_training_s``: the kit's training episodes computed RESCO's way
+  (the mean over training seeds per episode, then its minimum, and the mean of its last 10);
+* ``kit_heldout_mean_s``, ``kit_heldout_median_s``: the kit's chosen policies (or controllers) on the
+  held-out test demands, every agent counted, learned or not; ``lockups``: of those hours, the ones that
+  left >= :data:`LOCKUP_BACKLOG` vehicles outside;
+* ``learned``, ``beat_own_program``, ``beat_best_controller``: "k of n" agents that beat a constant action
+  and their untrained selves, the net's own program (``static``) and the map's best controller, each on the
+  same test demands (an agent's mean delay below the controller's).
+
+RESCO's delay is the kit's ``delay_s`` (time loss plus departure delay, the vehicles never entered
+counted: its ``utils/readXML.py``).
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..sim.paths import SHIPPED_RESCO
+from ..sim.resco_maps import MAPS
+from .report import load
+
+__all__ = ["SOURCE", "CURVES", "read_resco_curves", "resco_figures", "fair_table", "write_fair_table"]
+
+SOURCE = "github.com/Pi-Star-Lab/RESCO, commit fc65e91, resco_benchmark/utils/avg_timeLoss.py"
+CURVES = SHIPPED_RESCO / "resco_curves.csv"  # RESCO's curves, extracted once from SOURCE
+FAIR_TABLE = "beside_resco.csv"
+FOLDERS = ("resco",)  # the shipped studies under results/ its shipped fair table is made of (later ones win)
+LOCKUP_BACKLOG = 100  # an hour that left this many vehicles outside is a lock-up
+LAST = 10  # RESCO's "last 10 episodes"
+CONTROLS = ("static", "fixed-time", "max-pressure", "actuated")  # the classical controllers the kit ships
+OWN_PROGRAM = "static"  # the net's own fixed program (RESCO's Fixed)
+RESCO_METHOD = {"static": "FIXED", "max-pressure": "MAXPRESSURE"}  # a controller's counterpart; a learner's: IDQN
+KEPT = ("IDQN", "FIXED", "MAXPRESSURE", "MAXWAVE")  # RESCO's methods in CURVES (its file has IPPO, FMA2C, ... too)
+COLUMNS = ["map", "method", "resco_best_s", "resco_last10_s", "kit_best_training_s", "kit_last10_training_s",
+           "kit_heldout_mean_s", "kit_heldout_median_s", "lockups", "train_seeds", "episodes", "learned",
+           "beat_own_program", "beat_best_controller"]
+
+
+# ----------------------------------------------------------------------------- RESCO's own curves
+def read_resco_curves(path: str | Path) -> pd.DataFrame:
+    """RESCO's ``avg_timeLoss.py`` as rows (map, method, state, reward, episode, delay_s, yerr). Its keys
+    read "METHOD map trial state reward" (``_yerr``: the spread over trials); an empty curve is left out."""
+    tree = ast.parse(Path(path).read_text())
+    try:  # `delays = {...}`, the file's one statement
+        curves = ast.literal_eval(tree.body[0].value)
+    except (IndexError, AttributeError, ValueError) as e:
+        raise ValueError(f"{path} is not RESCO's avg_timeLoss.py (one `delays = {{...}}` of numbers): {e}; "
+                         f"pass resco_benchmark/utils/avg_timeLoss.py of {SOURCE.split(',')[0]}.") from None
+    rows = []
+    for key, values in curves.items():
+        if key.endswith("_yerr") or not values:
+            continue
+        method, name, _, state, reward = key.split()
+        spread = curves.get(key + "_yerr") or [np.nan] * len(values)
+        rows += [{"map": name, "method": method, "state": state, "reward": reward, "episode": k + 1,
+                  "delay_s": v, "yerr": e} for k, (v, e) in enumerate(zip(values, spread))]
+    return pd.DataFrame(rows)
+
+
+def resco_figures(curves: pd.DataFrame | None = None) -> pd.DataFrame:
+    """Per (map, RESCO method): ``best`` (the curve's minimum), ``last10`` (the mean of its last 10) and
+    its number of ``episodes``."""
+    curves = pd.read_csv(CURVES) if curves is None else curves
+    return curves.groupby(["map", "method"]).agg(
+        best=("delay_s", "min"), last10=("delay_s", lambda d: d.iloc[-LAST:].mean()),
+        episodes=("delay_s", "size")).reset_index()
+
+
+# ----------------------------------------------------------------------------- the kit, RESCO's way
+def training_figures(episodes: pd.DataFrame) -> pd.DataFrame:
+    """Per (net, method): the kit's training episodes RESCO's way, the mean over training seeds of episode
+    k, then its minimum (``best``) and the mean of its last 10 (``last10``), and the episodes per seed."""
+    episodes = episodes.sort_values(["net", "method", "train_seed", "timesteps"], kind="stable")
+    episodes = episodes.assign(episode=episodes.groupby(["net", "method", "train_seed"]).cumcount() + 1)
+    per_episode = episodes.groupby(["net", "method", "episode"])["delay_s"].mean().reset_index()
+    return per_episode.groupby(["net", "method"]).agg(
+        best=("delay_s", "min"), last10=("delay_s", lambda d: d.iloc[-LAST:].mean()),
+        episodes=("episode", "max")).reset_index()
+
+
+def _k_of_n(wins: pd.Series) -> str:
+    return f"{int(wins.sum())} of {len(wins)}"
+
+
+def _beats(agent_means: pd.Series, rows: pd.DataFrame, controller: str) -> pd.Series:
+    """Per agent (train seed): does its mean delay beat `controller`'s on the demands the agent was tested on?"""
+    theirs = rows[rows["method"] == controller].set_index("eval_seed")["delay_s"]
+    return agent_means.apply(lambda seeds: seeds.mean() < theirs.loc[seeds.index].mean())
+
+
+def _fair_rows(folder: Path, resco: pd.DataFrame) -> list[dict]:
+    study, rows, agents = load(folder)
+    episodes = folder / "training_episodes.csv"
+    training = training_figures(pd.read_csv(episodes, dtype={"net": str})) if episodes.is_file() else None
+    out = []
+    for net, mine in rows.groupby("net", sort=False):
+        controls = [c for c in CONTROLS if c in set(mine["method"])]
+        best_control = min(controls, key=lambda c: mine.loc[mine["method"] == c, "delay_s"].mean(), default=None)
+        for method, df in mine.groupby("method", sort=False):
+            figure = resco[(resco["map"] == net) & (resco["method"] == RESCO_METHOD.get(method, "IDQN"))]
+            if method in CONTROLS and method not in RESCO_METHOD:
+                figure = figure.iloc[:0]
+            row = {"map": net, "method": method, "resco_best_s": figure["best"].max(),
+                   "resco_last10_s": figure["last10"].max(),
+                   "kit_heldout_mean_s": df["delay_s"].mean(), "kit_heldout_median_s": df["delay_s"].median(),
+                   "lockups": f"{int((df['backlog'] >= LOCKUP_BACKLOG).sum())} of {len(df)}"}
+            if df["train_seed"].notna().any():  # an agent: its training footing and its counts
+                per_agent = pd.Series({seed: d.set_index("eval_seed")["delay_s"]
+                                       for seed, d in df.groupby("train_seed")})
+                learned = agents[(agents["net"] == net) & (agents["method"] == method)]["learned"]
+                t = training[(training["net"] == net) & (training["method"] == method)] \
+                    if training is not None else pd.DataFrame()
+                row |= {"kit_best_training_s": t["best"].max() if len(t) else np.nan,
+                        "kit_last10_training_s": t["last10"].max() if len(t) else np.nan,
+                        "train_seeds": len(per_agent), "episodes": int(t["episodes"].max()) if len(t) else np.nan,
+                        "learned": _k_of_n(learned.astype(bool)),
+                        "beat_own_program": _k_of_n(_beats(per_agent, mine, OWN_PROGRAM))
+                        if OWN_PROGRAM in controls else None,
+                        "beat_best_controller": _k_of_n(_beats(per_agent, mine, best_control))
+                        if best_control else None}
+            out.append(row)
+    return out
+
+
+def fair_table(*folders: str | Path, curves: pd.DataFrame | None = None) -> pd.DataFrame:
+    """The fair table (see the module) of one or more study folders on RESCO's maps; a (map, method) in
+    several folders is taken from the last one."""
+    resco = resco_figures(curves)
+    rows = [r for folder in folders for r in _fair_rows(Path(folder), resco)]
+    table = pd.DataFrame(rows, columns=COLUMNS).drop_duplicates(["map", "method"], keep="last")
+    order = {name: k for k, name in enumerate(MAPS)}
+    return table.sort_values("map", key=lambda c: c.map(order), kind="stable").reset_index(drop=True)
+
+
+def write_fair_table(out: str | Path = SHIPPED_RESCO, *folders: str | Path) -> Path:
+    """Write :func:`fair_table` of `folders` (default: `out` itself; for the shipped ``results/resco``,
+    the shipped studies of :data:`FOLDERS`) to ``out/beside_resco.csv``."""
+    out = Path(out)
+    if not folders:
+        folders = [SHIPPED_RESCO.parent / f for f in FOLDERS] if out.resolve() == SHIPPED_RESCO.resolve() else [out]
+    path = out / FAIR_TABLE
+    fair_table(*folders).round(3).to_csv(path, index=False)
+    return path
+
+
+# ----------------------------------------------------------------------------- the fair table in words
+TARGET = {"cologne1": 1.0, "ingolstadt1": 1.0, "grid4x4": 1.2, "cologne3": 1.5}  # held-out <= x RESCO's best
+
+
+def _pair(a, b) -> str:
+    return "" if pd.isna(a) else f"{a:.1f} / {b:.1f}"
+
+
+def markdown(table: pd.DataFrame, label=str) -> list[str]:
+    """The fair table as README lines, and the sentences it supports (every one computed here)."""
+    lines = ["| map | method | RESCO best / last 10 | kit training best / last 10 | kit held-out mean (median) | "
+             "lock-ups | learned | beat the net's program | beat the best controller |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for r in table.itertuples():
+        lines.append(f"| {r.map} | {label(r.method)} | {_pair(r.resco_best_s, r.resco_last10_s)} | "
+                     f"{_pair(r.kit_best_training_s, r.kit_last10_training_s)} | "
+                     f"{r.kit_heldout_mean_s:.1f} ({r.kit_heldout_median_s:.1f}) | {r.lockups} | "
+                     + " | ".join("" if pd.isna(v) else v for v in (r.learned, r.beat_own_program,
+                                                                     r.beat_best_controller)) + " |")
+    agents = table[table["train_seeds"].notna()]
+    if not len(agents):
+        return lines
+    count = lambda column: sum(int(v.split(" of ")[0]) for v in agents[column].dropna())  # noqa: E731
+    n = int(agents["train_seeds"].sum())
+    lost = agents[agents["learned"].str.split(" of ").str[0].astype(int) > 0]
+    lost = lost[lost["beat_own_program"].str.split(" of ").str[0].astype(int) < lost["train_seeds"]]
+    lines += ["", f"Of {n} trained agents, {count('learned')} learned (beat a constant action and their untrained "
+              f"selves), {count('beat_own_program')} beat the net's own program and {count('beat_best_controller')} "
+              "the map's best controller, each on the same held-out demands."]
+    if len(lost):
+        lines.append("Agents that learned but lose to the net's own program: " + "; ".join(
+            f"{label(r.method)} on {r.map} ({int(r.train_seeds) - int(r.beat_own_program.split(' of ')[0])} of "
+            f"{int(r.train_seeds)})" for r in lost.itertuples()) + ".")
+    verdicts = []
+    for name, x in TARGET.items():
+        mine = agents[agents["map"] == name].sort_values("kit_heldout_mean_s")
+        if not len(mine):
+            continue
+        best = mine.iloc[0]
+        bar = x * best["resco_best_s"]
+        verdicts.append(f"{name}: {label(best['method'])} {best['kit_heldout_mean_s']:.1f} s against "
+                        f"{'' if x == 1 else f'{x:g} x '}RESCO's best {best['resco_best_s']:.2f} s, "
+                        + ("within" if best["kit_heldout_mean_s"] <= bar else "above") + f" ({bar:.1f} s)")
+    if verdicts:
+        lines += ["", "The kit's best trained method per map, held out, against RESCO's best training episode (the "
+                  "target of issue 32): " + "; ".join(verdicts) + "."]
+    return lines
