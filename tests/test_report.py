@@ -19,9 +19,10 @@ STUDIES = {  # every shipped study folder, written by the engine
     "collapse": ROOT / "results" / "collapse",
     "arterial3": ROOT / "results" / "networks" / "arterial3",
     "grid2x2": ROOT / "results" / "networks" / "grid2x2",
+    "resco": ROOT / "results" / "resco",
 }
 SHIPPED = {k: v for k, v in STUDIES.items() if (v / "agents.csv").is_file()}
-LARGE = ("paper", "regimes")  # seconds of intervals and bootstraps each: CI regenerates them, the inner loop not
+LARGE = ("paper", "regimes", "resco")  # seconds of intervals and bootstraps each: CI regenerates them, the inner loop not
 INNER_LOOP = ("collapse", "arterial3")  # a crossing, a network: the regenerated reports of the inner loop
 
 
@@ -65,6 +66,16 @@ def test_no_winner_on_co2_under_a_backlog_and_none_within_noise():
     assert "has lower delay" in report.verdict(report.compare(rows, "a", "b", "delay_s"))  # delay counts them
     noisy = rows_of({"a": {0: [10, 30, 12], 1: [25, 11, 12.5]}, "b": {None: [20, 12, 22]}})
     assert "cannot be told apart" in report.verdict(report.compare(noisy, "a", "b", "delay_s"))
+
+
+def test_an_agent_beats_a_controller_on_the_same_demands_only():
+    # the fixed program also ran on a 4th, hard demand (100 s) that the agents never met: it must not count
+    rows = rows_of({"a": {0: [10, 10, 10], 1: [25, 25, 25]}, "fixed-time": {None: [20, 20, 20, 100]},
+                    "actuated": {None: [15, 15, 15, 15]}})
+    assert report.beats(rows, "a", "fixed-time", "delay_s").tolist() == [True, False]
+    assert report.controllers_of(rows) == ("fixed-time", "actuated")  # the own program, the best (15 < 40)
+    throughput = rows.assign(throughput=rows["delay_s"])  # larger is better: the order turns round
+    assert report.beats(throughput, "a", "fixed-time", "throughput").tolist() == [False, True]
 
 
 def test_agents_that_did_not_learn_stay_out_of_tables_and_comparisons():

@@ -33,7 +33,7 @@ import pandas as pd
 
 from ..sim.paths import SHIPPED_RESCO
 from ..sim.resco_maps import MAPS
-from .report import load
+from .report import beats, load
 
 __all__ = ["SOURCE", "CURVES", "read_resco_curves", "resco_figures", "fair_table", "write_fair_table"]
 
@@ -98,12 +98,6 @@ def _k_of_n(wins: pd.Series) -> str:
     return f"{int(wins.sum())} of {len(wins)}"
 
 
-def _beats(agent_means: pd.Series, rows: pd.DataFrame, controller: str) -> pd.Series:
-    """Per agent (train seed): does its mean delay beat `controller`'s on the demands the agent was tested on?"""
-    theirs = rows[rows["method"] == controller].set_index("eval_seed")["delay_s"]
-    return agent_means.apply(lambda seeds: seeds.mean() < theirs.loc[seeds.index].mean())
-
-
 def _fair_rows(folder: Path, resco: pd.DataFrame) -> list[dict]:
     study, rows, agents = load(folder)
     episodes = folder / "training_episodes.csv"
@@ -121,18 +115,16 @@ def _fair_rows(folder: Path, resco: pd.DataFrame) -> list[dict]:
                    "kit_heldout_mean_s": df["delay_s"].mean(), "kit_heldout_median_s": df["delay_s"].median(),
                    "lockups": f"{int((df['backlog'] >= LOCKUP_BACKLOG).sum())} of {len(df)}"}
             if df["train_seed"].notna().any():  # an agent: its training footing and its counts
-                per_agent = pd.Series({seed: d.set_index("eval_seed")["delay_s"]
-                                       for seed, d in df.groupby("train_seed")})
                 learned = agents[(agents["net"] == net) & (agents["method"] == method)]["learned"]
                 t = training[(training["net"] == net) & (training["method"] == method)] \
                     if training is not None else pd.DataFrame()
                 row |= {"kit_best_training_s": t["best"].max() if len(t) else np.nan,
                         "kit_last10_training_s": t["last10"].max() if len(t) else np.nan,
-                        "train_seeds": len(per_agent), "episodes": int(t["episodes"].max()) if len(t) else np.nan,
+                        "train_seeds": df["train_seed"].nunique(), "episodes": int(t["episodes"].max()) if len(t) else np.nan,
                         "learned": _k_of_n(learned.astype(bool)),
-                        "beat_own_program": _k_of_n(_beats(per_agent, mine, OWN_PROGRAM))
+                        "beat_own_program": _k_of_n(beats(mine, method, OWN_PROGRAM, "delay_s"))
                         if OWN_PROGRAM in controls else None,
-                        "beat_best_controller": _k_of_n(_beats(per_agent, mine, best_control))
+                        "beat_best_controller": _k_of_n(beats(mine, method, best_control, "delay_s"))
                         if best_control else None}
             out.append(row)
     return out

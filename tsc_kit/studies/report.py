@@ -42,6 +42,35 @@ def usable(rows: pd.DataFrame) -> pd.DataFrame:
     return rows[rows["learned"].fillna(True).astype(bool)] if "learned" in rows else rows
 
 
+FIXED_PROGRAMS = ("static", "fixed-time")  # a scenario's own fixed program: the net's, else the kit's Webster plan
+
+
+def judged_on(rows: pd.DataFrame) -> str:
+    """The metric an agent is judged on against the controllers: delay, else (older studies) waiting time."""
+    return "delay_s" if "delay_s" in rows and rows["delay_s"].notna().any() else "waiting_time_s"
+
+
+def beats(rows: pd.DataFrame, method: str, controller: str, metric: str) -> pd.Series:
+    """Per agent (training seed) of `method` in one scenario's rows: is its mean `metric` better than
+    `controller`'s on the same demands?"""
+    theirs = rows[rows["method"] == controller].set_index("eval_seed")[metric]
+    larger = METRIC_INFO[metric].larger_better
+    better = lambda d: (d.mean() > theirs.loc[d.index].mean()) == larger  # noqa: E731
+    return pd.Series({seed: better(d.set_index("eval_seed")[metric])
+                      for seed, d in rows[rows["method"] == method].groupby("train_seed")}, dtype=bool)
+
+
+def controllers_of(rows: pd.DataFrame) -> tuple[str | None, str | None]:
+    """One scenario's own fixed program and its best controller (on :func:`judged_on`), or None."""
+    metric = judged_on(rows)
+    controls = rows[rows["train_seed"].isna()]
+    if not len(controls):
+        return None, None
+    means = controls.groupby("method")[metric].mean()
+    best = means.idxmax() if METRIC_INFO[metric].larger_better else means.idxmin()
+    return next((p for p in FIXED_PROGRAMS if p in means.index), None), best
+
+
 def scenario_name(net: str, traffic: str, level: float) -> str:
     where = "" if net == "intersection" else f"{net}, "
     return f"{where}{traffic}" + ("" if level == 1.0 else f", demand x{level:g}")
@@ -187,15 +216,41 @@ def report_lines(out: str | Path) -> list[str]:
                   "(`tsc_kit.studies.engine.learned`); `agents.csv` says which and why. Curve change: the median over "
                   "the seeds of the last change of the learning curve's delay (near 0: it had flattened).", "",
                   "The learning curves of the agents that learned: `figures/learning_curves_<scenario>.png`.", "",
-                  "| scenario | method | learned | not learned: why | curve change |", "|---|---|---|---|---|"]
+                  "Learning is not enough: the last two columns say how many agents beat the scenario's own fixed "
+                  "program (the net's, else the kit's Webster plan) and its best controller, on the same held-out "
+                  "demands (the mean delay; waiting time where a study has no delay), every agent counted.", "",
+                  "| scenario | method | learned | not learned: why | curve change | beat the fixed program | "
+                  "beat the best controller |", "|---|---|---|---|---|---|---|"]
+        lost, beaten = {}, {}
         for (net, traffic, level, name), group in agents.groupby([*KEYS, "method"], sort=False):
             whys = group.loc[~group["learned"], "why_not"].value_counts()
             why = ", ".join(f"{n} {w}" for w, n in whys.items()) or "-"
             change = group["curve_last_change"].median()
-            lines.append(f"| {scenario_name(net, traffic, level)} | {study.label(name)} | "
-                         f"{int(group['learned'].sum())} of {len(group)} | {why} | "
-                         f"{'-' if np.isnan(change) else f'{change:+.0%}'} |")
+            here = rows[(rows["net"] == net) & (rows["traffic"] == traffic) & np.isclose(rows["demand_scale"], level)]
+            where, (own, best), metric = scenario_name(net, traffic, level), controllers_of(here), judged_on(here)
+            k_of = lambda c: "-" if c is None else (  # noqa: E731
+                f"{int(beats(here, name, c, metric).sum())} of {len(group)} ({study.label(c)})")
+            lines.append(f"| {where} | {study.label(name)} | {int(group['learned'].sum())} of {len(group)} | {why} | "
+                         f"{'-' if np.isnan(change) else f'{change:+.0%}'} | {k_of(own)} | {k_of(best)} |")
+            for c in dict.fromkeys(here.loc[here["train_seed"].isna(), "method"]):
+                won, n = beaten.setdefault(where, {}).get(c, (0, 0))
+                beaten[where][c] = (won + int(beats(here, name, c, metric).sum()), n + len(group))
+            if own is not None:
+                learned = group.loc[group["learned"], "train_seed"]
+                losers = int((~beats(here, name, own, metric).reindex(learned, fill_value=False)).sum())
+                if losers:
+                    lost.setdefault(f"{where}, against {study.label(own)}", []).append(
+                        f"{study.label(name)} {losers} of {len(group)}")
         lines.append("")
+        if beaten:
+            lines += ["Trained agents (every method) that beat each controller, on the same demands:", ""]
+            lines += [f"- {where}: " + "; ".join(f"{study.label(c)} {k} of {n}" for c, (k, n) in counts.items())
+                      for where, counts in beaten.items()]
+            lines.append("")
+        if lost:
+            lines += ["Agents that learned but lose to the scenario's own fixed program:", ""]
+            lines += [f"- {where}: " + ", ".join(names) for where, names in lost.items()]
+            lines.append("")
     for (net, traffic, level), group in rows.groupby(list(KEYS), sort=False):
         lines += [f"## {scenario_name(net, traffic, level)}", "",
                   markdown_table(scenario_table(study, group, agents[(agents["net"] == net)
