@@ -10,7 +10,7 @@ import tsc_kit
 import tsc_kit.studies.study
 from tsc_kit.__main__ import main
 from tsc_kit.reporting import methods, tables
-from tsc_kit.studies import regimes
+from tsc_kit.studies import regimes, report
 from tsc_kit.studies.regimes import SWEEP_PRESETS, collapse_study, load_regimes, sweep
 
 SHIPPED = tsc_kit.sim.paths.SHIPPED_REGIMES
@@ -67,6 +67,22 @@ def test_the_regime_map_uses_learned_agents_only():
     assert not set(table["best"]) & set(never[never].index)  # a method none of whose agents learned never wins
     fig = regimes.plot_regime_map(table)
     assert len(fig.axes) == len(regimes.MAP_METRICS)
+
+
+def test_the_regime_map_names_no_winner_that_kept_more_vehicles_out():
+    """The report's backlog rule: at x1.6 PPO-CO2 has the lowest CO2 per trip by leaving the most vehicles
+    outside; the map passes it over, and names the best like for like."""
+    rows = load_regimes()
+    table = regimes.regime_map(rows).set_index(["demand_scale", "metric"])
+    backlog = report.usable(rows).groupby(["demand_scale", "method"])["backlog"].mean()
+    cell = table.loc[(1.6, "co2_per_trip_g")]
+    assert "ppo-co2" in cell["passed_over"].split(", ") and cell["best"] != "ppo-co2"
+    for (level, metric), r in table.iterrows():
+        if r["passed_over"]:
+            assert all(backlog[level, m] > backlog[level, r["best"]] for m in r["passed_over"].split(", "))
+    ranked = pd.DataFrame({"method": ["a", "b", "c"]})
+    assert regimes.like_for_like(ranked, pd.Series({"a": 9.0, "b": 3.0, "c": 5.0})) == 1
+    assert regimes.like_for_like(ranked, pd.Series({"a": 0.5, "b": 0.0, "c": 0.0})) == 0  # under 1 vehicle: alike
 
 
 @pytest.mark.parametrize("folder, episodes", [  # the inner loop: one episode of the collapse study; CI: two of each

@@ -29,7 +29,7 @@ from ..reporting.stats import difference_interval
 from ..sim.metrics import METRIC_INFO, with_derived
 from ..sim.paths import SHIPPED_REGIMES
 from .engine import run_study
-from .report import usable
+from .report import BACKLOG_VEHICLES, usable
 from .study import Method, Study, grid
 
 CONTROLLERS = ("max-pressure", "lqf", "fixed-time", "actuated")
@@ -123,18 +123,34 @@ def ranking(rows: pd.DataFrame, metric: str, larger_better: bool) -> pd.DataFram
     return pd.DataFrame(out)
 
 
+def like_for_like(ranked: pd.DataFrame, backlog: pd.Series) -> int:
+    """The position in `ranked` of the best method on a backlog-blind metric under the report's rule
+    (:func:`tsc_kit.studies.report.verdict`): a method wins over one ranked below it only if it left no more
+    vehicles outside, unless both left fewer than ``BACKLOG_VEHICLES``. The first that wins so over every
+    method below it; the methods above it had a better figure by keeping more vehicles out."""
+    kept = backlog.loc[ranked["method"]].to_numpy()
+    fair = lambda i: all(max(kept[i], b) < BACKLOG_VEHICLES or kept[i] <= b for b in kept[i + 1:])  # noqa: E731
+    return next(i for i in range(len(kept)) if fair(i))
+
+
 def regime_map(rows: pd.DataFrame) -> pd.DataFrame:
     """Per (traffic, level, metric): the best method, its mean, the runner-up and whether their
-    difference's interval excludes 0 (``separated``)."""
+    difference's interval excludes 0 (``separated``). On CO2 per trip and throughput (backlog-blind) the best
+    is named like for like (:func:`like_for_like`); ``passed_over``: the methods with a better figure that
+    left more vehicles outside."""
     out = []
     for (traffic, level), group in rows.groupby(["traffic", "demand_scale"], sort=False):
+        backlog = usable(group).groupby("method")["backlog"].mean()
         for metric, (_, larger) in MAP_METRICS.items():
             ranked = ranking(group, metric, larger)
+            k = like_for_like(ranked, backlog) if METRIC_INFO[metric].backlog_blind else 0
+            if k:  # the runner-up and its interval against the best named like for like
+                ranked = ranking(group[group["method"].isin(ranked["method"].iloc[k:])], metric, larger)
             best, second = ranked.iloc[0], ranked.iloc[1]
             out.append({"traffic": traffic, "demand_scale": level, "metric": metric, "best": best["method"],
                         "mean": best["mean"], "runner_up": second["method"], "runner_up_mean": second["mean"],
-                        "separated": bool(second["separated"]),
-                        "backlog": float(usable(group).query("method == @best.method")["backlog"].mean())})
+                        "separated": bool(second["separated"]), "backlog": float(backlog[best["method"]]),
+                        "passed_over": ", ".join(ranking(group, metric, larger)["method"].iloc[:k])})
     return pd.DataFrame(out)
 
 
@@ -155,14 +171,16 @@ def plot_regime_map(table: pd.DataFrame):
                 ax.add_patch(Rectangle((j, i), 1, 1, facecolor=style(row.best).get("color", "#cccccc"), alpha=0.55,
                                        edgecolor="white", lw=2))
                 mark = "*" if row.separated else ""
-                ax.text(j + 0.5, i + 0.5, f"{label(row.best)}{mark}\n{row['mean']:.1f}\n(next: {label(row.runner_up)})",
-                        ha="center", va="center", fontsize=6.8)
+                over = f"\n{len(row.passed_over.split(', '))} passed over (more outside)" if row.passed_over else ""
+                ax.text(j + 0.5, i + 0.5, f"{label(row.best)}{mark}\n{row['mean']:.1f}\n(next: {label(row.runner_up)})"
+                        + over, ha="center", va="center", fontsize=6.8)
         ax.set(xlim=(0, len(levels)), ylim=(len(traffics), 0), title=title)
         ax.set_xticks(np.arange(len(levels)) + 0.5, [f"demand x{v:g}" for v in levels])
         ax.set_yticks(np.arange(len(traffics)) + 0.5, traffics)
         ax.tick_params(length=0)
     fig.suptitle("the best method per demand level (* : its 95 % interval against the runner-up, over training "
-                 "seeds and demands, excludes 0)", fontsize=10)
+                 "seeds and demands, excludes 0; on CO2 per trip and throughput a method that left more vehicles "
+                 "outside is passed over)", fontsize=10)
     return fig
 
 
