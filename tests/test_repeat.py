@@ -134,3 +134,31 @@ def test_many_envs_at_once_and_every_process_ends_with_its_env():
             time.sleep(0.05)
         assert not os.path.exists(f"/proc/{pid}")
     assert sumo.current() is None or sumo.current().owns()
+
+
+_TRAIN = """
+import sys, torch, tsc_kit
+r = tsc_kit.train_agent("dqn", "momentum", seed=3, total_timesteps=600, checkpoint_every=1, curve_seeds=(),
+                        validation_seeds=(), progress_bar=False, env_options={"episode_s": 300})
+torch.save([p.detach() for p in r.model.policy.parameters()], sys.argv[1])
+"""
+
+
+def test_a_training_run_repeats_its_weights_in_one_process_and_in_a_fresh_one(tmp_path):
+    """Same seed, same weights on this CPU (torch is deterministic here, every episode repeats); another
+    machine's CPU or torch build may round differently, so retrained numbers are not promised elsewhere."""
+    import torch
+
+    def weights(result):
+        return torch.cat([p.detach().flatten() for p in result.model.policy.parameters()])
+
+    train = lambda: tsc_kit.train_agent("dqn", "momentum", seed=3, total_timesteps=600, checkpoint_every=1,  # noqa: E731
+                                        curve_seeds=(), validation_seeds=(), progress_bar=False,
+                                        env_options={"episode_s": 300})
+    first = weights(train())
+    tsc_kit.evaluate("max-pressure", seeds=[5], episode_s=300)  # anything in between
+    assert torch.equal(weights(train()), first)
+    out = subprocess.run([sys.executable, "-c", _TRAIN, str(tmp_path / "w.pt")], capture_output=True, text=True,
+                         timeout=900, env=dict(os.environ, PYTHONHASHSEED="7"))
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert torch.equal(torch.cat([p.flatten() for p in torch.load(tmp_path / "w.pt")]), first)
