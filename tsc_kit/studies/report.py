@@ -257,8 +257,8 @@ def report_lines(out: str | Path) -> list[str]:
                                                                      & (agents["traffic"] == traffic)
                                                                      & np.isclose(agents["demand_scale"], level)])),
                   ""]
-    if study.pairs:
-        pairs = pairs_table(study, rows)
+    pairs = pairs_table(study, rows) if study.pairs else pd.DataFrame()
+    if len(pairs):  # (a study that has not run both methods of any pair yet has none)
         pairs.to_csv(out / "pairs.csv", index=False)
         lines += ["## Paired comparisons", "",
                   "a - b on the same evaluation demands, 95 % interval over training seeds and demands; "
@@ -334,8 +334,8 @@ def findings(out: str | Path, title: str | None = None) -> list[str]:
         counts = learned_counts(agents).groupby("method", sort=False)[["learned", "agents"]].sum()
         lines.append("- Agents that learned: " + "; ".join(
             f"{study.label(m)} {int(r.learned)} of {int(r.agents)}" for m, r in counts.iterrows()) + ".")
-    if study.pairs:
-        pairs = pairs_table(study, rows)
+    pairs = pairs_table(study, rows) if study.pairs else pd.DataFrame()
+    if len(pairs):
         told = pairs[pairs["separated"]]
         lines.append(f"- {len(told)} of {len(pairs)} paired comparisons are separated (interval over training "
                      "seeds and demands excludes 0)" + (":" if len(told) else "."))
