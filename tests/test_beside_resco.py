@@ -51,8 +51,7 @@ def test_the_kits_training_episodes_are_averaged_over_seeds_before_the_minimum()
 
 def test_the_shipped_fair_table_is_regenerated_from_the_csvs():
     shipped = pd.read_csv(SHIPPED_RESCO / beside_resco.FAIR_TABLE)
-    folders = [SHIPPED_RESCO.parent / name for name in beside_resco.FOLDERS]
-    again = beside_resco.fair_table(*folders).round(3)
+    again = beside_resco.fair_table(*beside_resco.shipped_folders()).round(3)
     pd.testing.assert_frame_equal(again.reset_index(drop=True), shipped, check_dtype=False)
     # every learner is set beside RESCO's IDQN, the net's program beside its Fixed
     learners = shipped[shipped["train_seeds"].notna()]

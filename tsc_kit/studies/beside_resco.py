@@ -40,7 +40,7 @@ __all__ = ["SOURCE", "CURVES", "read_resco_curves", "resco_figures", "fair_table
 SOURCE = "github.com/Pi-Star-Lab/RESCO, commit fc65e91, resco_benchmark/utils/avg_timeLoss.py"
 CURVES = SHIPPED_RESCO / "resco_curves.csv"  # RESCO's curves, extracted once from SOURCE
 FAIR_TABLE = "beside_resco.csv"
-FOLDERS = ("resco",)  # the shipped studies under results/ its shipped fair table is made of (later ones win)
+FOLDERS = ("resco", "resco_recipe")  # the shipped studies under results/ its fair table is made of (later ones win)
 LOCKUP_BACKLOG = 100  # an hour that left this many vehicles outside is a lock-up
 LAST = 10  # RESCO's "last 10 episodes"
 CONTROLS = ("static", "fixed-time", "max-pressure", "actuated")  # the classical controllers the kit ships
@@ -98,14 +98,18 @@ def _k_of_n(wins: pd.Series) -> str:
     return f"{int(wins.sum())} of {len(wins)}"
 
 
-def _fair_rows(folder: Path, resco: pd.DataFrame) -> list[dict]:
+def _fair_rows(folder: Path, resco: pd.DataFrame, controls: pd.DataFrame) -> list[dict]:
+    """The table's rows of one study folder; an agent is judged against `controls` (every folder's
+    controller rows, on the same demands)."""
     study, rows, agents = load(folder)
     episodes = folder / "training_episodes.csv"
     training = training_figures(pd.read_csv(episodes, dtype={"net": str})) if episodes.is_file() else None
     out = []
     for net, mine in rows.groupby("net", sort=False):
-        controls = [c for c in CONTROLS if c in set(mine["method"])]
-        best_control = min(controls, key=lambda c: mine.loc[mine["method"] == c, "delay_s"].mean(), default=None)
+        theirs = controls[controls["net"] == net]
+        means = theirs.groupby("method")["delay_s"].mean()
+        best_control = means.idxmin() if len(means) else None
+        judged = pd.concat([mine[mine["train_seed"].notna()], theirs])
         for method, df in mine.groupby("method", sort=False):
             figure = resco[(resco["map"] == net) & (resco["method"] == RESCO_METHOD.get(method, "IDQN"))]
             if method in CONTROLS and method not in RESCO_METHOD:
@@ -115,16 +119,18 @@ def _fair_rows(folder: Path, resco: pd.DataFrame) -> list[dict]:
                    "kit_heldout_mean_s": df["delay_s"].mean(), "kit_heldout_median_s": df["delay_s"].median(),
                    "lockups": f"{int((df['backlog'] >= LOCKUP_BACKLOG).sum())} of {len(df)}"}
             if df["train_seed"].notna().any():  # an agent: its training footing and its counts
-                learned = agents[(agents["net"] == net) & (agents["method"] == method)]["learned"]
+                mine_agents = agents[(agents["net"] == net) & (agents["method"] == method)]
+                checked = not mine_agents["why_not"].astype(str).str.startswith("not checked").any()
                 t = training[(training["net"] == net) & (training["method"] == method)] \
                     if training is not None else pd.DataFrame()
                 row |= {"kit_best_training_s": t["best"].max() if len(t) else np.nan,
                         "kit_last10_training_s": t["last10"].max() if len(t) else np.nan,
-                        "train_seeds": df["train_seed"].nunique(), "episodes": int(t["episodes"].max()) if len(t) else np.nan,
-                        "learned": _k_of_n(learned.astype(bool)),
-                        "beat_own_program": _k_of_n(beats(mine, method, OWN_PROGRAM, "delay_s"))
-                        if OWN_PROGRAM in controls else None,
-                        "beat_best_controller": _k_of_n(beats(mine, method, best_control, "delay_s"))
+                        "train_seeds": df["train_seed"].nunique(),
+                        "episodes": int(t["episodes"].max()) if len(t) else np.nan,
+                        "learned": _k_of_n(mine_agents["learned"].astype(bool)) if checked else "not checked",
+                        "beat_own_program": _k_of_n(beats(judged, method, OWN_PROGRAM, "delay_s"))
+                        if OWN_PROGRAM in means.index else None,
+                        "beat_best_controller": _k_of_n(beats(judged, method, best_control, "delay_s"))
                         if best_control else None}
             out.append(row)
     return out
@@ -132,12 +138,21 @@ def _fair_rows(folder: Path, resco: pd.DataFrame) -> list[dict]:
 
 def fair_table(*folders: str | Path, curves: pd.DataFrame | None = None) -> pd.DataFrame:
     """The fair table (see the module) of one or more study folders on RESCO's maps; a (map, method) in
-    several folders is taken from the last one."""
+    several folders is taken from the last one, and the controllers of every folder judge every agent."""
     resco = resco_figures(curves)
-    rows = [r for folder in folders for r in _fair_rows(Path(folder), resco)]
+    loaded = [load(Path(f))[1] for f in folders]
+    controls = pd.concat([r[r["method"].isin(CONTROLS)] for r in loaded]).drop_duplicates(
+        ["net", "method", "eval_seed"], keep="last")
+    rows = [r for folder in folders for r in _fair_rows(Path(folder), resco, controls)]
     table = pd.DataFrame(rows, columns=COLUMNS).drop_duplicates(["map", "method"], keep="last")
-    order = {name: k for k, name in enumerate(MAPS)}
-    return table.sort_values("map", key=lambda c: c.map(order), kind="stable").reset_index(drop=True)
+    rank = {**{name: k for k, name in enumerate(MAPS)}, **{c: k for k, c in enumerate(CONTROLS)}}
+    return table.sort_values(["map", "method"], key=lambda c: c.map(rank).fillna(len(CONTROLS)),
+                             kind="stable").reset_index(drop=True)  # per map: the controllers, then the agents
+
+
+def shipped_folders() -> list[Path]:
+    """The shipped study folders of :data:`FOLDERS` that exist."""
+    return [p for f in FOLDERS if (p := SHIPPED_RESCO.parent / f).is_dir()]
 
 
 def write_fair_table(out: str | Path = SHIPPED_RESCO, *folders: str | Path) -> Path:
@@ -145,7 +160,7 @@ def write_fair_table(out: str | Path = SHIPPED_RESCO, *folders: str | Path) -> P
     the shipped studies of :data:`FOLDERS`) to ``out/beside_resco.csv``."""
     out = Path(out)
     if not folders:
-        folders = [SHIPPED_RESCO.parent / f for f in FOLDERS] if out.resolve() == SHIPPED_RESCO.resolve() else [out]
+        folders = shipped_folders() if out.resolve() == SHIPPED_RESCO.resolve() else [out]
     path = out / FAIR_TABLE
     fair_table(*folders).round(3).to_csv(path, index=False)
     return path
@@ -173,17 +188,19 @@ def markdown(table: pd.DataFrame, label=str) -> list[str]:
     agents = table[table["train_seeds"].notna()]
     if not len(agents):
         return lines
-    count = lambda column: sum(int(v.split(" of ")[0]) for v in agents[column].dropna())  # noqa: E731
+    wins = lambda column: agents[column].str.extract(r"^(\d+) of ")[0].astype(float)  # noqa: E731 ("k of n")
+    count = lambda column: int(wins(column).sum())  # noqa: E731
     n = int(agents["train_seeds"].sum())
-    lost = agents[agents["learned"].str.split(" of ").str[0].astype(int) > 0]
-    lost = lost[lost["beat_own_program"].str.split(" of ").str[0].astype(int) < lost["train_seeds"]]
+    lost = agents[(wins("learned").fillna(1) > 0) & (wins("beat_own_program") < agents["train_seeds"])]
+    unchecked = int(agents.loc[agents["learned"] == "not checked", "train_seeds"].sum())
     lines += ["", f"Of {n} trained agents, {count('learned')} learned (beat a constant action and their untrained "
-              f"selves), {count('beat_own_program')} beat the net's own program and {count('beat_best_controller')} "
+              "selves" + (f"; {unchecked} not checked yet: the constant actions have not run" if unchecked else "")
+              + f"), {count('beat_own_program')} beat the net's own program and {count('beat_best_controller')} "
               "the map's best controller, each on the same held-out demands."]
     if len(lost):
         lines.append("Agents that learned but lose to the net's own program: " + "; ".join(
-            f"{label(r.method)} on {r.map} ({int(r.train_seeds) - int(r.beat_own_program.split(' of ')[0])} of "
-            f"{int(r.train_seeds)})" for r in lost.itertuples()) + ".")
+            f"{label(r.method)} on {r.map} ({int(r.train_seeds - k)} of {int(r.train_seeds)})"
+            for r, k in zip(lost.itertuples(), wins("beat_own_program")[lost.index])) + ".")
     verdicts = []
     for name, x in TARGET.items():
         mine = agents[agents["map"] == name].sort_values("kit_heldout_mean_s")
