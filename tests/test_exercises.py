@@ -420,3 +420,25 @@ class TestLessons:
         agreed = table.assign(co2_per_trip_g=[50.0, 60.0, 70.0, 200.0, 210.0])
         says(capsys, ex.lesson09_co2_rankings([], agreed), True)  # none: [] is then the answer
         says(capsys, ex.lesson09_co2_rankings(["cologne1"], agreed), False)
+
+    def test_lesson09_same_footing_refuses_every_other_column(self, capsys):
+        from tsc_kit.sim.paths import SHIPPED_RESCO
+
+        table = pd.read_csv(SHIPPED_RESCO / "beside_resco.csv")
+        for r in table[table["kit_best_training_s"].notna()].itertuples():
+            truth = bool(r.kit_best_training_s < r.resco_best_s)
+            says(capsys, ex.lesson09_same_footing(r.map, r.method, r.kit_best_training_s, truth, table), True)
+            for column in ("kit_heldout_mean_s", "kit_heldout_median_s", "kit_last10_training_s", "resco_best_s",
+                           "resco_last10_s"):
+                wrong = getattr(r, column)
+                if abs(wrong - r.kit_best_training_s) > 0.05:  # (a column that happens to agree is no wrong answer)
+                    says(capsys, ex.lesson09_same_footing(r.map, r.method, wrong, truth, table), False)
+            for bad in (None, "16.4", -1.0, float("nan")):
+                says(capsys, ex.lesson09_same_footing(r.map, r.method, bad, truth, table), False)
+            says(capsys, ex.lesson09_same_footing(r.map, r.method, r.kit_best_training_s, not truth, table), False)
+            says(capsys, ex.lesson09_same_footing(r.map, r.method, r.kit_best_training_s, "yes", table), False)
+        says(capsys, ex.lesson09_same_footing("cologne1", "static", 42.0, True, table), False)  # not trained
+        says(capsys, ex.lesson09_same_footing("cologne1", "dqn-momentum", 19.2, True, None), False)
+        ex.lesson09_same_footing("cologne1", "dqn-momentum", float(table.query(
+            "map == 'cologne1' and method == 'dqn-momentum'")["kit_heldout_mean_s"].iloc[0]), True, table)
+        assert "held-out mean" in capsys.readouterr().out

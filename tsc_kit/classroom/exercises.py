@@ -705,5 +705,46 @@ def lesson09_co2_rankings(maps, table) -> bool:
                                                         "methods the same way", "")
 
 
+@_check
+def lesson09_same_footing(map_name, method, same_footing_s, ahead, table) -> bool:
+    """09.4: RESCO's published delay is a best training episode. From the fair table (`table`:
+    ``beside_resco.csv``), the kit's figure for `method` on `map_name` on that footing (its training episodes
+    RESCO's way: the mean over seeds per episode, then the minimum), and whether it is below RESCO's (`ahead`)."""
+    if table is None or "kit_best_training_s" not in table:
+        return report(False, "", "pass the fair table: pd.read_csv(SHIPPED_RESCO / 'beside_resco.csv')")
+    rows = table[(table["map"] == map_name) & (table["method"] == method)]
+    if not len(rows) or pd.isna(rows["kit_best_training_s"].iloc[0]):
+        trained = sorted(set(table.loc[table["kit_best_training_s"].notna(), "method"]))
+        return report(False, "", f"the table has no trained {method!r} on {map_name!r}: choose a map and one of "
+                                 f"the trained methods, {trained}")
+    row = rows.iloc[0]
+    if same_footing_s is None:
+        return report(False, "", "find the column that is computed the way RESCO computes its figure")
+    problem = _number(same_footing_s, "same_footing_s", low=0.0, low_open=True)
+    if problem:
+        return report(False, "", problem + " (seconds of delay per vehicle)")
+    given = float(same_footing_s)
+    close = lambda column: bool(np.isclose(given, float(row[column]), atol=0.05))  # noqa: E731
+    if not close("kit_best_training_s"):
+        hints = {"kit_heldout_mean_s": "that is the held-out mean: greedy, on demands nothing was tuned to, not "
+                                       "RESCO's footing",
+                 "kit_heldout_median_s": "that is the held-out median, not RESCO's footing",
+                 "kit_last10_training_s": "that is the mean of the last 10 training episodes; RESCO publishes the "
+                                          "best one",
+                 "resco_best_s": "that is RESCO's own figure: give the kit's beside it",
+                 "resco_last10_s": "that is RESCO's last-10 mean: give the kit's figure on RESCO's footing"}
+        hint = next((h for column, h in hints.items() if pd.notna(row[column]) and close(column)),
+                    "read the kit's training columns of that row: which one is a minimum over episodes?")
+        return report(False, "", hint)
+    truth = bool(row["kit_best_training_s"] < row["resco_best_s"])
+    if not isinstance(ahead, (bool, np.bool_)):
+        return report(False, "", f"ahead = {ahead!r}: True or False, is the kit's figure below RESCO's best?")
+    if bool(ahead) != truth:
+        return report(False, "", f"compare {given:.2f} s with resco_best_s, {row['resco_best_s']:.2f} s")
+    return report(True, f"on RESCO's footing {LABELS.get(method, method)} reached {row['kit_best_training_s']:.1f} s "
+                        f"on {map_name} against RESCO's {row['resco_best_s']:.2f} s; held out, it is "
+                        f"{row['kit_heldout_mean_s']:.1f} s (median {row['kit_heldout_median_s']:.1f})", "")
+
+
 CHECKS = {name: fn for name, fn in globals().items() if name.startswith("lesson")}
 __all__ = ["CHECKS", "report", *CHECKS]
