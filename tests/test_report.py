@@ -20,9 +20,10 @@ STUDIES = {  # every shipped study folder, written by the engine
     "arterial3": ROOT / "results" / "networks" / "arterial3",
     "grid2x2": ROOT / "results" / "networks" / "grid2x2",
     "resco": ROOT / "results" / "resco",
+    "resco_recipe": ROOT / "results" / "resco_recipe",
 }
 SHIPPED = {k: v for k, v in STUDIES.items() if (v / "agents.csv").is_file()}
-LARGE = ("paper", "regimes", "resco")  # seconds of intervals and bootstraps each: CI regenerates them, the inner loop not
+LARGE = ("paper", "regimes", "resco", "resco_recipe")  # seconds of intervals and bootstraps each: CI regenerates them, the inner loop not
 INNER_LOOP = ("collapse", "arterial3")  # a crossing, a network: the regenerated reports of the inner loop
 
 

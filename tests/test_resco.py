@@ -182,3 +182,18 @@ def test_max_pressure_sees_short_lanes_approaches_and_serves_ingolstadt7():
         x.close()
     row = tsc_kit.evaluate("max-pressure", seeds=[1_000_000], **tsc_kit.resco_scenario("ingolstadt7")).rows.iloc[0]
     assert row["backlog"] == 0 and row["delay_s"] < 60
+
+
+RECIPE = SHIPPED_RESCO.parent / "resco_recipe"
+
+
+@pytest.mark.skipif(not RECIPE.is_dir(), reason="results/resco_recipe is not shipped yet")
+def test_a_shipped_recipe_agent_is_regenerated_from_its_chosen_checkpoint():
+    """The campaign's policy chosen on validation demands, with RESCO's state, gives its test row exactly."""
+    rows = pd.read_csv(RECIPE / "resco.csv").astype({"train_seed": "Int64"})
+    row = rows[(rows["net"] == "cologne1") & (rows["method"] == "dqn-resco-wait") & (rows["train_seed"] == 0)].iloc[0]
+    path = RECIPE / "checkpoints" / "cologne1" / "dqn-resco-wait_seed0.zip"
+    again = tsc_kit.evaluate(path, seeds=[int(row["eval_seed"])], observation="resco",
+                             **tsc_kit.resco_scenario("cologne1")).rows.iloc[0]
+    for metric in ("delay_s", "throughput", "co2_g"):
+        assert again[metric] == pytest.approx(row[metric], rel=1e-9), metric
