@@ -24,6 +24,9 @@ LABELS = {  # method -> row name in the tables (the paper's, where the paper has
     "ppo-co2": "PPO-CO2",
     "static": "Fixed time (net's program)",
     "idqn-waiting": "IDQN-Wait",  # one DQN per signal (RESCO's IDQN); "dqn-waiting" on a network: one shared
+    "dqn-resco-wait": "DQN-RESCO-Wait",  # RESCO's reward (wait_norm); with its recipe, RESCO's IDQN on one signal
+    "idqn-resco-wait": "IDQN-RESCO-Wait",  # RESCO's IDQN on a network: its reward, one DQN per signal
+    "idqn-momentum": "IDQN-MBRF",
 }
 STYLES = {  # method -> (colour, line style) in every figure of the kit, in both traffic mixes
     "dqn-waiting": ("#8c564b", "-"),
@@ -41,6 +44,9 @@ STYLES = {  # method -> (colour, line style) in every figure of the kit, in both
     "green-wave": ("#393b79", ":"),
     "static": ("#000000", ":"),
     "idqn-waiting": ("#637939", "--"),  # its own colour beside the shared DQN-Wait
+    "dqn-resco-wait": ("#c49c94", "-"),
+    "idqn-resco-wait": ("#8c6d31", "--"),
+    "idqn-momentum": ("#ff9896", "--"),
 }
 WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
 PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II

@@ -47,7 +47,7 @@ CONTROLS = ("static", "fixed-time", "max-pressure", "actuated")  # the classical
 OWN_PROGRAM = "static"  # the net's own fixed program (RESCO's Fixed)
 RESCO_METHOD = {"static": "FIXED", "max-pressure": "MAXPRESSURE"}  # a controller's counterpart; a learner's: IDQN
 KEPT = ("IDQN", "FIXED", "MAXPRESSURE", "MAXWAVE")  # RESCO's methods in CURVES (its file has IPPO, FMA2C, ... too)
-COLUMNS = ["map", "method", "resco_best_s", "resco_last10_s", "kit_best_training_s", "kit_last10_training_s",
+COLUMNS = ["map", "method", "settings", "resco_best_s", "resco_last10_s", "kit_best_training_s", "kit_last10_training_s",
            "kit_heldout_mean_s", "kit_heldout_median_s", "lockups", "train_seeds", "episodes", "learned",
            "beat_own_program", "beat_best_controller"]
 
@@ -102,6 +102,7 @@ def _fair_rows(folder: Path, resco: pd.DataFrame, controls: pd.DataFrame) -> lis
     """The table's rows of one study folder; an agent is judged against `controls` (every folder's
     controller rows, on the same demands)."""
     study, rows, agents = load(folder)
+    settings = dict(study.train_options).get("settings") or "table-i"  # the agents' DQN: Table I or RESCO's
     episodes = folder / "training_episodes.csv"
     training = training_figures(pd.read_csv(episodes, dtype={"net": str})) if episodes.is_file() else None
     out = []
@@ -114,7 +115,8 @@ def _fair_rows(folder: Path, resco: pd.DataFrame, controls: pd.DataFrame) -> lis
             figure = resco[(resco["map"] == net) & (resco["method"] == RESCO_METHOD.get(method, "IDQN"))]
             if method in CONTROLS and method not in RESCO_METHOD:
                 figure = figure.iloc[:0]
-            row = {"map": net, "method": method, "resco_best_s": figure["best"].max(),
+            row = {"map": net, "method": method, "settings": None if method in CONTROLS else settings,
+                   "resco_best_s": figure["best"].max(),
                    "resco_last10_s": figure["last10"].max(),
                    "kit_heldout_mean_s": df["delay_s"].mean(), "kit_heldout_median_s": df["delay_s"].median(),
                    "lockups": f"{int((df['backlog'] >= LOCKUP_BACKLOG).sum())} of {len(df)}"}
@@ -137,14 +139,16 @@ def _fair_rows(folder: Path, resco: pd.DataFrame, controls: pd.DataFrame) -> lis
 
 
 def fair_table(*folders: str | Path, curves: pd.DataFrame | None = None) -> pd.DataFrame:
-    """The fair table (see the module) of one or more study folders on RESCO's maps; a (map, method) in
-    several folders is taken from the last one, and the controllers of every folder judge every agent."""
+    """The fair table (see the module) of one or more study folders on RESCO's maps; a (map, method, settings)
+    in several folders is taken from the last one, and the controllers of every folder judge every agent.
+    ``settings``: the agents' DQN settings (``table-i``, or ``resco``: :data:`tsc_kit.settings.RESCO_DQN` with
+    RESCO's state)."""
     resco = resco_figures(curves)
     loaded = [load(Path(f))[1] for f in folders]
     controls = pd.concat([r[r["method"].isin(CONTROLS)] for r in loaded]).drop_duplicates(
         ["net", "method", "eval_seed"], keep="last")
     rows = [r for folder in folders for r in _fair_rows(Path(folder), resco, controls)]
-    table = pd.DataFrame(rows, columns=COLUMNS).drop_duplicates(["map", "method"], keep="last")
+    table = pd.DataFrame(rows, columns=COLUMNS).drop_duplicates(["map", "method", "settings"], keep="last")
     rank = {**{name: k for k, name in enumerate(MAPS)}, **{c: k for k, c in enumerate(CONTROLS)}}
     return table.sort_values(["map", "method"], key=lambda c: c.map(rank).fillna(len(CONTROLS)),
                              kind="stable").reset_index(drop=True)  # per map: the controllers, then the agents
@@ -170,37 +174,56 @@ def write_fair_table(out: str | Path = SHIPPED_RESCO, *folders: str | Path) -> P
 TARGET = {"cologne1": 1.0, "ingolstadt1": 1.0, "grid4x4": 1.2, "cologne3": 1.5}  # held-out <= x RESCO's best
 
 
+SETTINGS_NAMES = {"table-i": "Table I, 30 episodes or fewer", "resco": "RESCO's recipe, 100 episodes"}
+
+
 def _pair(a, b) -> str:
     return "" if pd.isna(a) else f"{a:.1f} / {b:.1f}"
 
 
+def row_name(r, label=str) -> str:
+    """A row's method in words, with its settings where it is an agent."""
+    settings = getattr(r, "settings", None)
+    return label(r.method) + ("" if pd.isna(settings) else f" ({SETTINGS_NAMES.get(settings, settings)})")
+
+
 def markdown(table: pd.DataFrame, label=str) -> list[str]:
-    """The fair table as README lines, and the sentences it supports (every one computed here)."""
+    """The fair table as README lines, then :func:`sentences`."""
     lines = ["| map | method | RESCO best / last 10 | kit training best / last 10 | kit held-out mean (median) | "
              "lock-ups | learned | beat the net's program | beat the best controller |",
              "|---|---|---|---|---|---|---|---|---|"]
     for r in table.itertuples():
-        lines.append(f"| {r.map} | {label(r.method)} | {_pair(r.resco_best_s, r.resco_last10_s)} | "
+        lines.append(f"| {r.map} | {row_name(r, label)} | {_pair(r.resco_best_s, r.resco_last10_s)} | "
                      f"{_pair(r.kit_best_training_s, r.kit_last10_training_s)} | "
                      f"{r.kit_heldout_mean_s:.1f} ({r.kit_heldout_median_s:.1f}) | {r.lockups} | "
                      + " | ".join("" if pd.isna(v) else v for v in (r.learned, r.beat_own_program,
                                                                      r.beat_best_controller)) + " |")
+    said = sentences(table, label)
+    return lines + (["", *said] if said else [])
+
+
+def sentences(table: pd.DataFrame, label=str) -> list[str]:
+    """What the fair table says, in sentences computed from it: how many agents learned, beat the net's own
+    program and the best controller; which learned but lose to the program; per map of :data:`TARGET` the
+    kit's best trained method held out against RESCO's best training episode."""
     agents = table[table["train_seeds"].notna()]
     if not len(agents):
-        return lines
-    wins = lambda column: agents[column].str.extract(r"^(\d+) of ")[0].astype(float)  # noqa: E731 ("k of n")
-    count = lambda column: int(wins(column).sum())  # noqa: E731
-    n = int(agents["train_seeds"].sum())
-    lost = agents[(wins("learned").fillna(1) > 0) & (wins("beat_own_program") < agents["train_seeds"])]
-    unchecked = int(agents.loc[agents["learned"] == "not checked", "train_seeds"].sum())
-    lines += ["", f"Of {n} trained agents, {count('learned')} learned (beat a constant action and their untrained "
-              "selves" + (f"; {unchecked} not checked yet: the constant actions have not run" if unchecked else "")
-              + f"), {count('beat_own_program')} beat the net's own program and {count('beat_best_controller')} "
-              "the map's best controller, each on the same held-out demands."]
+        return []
+    wins = lambda rows, column: rows[column].str.extract(r"^(\d+) of ")[0].astype(float)  # noqa: E731 ("k of n")
+    lines = []
+    for settings, rows in agents.groupby("settings", sort=False):
+        count = lambda column: int(wins(rows, column).sum())  # noqa: E731
+        unchecked = int(rows.loc[rows["learned"] == "not checked", "train_seeds"].sum())
+        lines.append(f"{SETTINGS_NAMES.get(settings, settings)}: of {int(rows['train_seeds'].sum())} trained agents, "
+                     f"{count('learned')} learned (beat a constant action and their untrained selves"
+                     + (f"; {unchecked} not checked yet: the constant actions have not run" if unchecked else "")
+                     + f"), {count('beat_own_program')} beat the net's own program and "
+                     f"{count('beat_best_controller')} the map's best controller, each on the same held-out demands.")
+    lost = agents[(wins(agents, "learned").fillna(1) > 0) & (wins(agents, "beat_own_program") < agents["train_seeds"])]
     if len(lost):
         lines.append("Agents that learned but lose to the net's own program: " + "; ".join(
-            f"{label(r.method)} on {r.map} ({int(r.train_seeds - k)} of {int(r.train_seeds)})"
-            for r, k in zip(lost.itertuples(), wins("beat_own_program")[lost.index])) + ".")
+            f"{row_name(r, label)} on {r.map} ({int(r.train_seeds - k)} of {int(r.train_seeds)})"
+            for r, k in zip(lost.itertuples(), wins(agents, "beat_own_program")[lost.index])) + ".")
     verdicts = []
     for name, x in TARGET.items():
         mine = agents[agents["map"] == name].sort_values("kit_heldout_mean_s")
@@ -208,10 +231,11 @@ def markdown(table: pd.DataFrame, label=str) -> list[str]:
             continue
         best = mine.iloc[0]
         bar = x * best["resco_best_s"]
-        verdicts.append(f"{name}: {label(best['method'])} {best['kit_heldout_mean_s']:.1f} s against "
+        verdicts.append(f"{name}: {row_name(best, label)} {best['kit_heldout_mean_s']:.1f} s against "
                         f"{'' if x == 1 else f'{x:g} x '}RESCO's best {best['resco_best_s']:.2f} s, "
                         + ("within" if best["kit_heldout_mean_s"] <= bar else "above") + f" ({bar:.1f} s)")
     if verdicts:
         lines += ["", "The kit's best trained method per map, held out, against RESCO's best training episode (the "
-                  "target of issue 32): " + "; ".join(verdicts) + "."]
+                  "kit's targets: at or below it on cologne1 and ingolstadt1, within 1.2 x on grid4x4 and 1.5 x on "
+                  "cologne3): " + "; ".join(verdicts) + "."]
     return lines
