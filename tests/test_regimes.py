@@ -112,3 +112,16 @@ def test_the_intervals_of_a_table_include_the_training_seeds():
     cell = table.loc[methods.MBRF, "Delay (s)"]
     mean, low, high = (float(v) for v in cell.replace("[", "").replace("]", "").replace(",", "").split())
     assert low <= mean <= high
+
+
+def test_the_recipe_preset_is_the_regime_study_with_rescos_recipe():
+    recipe, full = SWEEP_PRESETS["recipe"], SWEEP_PRESETS["full"]
+    assert [m.name for m in recipe.methods] == [m.name for m in full.methods]  # the same methods, retrained
+    assert sum(c.method.trained for c in recipe.cells()) == 6 * 5 * 3 and len(recipe.eval_seeds) == 10
+    for m in (m for m in recipe.methods if m.trained):
+        options = recipe.training_options(m)
+        assert options["normalize_reward"] is True
+        assert (options.get("settings") == "resco") == (m.algo == "dqn")  # RESCO's DQN; PPO keeps its own
+    assert all(dict(sc.options)["observation"] == "resco" for sc in recipe.scenarios)
+    assert recipe.validation_seeds and not set(recipe.validation_seeds) & set(recipe.eval_seeds)
+    assert recipe.checkpoint_every == 5 and recipe.episodes == 100

@@ -23,6 +23,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
+from ..checkpoints import VALIDATION_SEEDS
 from ..env import EVAL_SEEDS
 from ..reporting.methods import label, style
 from ..reporting.stats import difference_interval
@@ -30,7 +31,7 @@ from ..sim.metrics import METRIC_INFO, with_derived
 from ..sim.paths import SHIPPED_REGIMES
 from .engine import run_study
 from .report import BACKLOG_VEHICLES, usable
-from .study import Method, Study, grid
+from .study import Method, Scenario, Study, grid
 
 CONTROLLERS = ("max-pressure", "lqf", "fixed-time", "actuated")
 AGENTS = ("dqn-momentum", "dqn-speed", "dqn-queue", "dqn-co2", "ppo-momentum", "ppo-co2")
@@ -53,6 +54,24 @@ def regime_study(name: str, levels, train_seeds, n_eval: int, steps: int, episod
                  purpose=f"preset {name}: {purpose}")
 
 
+def recipe_study(levels=(1.0, 1.3, 1.6), train_seeds=range(5), n_eval: int = 10, steps: int = 20_000) -> Study:
+    """The regime study with RESCO's recipe where it applies (the recipe of the RESCO campaign,
+    :func:`tsc_kit.studies.resco.recipe_study`): RESCO's state (``observation="resco"``), its DQN settings
+    (:data:`tsc_kit.settings.RESCO_DQN`) for the DQN methods, and for every agent the checkpoint chosen on
+    validation demands every 5 episodes. PPO keeps its own settings. The kit's rewards are not on RESCO's
+    scale (its ``wait_norm`` is divided by 224 and clipped), so every agent trains on the normalized reward, as
+    in the first regime study. 20,000 decisions of 5 s are 100 episodes of 1,000 s: RESCO's budget."""
+    agents = tuple(Method(m, m.split("-")[0], m.split("-", 1)[1], (("settings", "resco"),) if m.startswith("dqn-")
+                          else ()) for m in AGENTS)
+    scenarios = tuple(Scenario(sc.traffic, sc.demand_scale, sc.net, sc.episode_s, (("observation", "resco"),))
+                      for sc in grid(("heterogeneous",), levels, episode_s=1000))
+    return Study("regimes", scenarios, (*agents, *CONTROLLERS), train_seeds=tuple(train_seeds),
+                 eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=steps, train_options=NORMALIZED, pairs=PAIRS,
+                 checkpoint_every=5, curve_seeds=VALIDATION_SEEDS, validation_seeds=VALIDATION_SEEDS,
+                 preset="recipe", purpose="preset recipe: the regime study with RESCO's state, its DQN settings and "
+                 "checkpoints chosen on validation demands, 100 episodes per agent")
+
+
 SWEEP_PRESETS = {
     "smoke": regime_study("smoke", (1.0, 1.6), (0,), 2, 200, 100, "every code path in about a minute; the numbers "
                           "mean nothing"),
@@ -60,6 +79,7 @@ SWEEP_PRESETS = {
     "full": regime_study("full", (1.0, 1.3, 1.6), range(5), 10, 20_000, 1000,
                          "the shipped results/regimes: heterogeneous traffic at three demand levels, 90 agents "
                          "(5 training seeds x 6 methods x 3 levels) and the four controllers"),
+    "recipe": recipe_study(),
 }
 
 
