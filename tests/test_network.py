@@ -328,3 +328,14 @@ def test_a_shipped_shared_agent_re_evaluates_exactly_or_is_retrained_within_the_
         per_seed = mine.groupby("train_seed")["waiting_time_s"].mean()
         spread = per_seed.max() - per_seed.min()
         assert per_seed.min() - spread <= fresh["waiting_time_s"].mean() <= per_seed.max() + spread
+
+
+def test_the_network_recipe_study_trains_with_rescos_recipe():
+    from tsc_kit.studies.network_study import network_study
+
+    study = network_study("grid2x2", recipe=True)
+    assert dict(study.train_options) == {"normalize_reward": True, "settings": "resco"}
+    assert all(dict(sc.options) == {"observation": "resco"} for sc in study.scenarios)
+    assert study.validation_seeds and study.checkpoint_every == 5
+    assert len(study.train_seeds) == 5 and len(study.eval_seeds) == 10
+    assert network_study("grid2x2").train_options == ()  # the first study's settings stay the default

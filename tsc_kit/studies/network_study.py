@@ -14,10 +14,12 @@ from __future__ import annotations
 
 import argparse
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import pandas as pd
 
+from ..checkpoints import VALIDATION_SEEDS
 from ..env import EVAL_SEEDS
 from ..network import NETWORKS
 from ..reporting.methods import label
@@ -33,9 +35,11 @@ REWARDS = ("momentum", "queue")
 
 def network_study(net: str = "arterial3", total_timesteps: int = 30_000, train_seeds=range(5), n_eval: int = 10,
                   rewards=REWARDS, controllers=CONTROLLERS, algo: str = "dqn",
-                  traffics=("homogeneous", "heterogeneous"), episode_s: int = 1000) -> Study:
+                  traffics=("homogeneous", "heterogeneous"), episode_s: int = 1000, recipe: bool = False) -> Study:
     """The network study of `net` (the defaults: the shipped ``results/networks``). `total_timesteps`
-    counts the decisions of all signals: 30,000 is 10,000 per signal on the arterial."""
+    counts the decisions of all signals: 30,000 is 10,000 per signal on the arterial. `recipe`: RESCO's
+    recipe as in the regime study's (:func:`tsc_kit.studies.regimes.recipe_study`): RESCO's state, its DQN
+    settings on the normalized reward, checkpoints chosen on validation demands every 5 episodes."""
     agents = tuple(f"{algo}-{r}" for r in rewards)
     pairs = [(agents[0], a) for a in agents[1:]]
     if "max-pressure" in controllers:
@@ -43,11 +47,19 @@ def network_study(net: str = "arterial3", total_timesteps: int = 30_000, train_s
     if {"green-wave", "fixed-time"} <= set(controllers):
         pairs.append(("green-wave", "fixed-time"))
     names = {a: f"shared {algo.upper()} ({a.split('-', 1)[1]})" for a in agents}
-    return Study("network", grid(traffics, nets=(net,), episode_s=episode_s), (*agents, *controllers),
+    scenarios = grid(traffics, nets=(net,), episode_s=episode_s)
+    extra = {"curve_seeds": EVAL_SEEDS[:1]}
+    if recipe:
+        scenarios = tuple(replace(sc, options=(("observation", "resco"),)) for sc in scenarios)
+        extra = {"curve_seeds": VALIDATION_SEEDS, "validation_seeds": VALIDATION_SEEDS, "checkpoint_every": 5,
+                 "preset": "recipe", "train_options": (("normalize_reward", True),
+                                                       *((("settings", "resco"),) if algo == "dqn" else ()))}
+    return Study("network", scenarios, (*agents, *controllers),
                  train_seeds=tuple(train_seeds), eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=total_timesteps,
-                 curve_seeds=EVAL_SEEDS[:1], per_intersection=True,
-                 pairs=tuple(pairs), pair_metrics=("waiting_time_s", "delay_s", "co2_per_trip_g"),
-                 purpose=f"controllers and shared {algo.upper()} agents on {net}", labels=tuple(names.items()))
+                 per_intersection=True, pairs=tuple(pairs), pair_metrics=("waiting_time_s", "delay_s", "co2_per_trip_g"),
+                 purpose=f"controllers and shared {algo.upper()} agents on {net}"
+                 + (", RESCO's recipe (its state and DQN settings, checkpoints chosen on validation demands)"
+                    if recipe else ""), labels=tuple(names.items()), **extra)
 
 
 def run(study: Study, out: str | Path, jobs: int = 1, scheduler=None, progress: bool = True,
@@ -104,6 +116,8 @@ def add_network(subparsers) -> None:
     parser.add_argument("--out", required=True, help="output folder")
     parser.add_argument("--steps", type=int, default=30_000, help="training decisions per agent (all signals)")
     parser.add_argument("--seeds", type=int, default=5, help="training seeds per agent")
+    parser.add_argument("--recipe", action="store_true", help="RESCO's recipe: its state and DQN settings, "
+                        "checkpoints chosen on validation demands")
     parser.add_argument("--jobs", type=int, default=1, help="cells at a time on this machine")
     parser.add_argument("--scheduler", default=None, help="a Dask scheduler address (pip install 'tsc_kit[cluster]')")
     parser.add_argument("--force", action="store_true", help="allow writing into the kit's shipped results/ folder")
@@ -111,6 +125,6 @@ def add_network(subparsers) -> None:
 
 
 def _run_network(args) -> int:
-    run(network_study(args.net, args.steps, range(args.seeds)), args.out, args.jobs, args.scheduler, force=args.force)
+    run(network_study(args.net, args.steps, range(args.seeds), recipe=args.recipe), args.out, args.jobs, args.scheduler, force=args.force)
     print(Path(args.out, "report.md").read_text())
     return 0
