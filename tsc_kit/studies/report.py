@@ -334,6 +334,18 @@ def findings(out: str | Path, title: str | None = None) -> list[str]:
         counts = learned_counts(agents).groupby("method", sort=False)[["learned", "agents"]].sum()
         lines.append("- Agents that learned: " + "; ".join(
             f"{study.label(m)} {int(r.learned)} of {int(r.agents)}" for m, r in counts.iterrows()) + ".")
+        beat = {"own": [0, 0], "best": [0, 0]}  # [agents that beat it, agents judged], over every scenario
+        for keys, here in rows.groupby(list(KEYS), sort=False):
+            own, best = controllers_of(here)
+            for name in (m for m in dict.fromkeys(here["method"]) if here.loc[here["method"] == m, "train_seed"]
+                         .notna().any()):
+                for what, controller in (("own", own), ("best", best)):
+                    if controller is not None:
+                        won = beats(here, name, controller, judged_on(here))
+                        beat[what] = [beat[what][0] + int(won.sum()), beat[what][1] + len(won)]
+        if beat["own"][1]:
+            lines.append(f"- Agents that beat the scenario's own fixed program: {beat['own'][0]} of {beat['own'][1]}; "
+                         f"its best controller: {beat['best'][0]} of {beat['best'][1]} (on the same demands).")
     pairs = pairs_table(study, rows) if study.pairs else pd.DataFrame()
     if len(pairs):
         told = pairs[pairs["separated"]]
@@ -360,6 +372,7 @@ SHIPPED_STUDIES = {  # the findings of results/README.md: title -> folder under 
     "Network: arterial3": "networks/arterial3",
     "Network: grid2x2": "networks/grid2x2",
     "RESCO's eight maps": "resco",
+    "RESCO's recipe on four maps (100 episodes, checkpoints chosen on validation demands)": "resco_recipe",
 }
 
 
