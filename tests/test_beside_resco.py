@@ -16,7 +16,7 @@ IDQN = {"cologne1": (26.05, 28.93), "ingolstadt1": (21.48, 22.21), "cologne3": (
 
 
 def test_rescos_shipped_curves_give_its_idqn_figures_and_its_paper_table():
-    figures = beside_resco.resco_figures().set_index(["map", "method"])
+    figures = beside_resco.resco_figures().set_index(["map", "resco_method"])
     for name, (best, last10) in IDQN.items():
         assert figures.loc[(name, "IDQN"), "best"] == pytest.approx(best, abs=0.006 if best < 100 else 0.5)
         assert figures.loc[(name, "IDQN"), "last10"] == pytest.approx(last10, abs=0.006 if best < 100 else 0.5)
@@ -31,7 +31,7 @@ def test_rescos_file_is_read_as_data_and_a_wrong_file_is_refused(tmp_path):
                     "'IDQN m 0 drq_norm wait_norm_yerr': [0.1, 0.2, 0.3],\n'FIXED m 0 x x': [],\n}\n")
     curves = beside_resco.read_resco_curves(good)
     assert curves["delay_s"].tolist() == [3.0, 1.0, 2.0] and curves["yerr"].tolist() == [0.1, 0.2, 0.3]
-    assert set(curves["method"]) == {"IDQN"} and curves["episode"].tolist() == [1, 2, 3]
+    assert set(curves["resco_method"]) == {"IDQN"} and curves["episode"].tolist() == [1, 2, 3]
     figure = beside_resco.resco_figures(curves).iloc[0]
     assert (figure["best"], figure["last10"]) == (1.0, 2.0)
     bad = tmp_path / "bad.py"

@@ -421,7 +421,7 @@ class TestLessons:
         says(capsys, ex.lesson09_co2_rankings([], agreed), True)  # none: [] is then the answer
         says(capsys, ex.lesson09_co2_rankings(["cologne1"], agreed), False)
 
-    def test_lesson09_same_footing_refuses_every_other_column(self, capsys):
+    def test_lesson09_same_footing(self, capsys):
         from tsc_kit.sim.paths import SHIPPED_RESCO
 
         table = pd.read_csv(SHIPPED_RESCO / "beside_resco.csv")

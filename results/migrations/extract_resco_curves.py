@@ -16,6 +16,6 @@ if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     curves = read_resco_curves(sys.argv[1])
-    curves = curves[curves["method"].isin(KEPT)]  # the methods the fair table sets beside the kit's
+    curves = curves[curves["resco_method"].isin(KEPT)]  # the methods the fair table sets beside the kit's
     curves.round(4).to_csv(CURVES, index=False)
-    print(f"{len(curves)} rows, {curves.groupby(['map', 'method']).ngroups} curves -> {CURVES}")
+    print(f"{len(curves)} rows, {curves.groupby(['map', 'resco_method']).ngroups} curves -> {CURVES}")

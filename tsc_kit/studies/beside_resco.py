@@ -54,7 +54,7 @@ COLUMNS = ["map", "method", "settings", "resco_best_s", "resco_last10_s", "kit_b
 
 # ----------------------------------------------------------------------------- RESCO's own curves
 def read_resco_curves(path: str | Path) -> pd.DataFrame:
-    """RESCO's ``avg_timeLoss.py`` as rows (map, method, state, reward, episode, delay_s, yerr). Its keys
+    """RESCO's ``avg_timeLoss.py`` as rows (map, resco_method, state, reward, episode, delay_s, yerr). Its keys
     read "METHOD map trial state reward" (``_yerr``: the spread over trials); an empty curve is left out."""
     tree = ast.parse(Path(path).read_text())
     try:  # `delays = {...}`, the file's one statement
@@ -68,16 +68,16 @@ def read_resco_curves(path: str | Path) -> pd.DataFrame:
             continue
         method, name, _, state, reward = key.split()
         spread = curves.get(key + "_yerr") or [np.nan] * len(values)
-        rows += [{"map": name, "method": method, "state": state, "reward": reward, "episode": k + 1,
+        rows += [{"map": name, "resco_method": method, "state": state, "reward": reward, "episode": k + 1,
                   "delay_s": v, "yerr": e} for k, (v, e) in enumerate(zip(values, spread))]
     return pd.DataFrame(rows)
 
 
 def resco_figures(curves: pd.DataFrame | None = None) -> pd.DataFrame:
-    """Per (map, RESCO method): ``best`` (the curve's minimum), ``last10`` (the mean of its last 10) and
+    """Per (map, resco_method): ``best`` (the curve's minimum), ``last10`` (the mean of its last 10) and
     its number of ``episodes``."""
     curves = pd.read_csv(CURVES) if curves is None else curves
-    return curves.groupby(["map", "method"]).agg(
+    return curves.groupby(["map", "resco_method"]).agg(
         best=("delay_s", "min"), last10=("delay_s", lambda d: d.iloc[-LAST:].mean()),
         episodes=("delay_s", "size")).reset_index()
 
@@ -112,7 +112,7 @@ def _fair_rows(folder: Path, resco: pd.DataFrame, controls: pd.DataFrame) -> lis
         best_control = means.idxmin() if len(means) else None
         judged = pd.concat([mine[mine["train_seed"].notna()], theirs])
         for method, df in mine.groupby("method", sort=False):
-            figure = resco[(resco["map"] == net) & (resco["method"] == RESCO_METHOD.get(method, "IDQN"))]
+            figure = resco[(resco["map"] == net) & (resco["resco_method"] == RESCO_METHOD.get(method, "IDQN"))]
             if method in CONTROLS and method not in RESCO_METHOD:
                 figure = figure.iloc[:0]
             row = {"map": net, "method": method, "settings": None if method in CONTROLS else settings,
