@@ -3,6 +3,7 @@ work starts, every --help shows defaults and choices, a missing extra is one lin
 JupyterLab on the lessons for a normal user and for root."""
 
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -59,14 +60,55 @@ def test_traffic_with_a_sumocfg_names_the_option(capsys, no_work):
 
 
 def test_evaluate_runs_a_sumocfg_from_the_command_line(capsys):
-    assert main(["evaluate", "max-pressure", "--net", str(CFG), "--seeds", "0", "--episode-s", "60"]) == 0
-    assert "1 seed(s), 60 s episodes" in capsys.readouterr().out
+    assert main(["evaluate", "max-pressure", "--net", str(CFG), "--seeds", "0", "1", "--episode-s", "60"]) == 0
+    out = capsys.readouterr().out
+    assert "2 seed(s), 60 s episodes" in out
+    summary = out.split("60 s episodes", 1)[1]
+    assert "Backlog" in summary and "mean ± std over the seeds' episodes" in summary  # the table says what ± is
+
+
+@pytest.mark.parametrize("argv, said", [
+    (["evaluate", "max-pressure", "--seeds", "-1"], "argument --seeds: -1 is not a seed"),
+    (["evaluate", "max-pressure", "--seeds", "5", "-1"], "argument --seeds: -1 is not a seed"),  # seed 5 must not run
+    (["evaluate", "max-pressure", "--seeds", "one"], "argument --seeds: 'one' is not a seed"),
+    (["network", "--out", "x", "--train-seeds", "-2"], "argument --train-seeds: -2 is not a seed"),
+    (["network", "--out", "x", "--seeds", "5"], "network takes --train-seeds"),  # --seeds lists demands elsewhere
+    (["network", "--out", "x", "--steps", "0"], "argument --steps: 0: give the number of training decisions"),
+])
+def test_seeds_and_counts_are_refused_in_the_command_lines_terms(capsys, no_work, argv, said):
+    err = fails(capsys, argv)
+    assert said in err and "Traceback" not in err and "train_seeds" not in err
+    assert not no_work
+
+
+@pytest.mark.parametrize("command", [["evaluate", "max-pressure"], ["reproduce"], ["sweep"], ["network", "--out", "x"],
+                                     ["resco"]])
+def test_every_jobs_option_takes_minus_one_and_refuses_the_rest_alike(capsys, command):
+    assert "give a number of processes >= 1, or -1 for every core" in fails(capsys, [*command, "--jobs", "-3"])
+    args = cli.build_parser().parse_args([*command, "--jobs", "-1"])
+    assert args.jobs == -1
+
+
+@pytest.mark.parametrize("command", ["evaluate", "reproduce", "sweep", "network", "resco", "lab"])
+def test_no_help_shows_a_default_of_none(capsys, command):
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "(default: None)" not in text
+    if command == "network":
+        assert "--out DIR" in text and "(required)" in text
+
+
+def test_a_green_wave_on_a_net_of_unlike_signals_is_refused_in_the_command_lines_terms(capsys, no_work):
+    err = fails(capsys, ["evaluate", "green-wave", "--net", "cologne3"])
+    assert "green-wave --net cologne3" in err and "Choose another controller" in err and "slots_s" not in err
+    assert not no_work
 
 
 @pytest.mark.parametrize("argv, named", [
     (["evaluate", "max-pressure", "webster"], "webster"),  # the second name is bad: the first must not run
     (["evaluate", "max-pressure", "--seeds", "1", "1"], "--seeds 1 1 repeats a seed"),
-    (["evaluate", "max-pressure", "--jobs", "0"], "--jobs 0"),
+    (["evaluate", "max-pressure", "--jobs", "0"], "argument --jobs: 0"),
     (["evaluate", "max-pressure", "--episode-s", "0"], "--episode-s 0"),
     (["evaluate", "max-pressure", "--csv", "/no/such/folder/rows.csv"], "--csv /no/such/folder/rows.csv"),
 ])
@@ -79,7 +121,7 @@ def test_names_are_checked_before_any_work(capsys, no_work, argv, named):
     ("evaluate", ["(default: 1;", "(default: 1000", "arterial3", "grid2x2", "max-pressure", "{heterogeneous,"]),
     ("reproduce", ["(default: smoke)", "(default: 1"]),
     ("sweep", ["(default: smoke)"]),
-    ("network", ["(default: arterial3)", "{arterial3,grid2x2}", "(default: 1)", "(default: 5)"]),
+    ("network", ["(default: arterial3)", "{arterial3,grid2x2}", "(default: 1;", "(default: 0 1 2 3 4)"]),
     ("lab", ["--allow-root", "--dry-run", "notebooks"]),
 ])
 def test_every_command_help_shows_defaults_and_choices(capsys, command, shown):
@@ -129,7 +171,7 @@ def test_lab_asks_the_system_whether_it_runs_as_root(monkeypatch):
 
 
 def test_lab_passes_jupyterlab_options_on_and_starts_nothing_on_a_dry_run(capsys, monkeypatch):
-    monkeypatch.setattr(cli.subprocess, "call", lambda command: pytest.fail(f"started {command}"))
+    monkeypatch.setattr(cli, "start_lab", lambda command: pytest.fail(f"started {command}"))
     assert main(["lab", "--dry-run", "--no-browser", "--ip=0.0.0.0", "--port=8888"]) == 0
     printed = capsys.readouterr().out
     assert "jupyterlab" in printed and printed.strip().endswith("--no-browser --ip=0.0.0.0 --port=8888")
@@ -137,9 +179,48 @@ def test_lab_passes_jupyterlab_options_on_and_starts_nothing_on_a_dry_run(capsys
 
 def test_lab_runs_the_command_it_builds(monkeypatch):
     started = []
-    monkeypatch.setattr(cli.subprocess, "call", lambda command: started.append(command) or 0)
+    monkeypatch.setattr(cli, "start_lab", lambda command: started.append(command) or 0)
     assert main(["lab", "--no-browser"]) == 0
     assert started == [cli.lab_command(None, ["--no-browser"])]
+
+
+FAKE_JUPYTERLAB = """import os, pathlib, sys, time
+pathlib.Path(sys.argv[-1]).write_text(str(os.getpid()))
+time.sleep(120)
+"""
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
+def test_killing_lab_leaves_no_jupyterlab_running(tmp_path):
+    """`python -m tsc_kit lab` becomes JupyterLab (a stand-in here): a kill of its process id stops it."""
+    import os
+    import signal
+    import subprocess
+    import time
+
+    (tmp_path / "jupyterlab").mkdir()
+    (tmp_path / "jupyterlab" / "__init__.py").write_text("")
+    (tmp_path / "jupyterlab" / "__main__.py").write_text(FAKE_JUPYTERLAB)
+    lessons = tmp_path / "lessons"
+    lessons.mkdir()
+    started = tmp_path / "pid"
+    root = Path(cli.__file__).resolve().parent.parent
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), str(root)])}
+    lab = subprocess.Popen([sys.executable, "-m", "tsc_kit", "lab", "--dir", str(lessons), str(started)], env=env)
+    try:
+        for _ in range(300):
+            if started.is_file() and started.read_text():
+                break
+            time.sleep(0.1)
+        assert started.is_file(), "the stand-in JupyterLab never started"
+        assert int(started.read_text()) == lab.pid  # JupyterLab is the command's own process
+        os.kill(lab.pid, signal.SIGTERM)
+        lab.wait(timeout=10)
+        with pytest.raises(ProcessLookupError):
+            os.kill(int(started.read_text()), 0)
+    finally:
+        if lab.poll() is None:
+            lab.kill()
 
 
 def test_lab_without_a_lessons_folder_says_where_they_are(capsys, tmp_path):

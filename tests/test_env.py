@@ -397,3 +397,12 @@ def test_the_co2_reward_sees_the_incoming_lanes_share_of_the_network_co2():
     assert env.rewards == [-s.co2_g for s in env.snapshots[1:]]
     assert 0.3 * info["co2_g"] < on_approaches < info["co2_g"]  # the exits and the junction emit the rest
     env.close()
+
+
+@pytest.mark.parametrize("make", [lambda: tsc_kit.make_env(seed=-3), lambda: tsc_kit.make_network_env("arterial3", seed=-1),
+                                  lambda: tsc_kit.make_env().reset(seed=-2),
+                                  lambda: tsc_kit.evaluate("max-pressure", seeds=[5, -1], episode_s=10)])
+def test_a_negative_seed_is_refused_before_sumo_starts(make):
+    """At construction (or before the first episode), with the problem and the fix, not at SUMO's start."""
+    with pytest.raises(ValueError, match=r"-\d.*(a seed is a whole number >= 0|not a seed)"):
+        make()

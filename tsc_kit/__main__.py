@@ -23,8 +23,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from .controllers import CONTROLLERS
+from .arguments import add_jobs, seed
+from .controllers import CONTROLLERS, GreenWave
 from .env import EVAL_SEEDS
+from .env_factory import is_network, scenario_env
 from .evaluate import evaluate
 from .network import NETWORKS
 from .policies import as_policy
@@ -76,12 +78,11 @@ def add_evaluate(subparsers) -> None:
                    help="vehicle mix of the kit's generated demand: cars only, or cars, trucks, buses and "
                         "motorcycles (default: homogeneous; not with a .sumocfg, whose route files bring "
                         "their own vehicles)")
-    p.add_argument("--seeds", nargs="+", type=int, default=list(EVAL_SEEDS), metavar="SEED",
-                   help=f"demand seeds, one episode each (default: the evaluation seeds "
-                        f"{EVAL_SEEDS[0]}..{EVAL_SEEDS[-1]}, disjoint from training seeds)")
-    p.add_argument("--jobs", type=int, default=1,
-                   help="processes running episodes in parallel; the results are the same as with 1 "
-                        "(default: %(default)s; -1: every core)")
+    p.add_argument("--seeds", nargs="+", type=seed, default=list(EVAL_SEEDS), metavar="SEED",
+                   help=f"demand seeds (whole numbers >= 0), a list, one episode each (default: the evaluation "
+                        f"seeds {EVAL_SEEDS[0]}..{EVAL_SEEDS[-1]}, disjoint from training seeds)")
+    add_jobs(p, "processes running episodes in parallel; the results are the same as with 1 "
+                "(default: %(default)s; -1: every core)")
     p.add_argument("--episode-s", type=int, default=None,
                    help="simulated seconds per episode (default: 1000 as in the paper; a RESCO map's hour, 3600)")
     p.add_argument("--net", default=None, metavar="NET",
@@ -134,15 +135,31 @@ def check_evaluate(args: argparse.Namespace) -> dict:
     if len(set(args.seeds)) != len(args.seeds):
         raise ValueError(f"--seeds {' '.join(map(str, args.seeds))} repeats a seed: each seed is one "
                          "(deterministic) episode; give each once.")
-    if args.jobs < 1 and args.jobs != -1:
-        raise ValueError(f"--jobs {args.jobs}: give a positive number of processes, or -1 for every core.")
     if args.episode_s is not None and args.episode_s <= 0:
         raise ValueError(f"--episode-s {args.episode_s}: give the simulated seconds of an episode, > 0 "
                          "(1000 as in the paper).")
     if args.csv and not Path(args.csv).expanduser().resolve().parent.is_dir():
         raise FileNotFoundError(f"--csv {args.csv}: the folder {Path(args.csv).parent} does not exist; "
                                 "create it first, or write the CSV elsewhere.")
-    return scenario_options(args.net, args.traffic)
+    where = scenario_options(args.net, args.traffic)
+    if "green-wave" in args.policies and is_network(where):
+        check_green_wave(args.net, where)
+    return where
+
+
+def check_green_wave(net: str, where: dict) -> None:
+    """A green wave needs one cycle at every signal; the command line runs Webster's plans, so say so
+    in its terms before any episode runs (the net is read, SUMO does not start)."""
+    env = scenario_env(**where)
+    try:
+        cycles = GreenWave().cycles(env)
+    finally:
+        env.close()
+    if len(cycles) > 1:
+        others = ", ".join(c for c in CONTROLLERS if c != "green-wave")
+        raise ValueError(f"green-wave --net {net}: a green wave runs one cycle at every signal, and Webster's plans "
+                         f"for the signals of {net} have cycles of {', '.join(map(str, cycles))} s. Choose another "
+                         f"controller for this net ({others}); green-wave runs on {', '.join(sorted(NETWORKS))}.")
 
 
 def run_evaluate(args: argparse.Namespace) -> int:
@@ -154,11 +171,15 @@ def run_evaluate(args: argparse.Namespace) -> int:
     with pd.option_context("display.width", 200, "display.max_columns", 20):
         print(results.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
     print()
-    table = summary_table(results, bold=args.markdown)  # ** is markdown's bold: plain text without it
+    table = summary_table(results, bold=args.markdown, extra=("backlog",))  # **: markdown's bold, none in plain text
     traffic = ", ".join(str(t) for t in results["traffic"].unique())
     print(f"{traffic} traffic, {len(args.seeds)} seed(s), {where['episode_s']} s episodes"
           + (f", network {args.net}" if args.net else ""))
     print(markdown_table(table) if args.markdown else table.to_string())
+    spread = "mean ± std over the seeds' episodes" if len(args.seeds) > 1 else "one episode per method: no ± (std)"
+    print(f"{spread}; Backlog: vehicles whose departure time had come but that never entered (a policy that "
+          "keeps them out looks better on waiting and travel time)"
+          + ("; best per column in bold" if args.markdown else ""))
     if args.csv:
         results.to_csv(args.csv, index=False)
         print(f"wrote {args.csv}")
@@ -208,10 +229,26 @@ def run_lab(args: argparse.Namespace) -> int:
     if importlib.util.find_spec("jupyterlab") is None:
         raise FileNotFoundError("JupyterLab is not installed: pip install jupyterlab (or pip install -r "
                                 "environment.txt, which has it).")
+    return start_lab(command)
+
+
+def start_lab(command: list[str]) -> int:
+    """Run JupyterLab so that stopping this command stops it. On POSIX this process becomes JupyterLab
+    (exec: the same process id), so a kill, Ctrl-C or a closed terminal reaches JupyterLab itself and
+    nothing is left behind; elsewhere a child process, stopped with this one."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    if os.name == "posix":
+        os.execv(command[0], command)  # does not return
+    child = subprocess.Popen(command)
     try:
-        return subprocess.call(command)
+        return child.wait()
     except KeyboardInterrupt:  # Ctrl-C stops JupyterLab, and this command with it
         return 0
+    finally:
+        if child.poll() is None:
+            child.terminate()
+            child.wait()
 
 
 # ----------------------------------------------------------------------------- the parser

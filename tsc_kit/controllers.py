@@ -308,16 +308,20 @@ class GreenWave(FixedTime):
 
     name = "green-wave"
 
+    def cycles(self, env) -> list[int]:
+        """The cycles (s) of the plans the signals of `env`'s network would run: a wave needs one."""
+        return sorted({sum(self.slots_s) if self.slots_s else scenario_plan(env, x, env.streams).run_cycle_s
+                       for x in env.scene.intersections})
+
     def reset(self, env) -> None:
         super().reset(env)
         self.offset_s, scene = 0, env.scene
         if not env.is_network:  # one intersection: plain fixed time
             return
-        cycles = {sum(self.slots_s) if self.slots_s else scenario_plan(env, x, env.streams).run_cycle_s
-                  for x in scene.intersections}  # the plan every signal runs
+        cycles = self.cycles(env)
         if len(cycles) > 1:
-            raise ValueError(f"a green wave needs one cycle at every signal; Webster gives {sorted(cycles)} s "
-                             "here. Pass slots_s=(...) for one plan at all signals.")
+            raise ValueError(f"a green wave needs one cycle at every signal; Webster gives {cycles} s here. Pass "
+                             "GreenWave(slots_s=(...)) for one plan at all signals, or choose another controller.")
         net = read_net(scene.net_file)
         x0 = min(_eastbound(x, net)[0] for x in scene.intersections)
         x, speed, self.wave_green = _eastbound(env.intersection, net)

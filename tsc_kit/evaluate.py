@@ -18,6 +18,7 @@ import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
 import pandas as pd
 
 from .env import EVAL_SEEDS, NETWORK_KEYWORDS
@@ -26,6 +27,7 @@ from .episode import run_episode
 from .options import OPTION_KEYWORDS, check_keywords
 from .policies import Policy, as_policy
 from .sim.metrics import METRICS
+from .sim.simulation import check_seed
 
 SERIES_COLUMNS = ("time_s", "queue_length", "waiting_time_s", "throughput", "travel_time_s", "co2_g")
 
@@ -92,7 +94,11 @@ def evaluate(policy, traffic: str | dict | None = None, seeds: Sequence[int] | N
     if per_intersection and not network:
         raise ValueError("per_intersection=True is for networks of signals (net=... or a net with several "
                          "traffic lights); this scenario has one signal, whose metrics are the table itself.")
-    seeds = [int(s) for s in (EVAL_SEEDS if seeds is None else seeds)]
+    seeds = list(EVAL_SEEDS if seeds is None else seeds)
+    bad = [s for s in seeds if s is None or not isinstance(s, (int, np.integer)) or isinstance(s, bool) or s < 0]
+    if bad:  # every seed checked before the first episode runs
+        raise ValueError(f"seeds={seeds}: {bad[0]!r} is not a seed; a seed is a whole number >= 0, one episode each.")
+    seeds = [check_seed(s) for s in seeds]
     if not seeds:
         raise ValueError("seeds is empty; give at least one evaluation seed.")
     if len(set(seeds)) != len(seeds):

@@ -17,7 +17,7 @@ the paper's own numbers are :mod:`tsc_kit.reporting.paper`.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 import pandas as pd
 
@@ -36,8 +36,9 @@ def _as_rows(results) -> pd.DataFrame:
     return pd.concat(list(results), ignore_index=True)
 
 
-def summary_stats(results, labels: Mapping[str, str] | None = None) -> pd.DataFrame:
-    """Mean and std (over rows, ddof=1) of each Table I metric, one row per method.
+def summary_stats(results, labels: Mapping[str, str] | None = None, extra: Sequence[str] = ()) -> pd.DataFrame:
+    """Mean and std (over rows, ddof=1) of each Table I metric (and of the metrics `extra`, e.g.
+    ``("backlog",)``), one row per method.
 
     `results`: evaluate() rows of one or more methods (a DataFrame with a ``method`` column, a list
     of them, or a dict name -> DataFrame). Columns are (metric, "mean" | "std") plus ("episodes", "").
@@ -45,7 +46,7 @@ def summary_stats(results, labels: Mapping[str, str] | None = None) -> pd.DataFr
     """
     df = _as_rows(results)
     order = list(dict.fromkeys(df["method"]))
-    metrics = [m.name for m in TABLE_METRICS if m.name in df]
+    metrics = [m.name for m in TABLE_METRICS if m.name in df] + [m for m in extra if m in df]
     grouped = df.groupby("method", sort=False)[metrics]
     stats = pd.concat({"mean": grouped.mean(), "std": grouped.std(ddof=1)}, axis=1)
     stats = stats.swaplevel(axis=1)[[(m, s) for m in metrics for s in ("mean", "std")]]
@@ -59,7 +60,7 @@ def format_stats(stats: pd.DataFrame, bold: bool = True) -> pd.DataFrame:
     """Stats as the paper prints them: "mean ± std" cells, the best of each column in ``**`` bold
     (markdown's; ``bold=False`` for plain text)."""
     table = pd.DataFrame(index=stats.index)
-    for metric in TABLE_METRICS:
+    for metric in METRIC_INFO.values():  # Table I's columns first, then any other metric the stats hold
         if (metric.name, "mean") not in stats:
             continue
         mean, std, decimals = stats[(metric.name, "mean")], stats[(metric.name, "std")], metric.decimals
@@ -69,19 +70,20 @@ def format_stats(stats: pd.DataFrame, bold: bool = True) -> pd.DataFrame:
         for m, s, r in zip(mean, std, shown):
             text = f"{m:.{decimals}f}" if pd.isna(s) else f"{m:.{decimals}f} ± {s:.{decimals}f}"
             cells.append(f"**{text}**" if bold and r == best and len(mean) > 1 else text)
-        table[metric.header] = cells
+        table[metric.header or metric.label[0].upper() + metric.label[1:]] = cells
     return table
 
 
-def summary_table(results, labels: Mapping[str, str] | None = None, bold: bool = True) -> pd.DataFrame:
+def summary_table(results, labels: Mapping[str, str] | None = None, bold: bool = True,
+                  extra: Sequence[str] = ()) -> pd.DataFrame:
     """The paper's Table I layout: Method | Waiting (s) | Queue | Throughput | Travel (s) | CO2 (g).
 
     Each cell is "mean ± std" over the rows (the mean alone for a single row); the best value of
     each column (largest throughput, smallest of the others) is wrapped in ``**``, markdown's bold,
     as the paper prints it (``bold=False``: plain text). `labels` renames methods, e.g.
-    ``{"dqn-momentum": "MBRF"}``.
+    ``{"dqn-momentum": "MBRF"}``; `extra` adds metrics after Table I's, e.g. ``("backlog",)``.
     """
-    return format_stats(summary_stats(results, labels), bold)
+    return format_stats(summary_stats(results, labels, extra), bold)
 
 
 def seed_means(rows: pd.DataFrame) -> pd.DataFrame:
@@ -134,7 +136,7 @@ def interval_table(rows: pd.DataFrame, labels: Mapping[str, str] | None = None) 
         for m in methods:
             ci = mean_interval(rows, m, metric.name)
             cells.append(f"{ci['mean']:.{d}f} [{ci['low']:.{d}f}, {ci['high']:.{d}f}]")
-        table[metric.header] = cells
+        table[metric.header or metric.label[0].upper() + metric.label[1:]] = cells
     return table
 
 

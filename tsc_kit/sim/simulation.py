@@ -36,6 +36,19 @@ from .worker import SimulationProcess
 TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)
 
 
+def check_seed(seed, name: str = "seed") -> int | None:
+    """`seed` as an int >= 0 (None stays None: a random demand); else an error that names it and the fix.
+    numpy, gymnasium and SUMO take no negative seed, and they would say so only once SUMO starts."""
+    if seed is None:
+        return None
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
+        raise TypeError(f"{name}={seed!r}: a seed is a whole number >= 0, e.g. {name}=0 (or None: a random demand).")
+    if seed < 0:
+        raise ValueError(f"{name}={seed}: a seed is a whole number >= 0 (numpy and SUMO take no negative seed); "
+                         f"e.g. {name}={-int(seed)}.")
+    return int(seed)
+
+
 class ScenarioOptions:
     """The scenario's options as attributes (``env.delta_t``, ``env.tls_program``, ...), read from
     ``self.options`` (the one source); the timing rules from its Timing."""
@@ -92,7 +105,7 @@ class SignalSimulation(ScenarioOptions):
         missing = {d for _, _, d in self.scene.routes} - set(self.demand_ranges)
         if missing and not self.route_files:
             raise ValueError(f"demand_ranges lacks the directions {sorted(missing)}.")
-        self._first_seed = seed
+        self._first_seed = check_seed(seed)
         self.junctions = [Junction(x, self.timing, self.tls_program, self.penetration_rate, self.sensing_range_m)
                           for x in self.scene.intersections]
         if options.isolated:
@@ -112,7 +125,7 @@ class SignalSimulation(ScenarioOptions):
         """The seed of this reset: the one given, else (once) the constructor's."""
         if seed is None and self._first_seed is not None:
             seed, self._first_seed = self._first_seed, None
-        return seed
+        return check_seed(seed)
 
     def _start(self, seed: int | None, rng) -> tuple[list[np.ndarray], list[dict]]:
         """Write the episode's files and start SUMO with them (in a clean process of its own unless

@@ -170,9 +170,9 @@ def run_study(study: Study, out: str | Path, jobs: int = 1, scheduler=None, prog
     from tqdm.auto import tqdm
 
     out = Path(out)
-    jobs = int(jobs)
+    jobs = (os.cpu_count() or 1) if jobs == -1 else int(jobs)
     if jobs < 1:
-        raise ValueError(f"jobs={jobs}: use a positive number of processes.")
+        raise ValueError(f"jobs={jobs}: use a positive number of processes (or -1 for every core).")
     if scheduler is not None:
         try:
             import distributed  # noqa: F401

@@ -29,6 +29,7 @@ from pathlib import Path
 import matplotlib
 import pandas as pd
 
+from ..arguments import add_jobs
 from ..env import EVAL_SEEDS
 from ..reporting.methods import label
 from ..reporting.paper import paper_table
@@ -255,8 +256,7 @@ def add_reproduce(subparsers) -> None:
                     "; ".join(f"{k}: {p.purpose}" for k, p in PRESETS.items()) + ".")
     p.add_argument("--preset", choices=list(PRESETS), default="smoke", help="how big (default: %(default)s)")
     p.add_argument("--out", metavar="DIR", help="output folder (default: results/<preset>)")
-    p.add_argument("--jobs", type=int, default=1,
-                   help="tasks run at a time in local worker processes (default: %(default)s; -1: every core)")
+    add_jobs(p, "tasks run at a time in local worker processes (default: %(default)s; -1: every core)")
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="a Dask scheduler, e.g. tcp://host:8786: the tasks run on its workers instead "
                         "(start them with --nthreads 1; they need tsc_kit installed)")

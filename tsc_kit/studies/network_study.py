@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..arguments import add_jobs, count, seed
 from ..env import EVAL_SEEDS
 from ..network import NETWORKS
 from ..reporting.methods import label
@@ -97,20 +98,29 @@ def write_tables(out: str | Path) -> Path:
 
 
 def add_network(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "network", help="controllers and shared agents on a network (a study, resumable)",
-        description=__doc__.splitlines()[0], formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    parser = subparsers.add_parser("network", help="controllers and shared agents on a network (a study, resumable)",
+                                   description=__doc__.splitlines()[0])
     parser.add_argument("--net", default="arterial3", choices=sorted(NETWORKS), help="a shipped network")
-    parser.add_argument("--out", required=True, help="output folder")
-    parser.add_argument("--steps", type=int, default=30_000, help="training decisions per agent (all signals)")
-    parser.add_argument("--seeds", type=int, default=5, help="training seeds per agent")
-    parser.add_argument("--jobs", type=int, default=1, help="cells at a time on this machine")
+    parser.add_argument("--out", required=True, metavar="DIR", help="output folder (required)")
+    parser.add_argument("--steps", type=count("training decisions"), default=30_000,
+                        help="training decisions per agent (all signals)")
+    parser.add_argument("--train-seeds", nargs="+", type=seed, default=list(range(5)), metavar="SEED",
+                        help="training seeds (whole numbers >= 0), a list, one agent each per reward, as evaluate's "
+                             "--seeds lists its demands (default: 0 1 2 3 4)")
+    parser.add_argument("--seeds", nargs="+", type=_moved, help=argparse.SUPPRESS)  # the old count: says what to use
+    add_jobs(parser, "cells at a time on this machine (default: %(default)s; -1: every core)")
     parser.add_argument("--scheduler", default=None, help="a Dask scheduler address (pip install 'tsc_kit[cluster]')")
     parser.add_argument("--force", action="store_true", help="allow writing into the kit's shipped results/ folder")
     parser.set_defaults(func=_run_network)
 
 
+def _moved(text: str):
+    raise argparse.ArgumentTypeError("network takes --train-seeds, the list of training seeds (e.g. --train-seeds "
+                                     "0 1 2), as evaluate's --seeds lists its demand seeds")
+
+
 def _run_network(args) -> int:
-    run(network_study(args.net, args.steps, range(args.seeds)), args.out, args.jobs, args.scheduler, force=args.force)
+    study = network_study(args.net, args.steps, args.train_seeds)
+    run(study, args.out, args.jobs, args.scheduler, force=args.force)
     print(Path(args.out, "report.md").read_text())
     return 0

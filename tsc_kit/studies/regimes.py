@@ -14,7 +14,6 @@ trains on the reward divided by a running return scale (``normalize_reward=True`
 
 from __future__ import annotations
 
-import argparse
 import os
 from pathlib import Path
 
@@ -23,6 +22,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
+from ..arguments import add_jobs
 from ..env import EVAL_SEEDS
 from ..reporting.methods import label, style
 from ..reporting.stats import difference_interval
@@ -76,11 +76,12 @@ def collapse_study(train_seeds=range(3), steps: int = 20_000, n_eval: int = 10,
     for reward in rewards:
         name = f"dqn-{reward}"
         methods += [Method(name, "dqn", reward), Method(f"{name}+norm", "dqn", reward, NORMALIZED)]
-        labels += [(name, f"DQN-{reward}, Table I"), (f"{name}+norm", f"DQN-{reward}, normalized reward")]
+        kit = label(name)  # the kit's own row name of the method, so a lesson names it one way (DQN-CO2)
+        labels += [(name, f"{kit}, Table I"), (f"{name}+norm", f"{kit}, normalized reward")]
         pairs.append((f"{name}+norm", name))
         if explore:
             methods.append(Method(f"{name}+explore", "dqn", reward, EXPLORING))
-            labels.append((f"{name}+explore", f"DQN-{reward}, more exploration"))
+            labels.append((f"{name}+explore", f"{kit}, more exploration"))
             pairs.append((f"{name}+explore", name))
     return Study("collapse", grid(("heterogeneous",)), tuple(methods), train_seeds=tuple(train_seeds),
                  eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=steps, pairs=tuple(pairs),
@@ -173,11 +174,10 @@ def add_sweep(subparsers) -> None:
         "sweep", help="demand levels x rewards x DQN/PPO, beside the controllers (resumable)",
         description="Train and evaluate every reward at several demand levels and write regimes.csv, agents.csv "
                     "and report.md into --out; a rerun runs only the missing cells. Presets: "
-                    + "; ".join(f"{k}: {p.purpose.split(': ', 1)[1]}" for k, p in SWEEP_PRESETS.items()) + ".",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                    + "; ".join(f"{k}: {p.purpose.split(': ', 1)[1]}" for k, p in SWEEP_PRESETS.items()) + ".")
     p.add_argument("--preset", choices=list(SWEEP_PRESETS), default="smoke", help="how big")
     p.add_argument("--out", metavar="DIR", default="runs/regimes", help="output folder")
-    p.add_argument("--jobs", type=int, default=1, help="cells run at a time in local processes")
+    add_jobs(p, "cells run at a time in local processes (default: %(default)s; -1: every core)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler, e.g. tcp://host:8786 "
                    "(needs pip install 'tsc_kit[cluster]')")
     p.add_argument("--force", action="store_true", help="allow writing into the kit's shipped results/ folder")

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..arguments import add_jobs
 from ..env import EVAL_SEEDS
 from ..reporting.stats import mean_interval
 from ..sim.resco_maps import EPISODE_S, INSTALL, MAPS, resco_folder, resco_scenario, signals
@@ -212,7 +213,7 @@ def add_resco(subparsers) -> None:
     p.add_argument("--maps", nargs="+", choices=list(MAPS), default=list(MAPS), metavar="MAP",
                    help=f"which maps ({', '.join(MAPS)})")
     p.add_argument("--out", metavar="DIR", default="runs/resco", help="output folder")
-    p.add_argument("--jobs", type=int, default=1, help="cells run at a time in local processes")
+    add_jobs(p, "cells run at a time in local processes (default: %(default)s; -1: every core)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler (pip install 'tsc_kit[cluster]')")
     p.add_argument("--force", action="store_true", help="allow writing into the kit's shipped results/ folder")
     p.set_defaults(func=_run_resco)
