@@ -399,7 +399,8 @@ def test_the_co2_reward_sees_the_incoming_lanes_share_of_the_network_co2():
     env.close()
 
 
-@pytest.mark.parametrize("make", [lambda: tsc_kit.make_env(seed=-3), lambda: tsc_kit.make_network_env("arterial3", seed=-1),
+@pytest.mark.parametrize("make", [lambda: tsc_kit.make_env(seed=-3),
+                                  lambda: tsc_kit.make_network_env("arterial3", seed=-1),
                                   lambda: tsc_kit.make_env().reset(seed=-2),
                                   lambda: tsc_kit.evaluate("max-pressure", seeds=[5, -1], episode_s=10)])
 def test_a_negative_seed_is_refused_before_sumo_starts(make):

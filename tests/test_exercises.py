@@ -251,6 +251,11 @@ class TestLessons:
         capsys.readouterr()
         assert ex.lesson07_pair("DQN-Momentum", "dqn-co2", rows, [1.6]) is True  # ids in any case
         assert "separated at x1.6" in capsys.readouterr().out
+        says(capsys, ex.lesson07_pair("dqn-momentum", "dqn-co2", rows, ["x1.6"]), True)  # the form the lesson prints
+        for wrong in (["x1.0"], ["high"], [None]):  # a wrong level in the printed form, not a level, nothing
+            assert ex.lesson07_pair("dqn-momentum", "dqn-co2", rows, wrong) is False
+            out = capsys.readouterr().out
+            assert out.startswith("not yet") and "raised" not in out, out
 
     def test_lesson07_own_sweep(self, capsys, tmp_path, monkeypatch):
         import tsc_kit.sim.paths
@@ -287,6 +292,9 @@ class TestLessons:
         env = tsc_kit.make_network_env("arterial3")
         for wrong in (None, 40, 43.2, 0, 20, -45, "45", True, 47):  # legs, unrounded, A1's, A2's, types
             says(capsys, ex.lesson08_offset(wrong, env), False)
+        for near, travel in ((44, False), (43.2, True), (43.21, True)):  # the travel time is 43.2 s, not 44
+            ex.lesson08_offset(near, env)
+            assert ("is the travel time" in capsys.readouterr().out) is travel, near
         says(capsys, ex.lesson08_offset(45, env), True)
         says(capsys, ex.lesson08_offset(np.float64(45.0), env), True)
         assert "np." not in capsys.readouterr().out
@@ -374,6 +382,26 @@ class TestLessons:
         assert "np." not in capsys.readouterr().out
         assert ex.lesson09_co2_per_trip(right, tsc_kit.Evaluation(mine)) is False  # the Evaluation, not its rows
         assert "not yet" in (out := capsys.readouterr().out) and "mine.rows" in out
+
+    def test_lesson09_co2_per_trip_refuses_a_small_backlog_in_the_divisor(self, capsys):
+        """With a backlog of a vehicle or so, throughput + backlog is within 0.5 % of the answer: still refused."""
+        mine = pd.DataFrame({"co2_g": [96_760.0], "throughput": [1000], "backlog": [0.6]})
+        due = 96_760.0 / 1000.6  # 96.70
+        ex.lesson09_co2_per_trip(round(due, 2), mine)
+        assert (out := capsys.readouterr().out).startswith("not yet") and "throughput only" in out
+        ex.lesson09_co2_per_trip(96.7, mine)  # nearer the slip than the answer, both within rounding
+        assert (out := capsys.readouterr().out).startswith("not yet") and "two decimals" in out
+        says(capsys, ex.lesson09_co2_per_trip(96.76, mine), True)
+        says(capsys, ex.lesson09_co2_per_trip(96.8, mine), True)  # rounded, nearer the answer
+
+    def test_lesson09_co2_per_trip_hints_fit_on_one_line(self, capsys):
+        mine = pd.DataFrame({"co2_g": [300_000.0, 310_000.0, 320_000.0], "throughput": [1500, 1510, 1490],
+                             "backlog": [0, 1, 2]})
+        for answer in (mine["co2_g"] / mine["throughput"], (mine["co2_g"] / mine["throughput"]).to_numpy(),
+                       mine[["co2_g"]]):
+            assert ex.lesson09_co2_per_trip(answer, mine) is False
+            out = capsys.readouterr().out
+            assert out.count("\n") == 1 and "give one number" in out, out
 
     def test_lesson09_co2_per_trip_names_the_mistake(self, capsys):
         mine = pd.DataFrame({"co2_g": [300_000.0], "throughput": [1500], "backlog": [400]})

@@ -59,11 +59,23 @@ def _is_number(value) -> bool:
     return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
 
 
+def _shown(value) -> str:
+    """`value` for a one-line hint: its repr if short and on one line, else what it is (a Series of 3 values)."""
+    text = repr(value)
+    if "\n" not in text and len(text) <= 60:
+        return text
+    size = getattr(value, "size", None) or (len(value) if hasattr(value, "__len__") else None)
+    return f"a {type(value).__name__}" + (f" of {size} value{'s' if size != 1 else ''}" if size is not None else "")
+
+
 def _number(value, name: str, *, low: float | None = None, high: float | None = None,
             low_open: bool = False) -> str | None:
     """None if `value` is a number in its range, else the problem, for a hint."""
     if not _is_number(value):
-        return f"{name} = {value!r}: give a number" + ("" if value is None else f", not a {type(value).__name__}")
+        if getattr(value, "size", None) is not None and not isinstance(value, str):  # a Series, an array
+            return (f"{name} is {_shown(value)}: give one number (a column's .mean(), or float(...) of a "
+                    "single value)")
+        return f"{name} = {_shown(value)}: give a number" + ("" if value is None else f", not a {type(value).__name__}")
     if not np.isfinite(float(value)):
         return f"{name} = {value!r}: give a finite number"
     below = low is not None and (float(value) <= low if low_open else float(value) < low)
@@ -417,6 +429,15 @@ def lesson07_homogeneous_backlog(traffic, mine, first_level=None) -> bool:
                   "waiting to enter")
 
 
+def _level(value) -> float:
+    """A demand level as a number, or as the lessons print it ("x1.3"); a ValueError otherwise."""
+    if isinstance(value, str):
+        return float(value.strip().lower().removeprefix("x"))
+    if not _is_number(value):
+        raise TypeError(value)
+    return float(value)
+
+
 @_check
 def lesson07_pair(a, b, rows, separated_at=None) -> bool:
     """07.2: a paired difference of two methods of one's own choice at every demand level, and the
@@ -444,9 +465,10 @@ def lesson07_pair(a, b, rows, separated_at=None) -> bool:
         return report(False, "", "set separated_at to the list of demand levels where the interval excludes 0 "
                                  "(the rows of your table whose low and high have the same sign; [] if none)")
     try:
-        given = sorted(float(v) for v in separated_at)
-    except TypeError:
-        return report(False, "", f"separated_at = {separated_at!r}: give a list of demand levels, e.g. [1.3]")
+        given = sorted(_level(v) for v in separated_at)
+    except (TypeError, ValueError):
+        return report(False, "", f"separated_at = {_shown(separated_at)}: give a list of demand levels, e.g. [1.3] "
+                                 "or [\"x1.3\"]")
     if given != truth:
         return report(False, "", "compare low and high of each level in your table: separated means both on "
                                  "the same side of 0")
@@ -502,8 +524,9 @@ def lesson08_offset(offset_a3_s, env) -> bool:
         elif 40 <= given < expected and not given % 5:
             hint = ("round the whole travel time from A1, not each leg: the whole distance / the speed first, "
                     "then to 5 s")
-        elif abs(given - 600 / 13.89) < 1:
-            hint = "right travel time; a signal changes only at a decision: round it to a multiple of 5 s"
+        elif round(given, 1) == round(600 / 13.89, 1) or (given == int(given) and int(given) == int(600 / 13.89)):
+            hint = (f"{given:g} s is the travel time from A1 (600 m / 13.89 m/s = 43.2 s); a signal changes only at "
+                    "a decision: round it to a multiple of 5 s")
         elif given % 5:
             hint = "a signal changes only at a decision: the offset is a multiple of 5 s"
         else:
@@ -633,23 +656,25 @@ def lesson09_co2_per_trip(co2_per_trip, result) -> bool:
     if problem:
         return report(False, "", problem + " (grams per completed trip)")
     given = float(co2_per_trip)
-    close = lambda v: bool(np.isclose(given, v, rtol=0.005))  # noqa: E731
-    if close(expected):
-        return report(True, f"{expected:.1f} g per completed trip: {float(co2.mean()) / 1000:.1f} kg over "
+    wrong = {  # the answers of a known slip, and the hint for each
+        "that is in kilograms: co2_g is in grams, give grams per trip": expected / 1000,
+        "you divided by every vehicle due (throughput + backlog); per completed trip divides by the throughput "
+        "only, and the backlog stands beside it": float((co2 / (trips + backlog)).mean()) if backlog.sum() else None,
+        "that is the total CO2 of the run: divide it by the completed trips (throughput)": float(co2.mean()),
+        "per episode first (co2_g / throughput of each row), then the mean over the episodes":
+            float(co2.mean() / trips.mean()) if len(result) > 1 else None}
+    wrong = {hint: v for hint, v in wrong.items() if v is not None and not np.isclose(v, expected, rtol=1e-9)}
+    nearest = min(wrong, key=lambda h: abs(given - wrong[h]), default=None)
+    off = lambda v: abs(given - v) / abs(v)  # noqa: E731
+    if off(expected) <= 0.005 and (nearest is None or abs(given - expected) < abs(given - wrong[nearest])):
+        return report(True, f"{expected:.2f} g per completed trip: {float(co2.mean()) / 1000:.1f} kg over "
                             f"{float(trips.mean()):.0f} trips, with {float(backlog.mean()):.0f} vehicles never "
                             "entered beside it", "")
-    if close(expected / 1000):
-        hint = "that is in kilograms: co2_g is in grams, give grams per trip"
-    elif close(float((co2 / (trips + backlog)).mean())) and backlog.sum() > 0:
-        hint = ("you divided by every vehicle due (throughput + backlog); per completed trip divides by the "
-                "throughput only, and the backlog stands beside it")
-    elif close(float(co2.mean())):
-        hint = "that is the total CO2 of the run: divide it by the completed trips (throughput)"
-    elif len(result) > 1 and close(float(co2.mean() / trips.mean())):
-        hint = "per episode first (co2_g / throughput of each row), then the mean over the episodes"
-    else:
-        hint = "CO2 per completed trip = co2_g / throughput, in grams, episode by episode"
-    return report(False, "", hint)
+    if nearest is not None and off(wrong[nearest]) <= 0.005:
+        close_call = off(expected) <= 0.005  # both within rounding: the digits decide
+        return report(False, "", nearest + (f" (your {given:g} is nearer {wrong[nearest]:.2f} than the answer; give "
+                                             "two decimals)" if close_call else ""))
+    return report(False, "", "CO2 per completed trip = co2_g / throughput, in grams, episode by episode")
 
 
 def _opposite_pairs(rows) -> list[tuple[str, str]]:

@@ -36,12 +36,19 @@ MAP_REWARDS = {"cologne1": REWARDS, "ingolstadt1": REWARDS, "grid4x4": ("waiting
 # on a network each reward trains two agents: one DQN shared by every signal (dqn-, padded spaces) and one DQN
 # per signal (idqn-, RESCO's IDQN); on one signal the two are the same thing, dqn-
 AGENT_KINDS = ("dqn", "idqn")
-PRESETS = {  # name -> (maps with agents, training seeds, evaluation seeds, episodes factor)
-    "controllers": ((), 0, 3, 1.0),
-    "full": (TRAINED_MAPS, 3, 3, 1.0),
-    "smoke": (("cologne1", "cologne3"), 1, 1, 0.02),
-    "recipe": (("cologne1", "ingolstadt1", "cologne3", "grid4x4"), 3, 3, 1.0),  # see recipe_study
+PRESETS = {  # name -> (maps with agents, training seeds, evaluation seeds, episodes factor, episode (s), maps run)
+    "controllers": ((), 0, 3, 1.0, EPISODE_S, tuple(MAPS)),
+    "full": (TRAINED_MAPS, 3, 3, 1.0, EPISODE_S, tuple(MAPS)),
+    # every code path in about a minute on 2 cores: two maps, their first 5 minutes, a few dozen decisions per agent
+    "smoke": (("cologne1", "cologne3"), 1, 1, 0.1, 300, ("cologne1", "cologne3")),
+    "recipe": (("cologne1", "ingolstadt1", "cologne3", "grid4x4"), 3, 3, 1.0, EPISODE_S, tuple(MAPS)),  # recipe_study
 }
+PRESET_HELP = {  # what --help and the command say of each preset
+    "controllers": "the four controllers on the eight maps, three one-hour episodes each, no agents",
+    "full": "also 3 rewards x 3 training seeds on " + ", ".join(TRAINED_MAPS) + ", trained for hours",
+    "smoke": "every code path in about a minute on 2 cores: cologne1 and cologne3, their first 5 minutes, brief "
+             "agents; the numbers mean nothing",
+    "recipe": "RESCO's recipe and budget (100 one-hour episodes per agent) on four maps"}
 # RESCO's recipe and budget (recipe_study): its reward and the momentum one, 100 one-hour episodes per agent
 RECIPE_REWARDS = ("resco-wait", "momentum")
 RECIPE_EPISODES = 100
@@ -53,7 +60,7 @@ def map_agents(name: str) -> tuple[str, ...]:
     return tuple(f"{kind}-{r}" for kind in kinds for r in MAP_REWARDS.get(name, REWARDS))
 
 
-def resco_study(preset: str = "full", maps=tuple(MAPS)):
+def resco_study(preset: str = "full", maps=None):
     """The RESCO study: every controller on every map; DQN agents with the rewards of :data:`MAP_REWARDS`
     on the maps of the preset, reward-normalized (results/collapse): on one signal one DQN (``dqn-``,
     RESCO's IDQN there), on a network both one DQN per signal with its own spaces (``idqn-``, RESCO's IDQN,
@@ -63,17 +70,18 @@ def resco_study(preset: str = "full", maps=tuple(MAPS)):
     all signals): the same simulated hours for the shared and the independent agents."""
     if preset not in PRESETS:
         raise ValueError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}.")
+    trained, n_train, n_eval, factor, episode_s, preset_maps = PRESETS[preset]
+    maps = preset_maps if maps is None else tuple(maps)  # None: the preset's maps
     if preset == "recipe":  # its own maps (of those asked for), in its order: the cheap ones first
         return recipe_study(tuple(m for m in PRESETS["recipe"][0] if m in maps))
-    trained, n_train, n_eval, factor = PRESETS[preset]
     for name in maps:
         resco_scenario(name)  # names checked, files found, before anything runs
     scenarios = []
     for name in maps:
         begin_s, step, _, n = MAPS[name]
-        steps = max(int(EPISODES.get(name, 0) * factor * EPISODE_S // step) * n, 1)
+        steps = max(int(EPISODES.get(name, 0) * factor * episode_s // step) * n, 1)
         agents = map_agents(name) if name in trained else False
-        scenarios.append(Scenario(ROUTE_FILE, 1.0, name, EPISODE_S, (("shared_spaces", True),) if n > 1 else (),
+        scenarios.append(Scenario(ROUTE_FILE, 1.0, name, episode_s, (("shared_spaces", True),) if n > 1 else (),
                                   agents=agents, train_steps=steps))  # the idqn- agents use each signal's own spaces
     trained_here = {a for sc in scenarios if sc.agents for a in sc.agents}
     agents = tuple(f"{kind}-{r}" for kind in AGENT_KINDS for r in REWARDS if f"{kind}-{r}" in trained_here)
@@ -191,8 +199,9 @@ def beside_published(table: pd.DataFrame) -> pd.DataFrame:
 
 
 def run(preset: str = "full", out: str | Path = "runs/resco", jobs: int = 1, scheduler=None, force: bool = False,
-        maps=tuple(MAPS), progress: bool = True) -> pd.DataFrame:
-    """Run (or resume) the RESCO study into `out`, then write ``summary.csv`` and ``README.md``."""
+        maps=None, progress: bool = True) -> pd.DataFrame:
+    """Run (or resume) the RESCO study into `out`, then write ``summary.csv`` and ``README.md``; `maps`
+    None: the preset's (every map, or smoke's two)."""
     run_study(resco_study(preset, maps), out, jobs, scheduler, progress, force)
     write_summary(out)
     write_readme(out)
@@ -208,10 +217,9 @@ def add_resco(subparsers) -> None:
                     "write resco.csv, summary.csv (map, method, delay_s...), report.md and README.md (beside "
                     f"RESCO's published delays) into --out. Needs {INSTALL}.")
     p.add_argument("--preset", choices=list(PRESETS), default="controllers",
-                   help="controllers: no agents; full: 3 rewards x 3 training seeds on "
-                        f"{', '.join(TRAINED_MAPS)}; smoke: brief agents on cologne1 and cologne3")
-    p.add_argument("--maps", nargs="+", choices=list(MAPS), default=list(MAPS), metavar="MAP",
-                   help=f"which maps ({', '.join(MAPS)})")
+                   help="; ".join(f"{k}: {v}" for k, v in PRESET_HELP.items()) + " (default: %(default)s)")
+    p.add_argument("--maps", nargs="+", choices=list(MAPS), default=None, metavar="MAP",
+                   help=f"which maps ({', '.join(MAPS)}; default: the preset's, every map but smoke's two)")
     p.add_argument("--out", metavar="DIR", default="runs/resco", help="output folder")
     add_jobs(p, "cells run at a time in local processes (default: %(default)s; -1: every core)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler (pip install 'tsc_kit[cluster]')")
@@ -221,7 +229,8 @@ def add_resco(subparsers) -> None:
 
 def _run_resco(args) -> int:
     resco_folder()  # the extra, before anything is written
-    table = run(args.preset, args.out, args.jobs, args.scheduler, args.force, tuple(args.maps))
+    print(f"resco --preset {args.preset}: {PRESET_HELP[args.preset]}", flush=True)
+    table = run(args.preset, args.out, args.jobs, args.scheduler, args.force, args.maps)
     print(table[["map", "method", "delay_s", "co2_per_trip_g", "backlog", "learned"]].round(1).to_string(index=False))
     print(f"wrote {Path(args.out) / 'summary.csv'} and {Path(args.out) / 'README.md'}")
     return 0
@@ -351,8 +360,9 @@ def write_readme(out: str | Path) -> Path:
                      f"{r.throughput:.0f} | {r.backlog:.1f} |")
     trained = [m for m in study.methods if m.trained]
     if trained:
-        hours = lambda sc: sc.train_steps // (EPISODE_S // MAPS[sc.net][1]) // MAPS[sc.net][3]  # noqa: E731
-        budget = "; ".join(f"{sc.net} {sc.train_steps:,} decisions ({hours(sc)} one-hour episodes)"
+        episodes = lambda sc: sc.train_steps // (sc.episode_s // MAPS[sc.net][1]) // MAPS[sc.net][3]  # noqa: E731
+        length = "one-hour" if study.scenarios[0].episode_s == EPISODE_S else f"{study.scenarios[0].episode_s} s"
+        budget = "; ".join(f"{sc.net} {sc.train_steps:,} decisions ({episodes(sc)} {length} episodes)"
                            for sc in study.scenarios if sc.agents)
         kinds = ("one DQN per signal (`idqn-`, RESCO's IDQN) and one shared by every signal (`dqn-`)"
                  if any(m.algo == "idqn" for m in trained) else "one DQN shared by every signal (`dqn-`)")
