@@ -8,6 +8,7 @@ import pandas as pd
 import pytest
 
 import tsc_kit
+from tsc_kit.__main__ import main
 from tsc_kit.controllers import webster_plan
 from tsc_kit.sim.paths import SHIPPED_RESCO
 from tsc_kit.sim.scenario import Intersection
@@ -182,3 +183,16 @@ def test_max_pressure_sees_short_lanes_approaches_and_serves_ingolstadt7():
         x.close()
     row = tsc_kit.evaluate("max-pressure", seeds=[1_000_000], **tsc_kit.resco_scenario("ingolstadt7")).rows.iloc[0]
     assert row["backlog"] == 0 and row["delay_s"] < 60
+
+
+def test_the_smoke_preset_is_small_and_says_what_it_costs(capsys):
+    """resco --preset smoke: two maps, their first 5 minutes (it was every map's hour: 39 cells, 4 minutes)."""
+    study = resco.resco_study("smoke")
+    assert [sc.net for sc in study.scenarios] == ["cologne1", "cologne3"]
+    assert {sc.episode_s for sc in study.scenarios} == {300} and len(study.cells()) == 15
+    assert {sc.net for sc in resco.resco_study("smoke", maps=["ingolstadt1"]).scenarios} == {"ingolstadt1"}
+    assert len(resco.resco_study("controllers").scenarios) == len(resco.MAPS)
+    with pytest.raises(SystemExit):
+        main(["resco", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "smoke: every code path in about two minutes" in text and "(default: controllers)" in text

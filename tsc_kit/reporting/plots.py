@@ -61,6 +61,41 @@ def draw_lines(ax, means: Mapping[str, pd.Series], stds: Mapping[str, pd.Series]
                             color=line.get_color(), alpha=0.15, linewidth=0)
 
 
+def metric_title(metric: str) -> str:
+    """A panel's title for a metric column, one style for all: Table I's header ("Delay (s)"), else its
+    name capitalized with its unit ("Phase switches", "CO2 per completed trip (g)")."""
+    about = METRIC_INFO[metric]
+    if about.header:
+        return about.header
+    name = about.label[0].upper() + about.label[1:]
+    return f"{name} ({about.unit})" if about.unit else name
+
+
+def readable_steps(ax) -> None:
+    """Training steps on the x axis as 12,500 with at most five ticks, so that their labels never touch."""
+    from matplotlib.ticker import FuncFormatter, MaxNLocator
+
+    ax.xaxis.set_major_locator(MaxNLocator(nbins=4, integer=True, min_n_ticks=2))
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}"))
+
+
+def log_scale(ax, values, axis: str = "y") -> None:
+    """A log axis for bars of `values` (> 0): it starts a decade below the smallest, so that its bar shows
+    its height, and labels 1-2-5 ticks in plain numbers (not only the powers of ten)."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    positive = np.asarray(values, float)
+    positive = positive[np.isfinite(positive) & (positive > 0)]
+    which = ax.yaxis if axis == "y" else ax.xaxis
+    (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
+    if len(positive):
+        low = 10.0 ** np.floor(np.log10(positive.min()) - 0.5)
+        (ax.set_ylim if axis == "y" else ax.set_xlim)(low, positive.max() * 1.5)
+    which.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    which.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}" if v >= 1 else f"{v:g}"))
+    which.set_minor_formatter(NullFormatter())
+
+
 def figure_legend(fig, axes, title: str | None = None) -> None:
     """One legend for the whole figure, outside the panels on the right."""
     handles, names = axes[0].get_legend_handles_labels()
@@ -216,7 +251,8 @@ def plot_learning_curves(curves: pd.DataFrame, metrics: Sequence[str] | None = N
         about = METRIC_INFO[metric]
         ax.set_xlabel("training steps")
         ax.set_ylabel(f"{about.label} ({about.unit})" if about.unit else about.label)
-        ax.set_title(about.header or about.label, fontsize=10)
+        ax.set_title(metric_title(metric), fontsize=10)
+        readable_steps(ax)
         ax.grid(alpha=0.3)
     note = "greedy policy on held-out demand; line: mean"
     if band and over:

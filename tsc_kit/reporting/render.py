@@ -401,9 +401,10 @@ class _Scene:
         self.texts = []
         box = dict(ha="center", va="center", fontsize=8, zorder=6, clip_on=True,
                    bbox=dict(fc="white", ec="none", alpha=0.8))
-        if network:  # each signal's label in the corner between its north and east arms
-            self.texts = [ax.text(*(geometry.centre + 14), "", **{**box, "ha": "left", "va": "bottom"})
-                          for geometry in self.geometries]
+        if network:  # each signal's label in a corner between two arms, on the side towards the map's middle
+            self.texts = [ax.text(*(geometry.centre + 14 * np.array(sides)), "", **{**box, "ha": ha, "va": va})
+                          for geometry in self.geometries
+                          for sides, ha, va in [_inward(geometry.centre, limits)]]
         elif queues:
             for _, (axis, side, reach), _ in g.approaches:
                 position = g.centre + (reach + 0.45 * (radius_m - reach)) * axis + 0.3 * radius_m * side
@@ -448,6 +449,15 @@ class _Scene:
             title = f"t = {frame.time_s:.0f} s   {describe_signal(frame.signal, self.xs[0])}" \
                 if frame.signal and not self.network else f"t = {frame.time_s:.0f} s"
         self.title.set_text(title)
+
+
+def _inward(centre, limits) -> tuple[tuple[int, int], str, str]:
+    """Where a signal's label goes so that it stays on the map: ((x side, y side), ha, va); north-east of
+    the signal, but west of it in the map's eastern half and south of it in its northern quarter."""
+    (x0, x1), (y0, y1) = limits
+    east = centre[0] > (x0 + x1) / 2
+    north = centre[1] > y0 + 0.75 * (y1 - y0)
+    return (-1 if east else 1, -1 if north else 1), "right" if east else "left", "top" if north else "bottom"
 
 
 def _draw(frame: Frame | None, env, intersections: Sequence[Intersection], title: str | None, **scene) -> Figure:

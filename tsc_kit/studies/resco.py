@@ -46,8 +46,8 @@ PRESETS = {  # name -> (maps with agents, training seeds, evaluation seeds, epis
 PRESET_HELP = {  # what --help and the command say of each preset
     "controllers": "the four controllers on the eight maps, three one-hour episodes each, no agents",
     "full": "also 3 rewards x 3 training seeds on " + ", ".join(TRAINED_MAPS) + ", trained for hours",
-    "smoke": "every code path in about a minute on 2 cores: cologne1 and cologne3, their first 5 minutes, brief "
-             "agents; the numbers mean nothing",
+    "smoke": "every code path in about two minutes on 2 cores (15 cells: cologne1 and cologne3, their first 5 "
+             "minutes, brief agents); the numbers mean nothing",
     "recipe": "RESCO's recipe and budget (100 one-hour episodes per agent) on four maps"}
 # RESCO's recipe and budget (recipe_study): its reward and the momentum one, 100 one-hour episodes per agent
 RECIPE_REWARDS = ("resco-wait", "momentum")
@@ -231,7 +231,8 @@ def _run_resco(args) -> int:
     resco_folder()  # the extra, before anything is written
     print(f"resco --preset {args.preset}: {PRESET_HELP[args.preset]}", flush=True)
     table = run(args.preset, args.out, args.jobs, args.scheduler, args.force, args.maps)
-    print(table[["map", "method", "delay_s", "co2_per_trip_g", "backlog", "learned"]].round(1).to_string(index=False))
+    shown = table[["map", "method", "delay_s", "co2_per_trip_g", "backlog", "learned"]].round(1)
+    print(shown.fillna({"learned": ""}).to_string(index=False))  # a controller learns nothing: blank, not NaN
     print(f"wrote {Path(args.out) / 'summary.csv'} and {Path(args.out) / 'README.md'}")
     return 0
 
