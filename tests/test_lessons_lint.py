@@ -94,17 +94,70 @@ def _lint_init(self, *args, **kwargs):
     _lint["made"].append(self)
 
 
+def _in_view(axis):
+    """The tick labels an axis shows: visible, with text, at a tick inside its view."""
+    low, high = sorted(axis.get_view_interval())
+    span = (high - low) * 1e-6
+    ticks = axis.get_major_ticks(len(axis.get_majorticklocs()))
+    return [t.label1 for t, loc in zip(ticks, axis.get_majorticklocs())
+            if low - span <= loc <= high + span and t.label1.get_visible() and t.label1.get_text()]
+
+
+def _layout(fig):
+    """What a reader of the drawn figure trips over: tick labels that run together, a text the axes cuts off,
+    a log axis with too few labels or a bar too short to see; and the panels' titles."""
+    import math
+
+    found = {"overlap": [], "cut": [], "log": [], "panel_titles": []}
+    fig.draw_without_rendering()  # as printed (a bare Figure's canvas has no renderer of its own)
+    renderer = fig._get_renderer()
+    for ax in fig.axes:
+        if not ax.get_visible():
+            continue
+        if ax.get_title():
+            found["panel_titles"].append(ax.get_title())
+        for name, axis in (("x", ax.xaxis), ("y", ax.yaxis)):
+            boxes = [(t.get_text(), t.get_window_extent(renderer)) for t in _in_view(axis)]
+            for (a, box_a), (b, box_b) in zip(boxes, boxes[1:]):
+                if min(box_a.x1, box_b.x1) - max(box_a.x0, box_b.x0) > 0.5 and \
+                        min(box_a.y1, box_b.y1) - max(box_a.y0, box_b.y0) > 0.5:
+                    found["overlap"].append(f"{name} tick labels {a!r} and {b!r}")
+        frame = ax.get_window_extent(renderer)
+        for text in ax.texts:
+            if text.get_visible() and text.get_text() and text.get_clip_on():
+                box = text.get_window_extent(renderer)
+                if box.x0 < frame.x0 - 1 or box.x1 > frame.x1 + 1 or box.y0 < frame.y0 - 1 or box.y1 > frame.y1 + 1:
+                    found["cut"].append(text.get_text())
+        if ax.get_yscale() == "log":
+            labelled = [t.get_text() for t in _in_view(ax.yaxis)]
+            if len(labelled) < 3:
+                found["log"].append(f"a log axis labelled only {labelled}")
+            low, high = ax.get_ylim()
+            tops = [p.get_y() + p.get_height() for p in ax.patches
+                    if hasattr(p, "get_height") and p.get_height() > 0 and math.isfinite(p.get_height())]
+            short = [top for top in tops if math.log(max(top, low) / low) < 0.1 * math.log(high / low)]
+            if short:
+                found["log"].append(f"{len(short)} bar(s) in the bottom tenth of a log axis (top {min(short):g})")
+    return found
+
+
 def _lint_print(self, *args, **kwargs):
     fig = self.figure
     if args and isinstance(args[0], (str, _os.PathLike)):  # savefig to a file: written, not shown here
         _lint["saved"].add(id(fig))
         return _print_figure(self, *args, **kwargs)
+    printed = _print_figure(self, *args, **kwargs)  # drawn: the ticks and texts have their places
     titles = [ax.get_title(loc) for ax in fig.axes for loc in ("center", "left", "right")]
     titles += [fig._suptitle.get_text()] if fig._suptitle is not None else []
     legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+    try:
+        layout = _layout(fig)
+    except Exception as error:  # a canvas without a renderer: nothing measured, said so
+        layout = {"error": repr(error)}
     _lint["shown"][id(fig)] = {"titles": [t for t in titles if t],
-                               "legend": [t.get_text() for legend in legends for t in legend.get_texts()]}
-    return _print_figure(self, *args, **kwargs)
+                               "legend": [t.get_text() for legend in legends for t in legend.get_texts()],
+                               "layout": layout}
+    return printed
 
 
 def _lint_after(result):
@@ -200,3 +253,56 @@ def test_legends_name_methods_by_their_labels(executed):
              for entry in f["legend"] if entry in raw]
     assert not found, "legend entries that are raw method ids (use tsc_kit.LABELS / methods.label):\n" \
                       + "\n".join(found)
+
+
+def layouts(records):
+    """(cell index, figure's layout record) of every shown figure."""
+    return [(k, f.get("layout", {})) for k, r in enumerate(records) for f in r["figures"]]
+
+
+@pytest.mark.slow
+def test_figures_are_measured(executed):
+    path, cells, records = executed
+    errors = [f"{where(path, cells, k)}: {layout['error']}" for k, layout in layouts(records) if "error" in layout]
+    assert not errors, "figures the lint could not measure:\n" + "\n".join(errors)
+
+
+@pytest.mark.slow
+def test_tick_labels_never_run_together(executed):
+    path, cells, records = executed
+    found = [f"{where(path, cells, k)}: {o}" for k, layout in layouts(records) for o in layout.get("overlap", [])]
+    assert not found, "tick labels that overlap (fewer ticks, a formatter, or rotate them):\n" + "\n".join(found)
+
+
+@pytest.mark.slow
+def test_no_text_is_cut_off_by_its_axes(executed):
+    path, cells, records = executed
+    found = [f"{where(path, cells, k)}: {t!r}" for k, layout in layouts(records) for t in layout.get("cut", [])]
+    assert not found, "labels the axes clip (place them inside the map or panel):\n" + "\n".join(found)
+
+
+@pytest.mark.slow
+def test_log_axes_label_enough_ticks_and_show_every_bar(executed):
+    path, cells, records = executed
+    found = [f"{where(path, cells, k)}: {t}" for k, layout in layouts(records) for t in layout.get("log", [])]
+    assert not found, "log axes a reader cannot read (tsc_kit.reporting.plots.log_scale):\n" + "\n".join(found)
+
+
+@pytest.mark.slow
+def test_the_panels_of_a_figure_are_titled_in_one_style(executed):
+    path, cells, records = executed
+    found = []
+    for k, layout in layouts(records):
+        starts = {t[0].isupper() for t in layout.get("panel_titles", []) if t[:1].isalpha()}
+        if len(starts) > 1:
+            found.append(f"{where(path, cells, k)}: {layout['panel_titles']}")
+    assert not found, "figures whose panel titles mix capitals and lower case:\n" + "\n".join(found)
+
+
+@pytest.mark.slow
+def test_no_nan_in_printed_text(executed):
+    """A missing value is a blank in a lesson's tables (as lesson 09's), never NaN or <NA>."""
+    path, cells, _ = executed
+    found = [f"{where(path, cells, k)}: {m.group(0)}" for k, c in enumerate(cells)
+             for m in [re.search(r"\bNaN\b|<NA>", texts(c))] if m]
+    assert not found, "NaN in printed text or tables (fillna(''), or format the blanks):\n" + "\n".join(found)

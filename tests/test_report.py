@@ -147,3 +147,10 @@ def test_the_interval_a_report_prints_is_the_stats_module_s():
     ci = stats.difference_interval(rows, "a", "b", "delay_s")
     p = report.compare(rows, "a", "b", "delay_s")
     assert (p["low"], p["high"]) == (ci["low"], ci["high"])
+
+
+def test_an_interval_of_a_metric_that_is_never_negative_stays_at_or_above_0():
+    """A backlog of 6.2 [-11.0, 23.4] reads as a negative backlog: the table clips the low end at 0."""
+    study, rows, agents = report.load(STUDIES["collapse"])
+    table = report.scenario_table(study, rows, agents)
+    assert not table.apply(lambda c: c.str.contains(r"\[-")).any().any(), table

@@ -60,7 +60,8 @@ def load(out: str | Path) -> tuple[Study, pd.DataFrame, pd.DataFrame]:
 # ----------------------------------------------------------------------------- tables
 def scenario_table(study: Study, rows: pd.DataFrame, agents: pd.DataFrame) -> pd.DataFrame:
     """One scenario: a row per method, "mean [95 % interval]" per metric over the learned agents'
-    seeds and the demands (controllers: the demands), with "k of n" agents learned."""
+    seeds and the demands (controllers: the demands), with "k of n" agents learned. The interval of a
+    metric that is never negative (a backlog, a delay) is clipped at 0, as the curves' bands are."""
     counts = learned_counts(agents).set_index("method")
     table = {}
     for name in dict.fromkeys(rows["method"]):
@@ -74,7 +75,8 @@ def scenario_table(study: Study, rows: pd.DataFrame, agents: pd.DataFrame) -> pd
                 continue
             ci = stats.mean_interval(mine, name, column)
             d = about.decimals
-            cells[about.label] = f"{ci['mean']:.{d}f} [{ci['low']:.{d}f}, {ci['high']:.{d}f}]"
+            low = max(ci["low"], 0.0) if (mine[column].dropna() >= 0).all() else ci["low"]  # a backlog is never < 0
+            cells[about.label] = f"{ci['mean']:.{d}f} [{low:.{d}f}, {ci['high']:.{d}f}]"
         table[study.label(name)] = cells
     frame = pd.DataFrame.from_dict(table, orient="index")
     frame.index.name = "Method"
