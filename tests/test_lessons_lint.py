@@ -56,6 +56,52 @@ def test_no_unformatted_braces_in_markdown(path):
     assert not found, f"{path.name}: markdown cells with unformatted placeholders {found} (an f-string in prose?)"
 
 
+def lesson_text(number: str) -> str:
+    """Every cell of lesson `number` ("03"), as one text."""
+    (path,) = [p for p in LESSONS if p.name.startswith(number + "_")]
+    return "\n".join(c.source for c in nbformat.read(path, as_version=4).cells)
+
+
+TERMS = ("Webster", "Table I", "normalized reward", "survivor")  # what a lesson says another one taught
+CITED = re.compile(r"\b[Ll]essons? (\d\d)(?:(?:,| and) (\d\d))?")
+
+
+def citations(source: str) -> list[tuple[str, str]]:
+    """(term, lesson) for every sentence of markdown `source` that names a term of TERMS and cites lessons."""
+    found = []
+    for sentence in re.split(r"(?<=[.;])\s+|\n- ", source):
+        for term in TERMS:  # "the Webster plan of lesson 03": the first citation after the term
+            at = sentence.find(term)
+            cited = next((m for m in CITED.finditer(sentence) if m.start() > at), None) if at >= 0 else None
+            found += [(term, n) for n in (cited.groups() if cited else ()) if n]
+    return found
+
+
+def test_the_cross_reference_lint_finds_a_wrong_lesson():
+    assert citations("every signal runs the Webster plan of lesson 03 (computed from the demand);") == \
+        [("Webster", "03")]
+    assert citations("Train the Table I DQN of lessons 03 and 05.") == [("Table I", "03"), ("Table I", "05")]
+    assert citations("the Table I DQN of lesson 03, with the normalized reward of lesson 07") == \
+        [("Table I", "03"), ("normalized reward", "07")]
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.name)
+def test_a_lesson_cites_the_lesson_that_taught_it(path):
+    """"the Webster plan of lesson 03" needs a lesson 03 that mentions Webster; an opening that looks back
+    ("Lesson 05 ended on ...") names the lesson just before, or says why it skips it."""
+    nb = nbformat.read(path, as_version=4)
+    wrong = [f"{term!r}, cited from lesson {n}" for c in nb.cells if c.cell_type == "markdown"
+             for term, n in citations(c.source) if term not in lesson_text(n)]
+    assert not wrong, f"{path.name} cites lessons that never mention what it cites: {wrong}"
+    number = int(path.name[:2])
+    paragraphs = nb.cells[0].source.split("\n\n")
+    opening = paragraphs[1] if len(paragraphs) > 1 else ""
+    back = CITED.match(opening)
+    if back:  # it opens on an earlier lesson: the one just before must be in its first sentence
+        first = re.split(r"(?<=[.:])\s", opening)[0]
+        assert f"{number - 1:02d}" in first, f"{path.name} opens on an earlier lesson, not on {number - 1:02d}: {first!r}"
+
+
 def test_every_styled_method_has_a_label():
     assert set(methods.STYLES) <= set(tsc_kit.LABELS), set(methods.STYLES) - set(tsc_kit.LABELS)
 
@@ -293,7 +339,8 @@ def test_the_panels_of_a_figure_are_titled_in_one_style(executed):
     path, cells, records = executed
     found = []
     for k, layout in layouts(records):
-        starts = {t[0].isupper() for t in layout.get("panel_titles", []) if t[:1].isalpha()}
+        words = [t.split()[0] for t in layout.get("panel_titles", []) if t[:1].isalpha()]
+        starts = {w[0].isupper() for w in words if not (w.isupper() or any(ch.isdigit() for ch in w))}  # CO2: either
         if len(starts) > 1:
             found.append(f"{where(path, cells, k)}: {layout['panel_titles']}")
     assert not found, "figures whose panel titles mix capitals and lower case:\n" + "\n".join(found)
