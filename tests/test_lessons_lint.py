@@ -163,9 +163,17 @@ def _layout(fig):
         if ax.get_title():
             found["panel_titles"].append(ax.get_title())
         for name, axis in (("x", ax.xaxis), ("y", ax.yaxis)):
-            boxes = [(t.get_text(), t.get_window_extent(renderer)) for t in _in_view(axis)]
-            for (a, box_a), (b, box_b) in zip(boxes, boxes[1:]):
-                if min(box_a.x1, box_b.x1) - max(box_a.x0, box_b.x0) > 0.5 and \
+            labels = _in_view(axis)
+            boxes = [(t.get_text(), t.get_window_extent(renderer), t) for t in labels]
+            for (a, box_a, text), (b, box_b, _) in zip(boxes, boxes[1:]):
+                angle = math.radians(text.get_rotation() % 180)
+                if min(abs(math.sin(angle)), abs(math.cos(angle))) > 0.1:  # slanted: parallel lines of text
+                    gap = abs(box_b.x1 - box_a.x1) if name == "x" else abs(box_b.y1 - box_a.y1)
+                    height = text.get_fontsize() * fig.dpi / 72
+                    apart = gap * (abs(math.sin(angle)) if name == "x" else abs(math.cos(angle)))
+                    if apart < 0.9 * height:
+                        found["overlap"].append(f"{name} tick labels {a!r} and {b!r}")
+                elif min(box_a.x1, box_b.x1) - max(box_a.x0, box_b.x0) > 0.5 and \
                         min(box_a.y1, box_b.y1) - max(box_a.y0, box_b.y0) > 0.5:
                     found["overlap"].append(f"{name} tick labels {a!r} and {b!r}")
         frame = ax.get_window_extent(renderer)
@@ -353,3 +361,29 @@ def test_no_nan_in_printed_text(executed):
     found = [f"{where(path, cells, k)}: {m.group(0)}" for k, c in enumerate(cells)
              for m in [re.search(r"\bNaN\b|<NA>", texts(c))] if m]
     assert not found, "NaN in printed text or tables (fillna(''), or format the blanks):\n" + "\n".join(found)
+
+
+def misnamed(entry: str) -> bool:
+    """True when `entry` names a kit method other than by its label: "DQN-co2, Table I" for DQN-CO2,
+    "Green wave (Webster + offsets)" for "Green wave (fixed time + offsets)". A label may be extended
+    ("DQN-CO2, Table I"); a row name of the lesson's own ("shared DQN, queue") is not the kit's."""
+    labels = set(tsc_kit.LABELS.values())
+    heads = {label.split(" (")[0].lower() for label in labels}
+    head = next((h for h in heads if entry.lower().startswith(h)), None)  # "DQN-waiting" starts as DQN-Wait
+    return head is not None and not any(entry.startswith(label) for label in labels
+                                        if label.split(" (")[0].lower() == head)
+
+
+def test_the_name_lint_finds_a_second_name():
+    assert misnamed("DQN-co2, Table I, training seed 0") and misnamed("Green wave (Webster + offsets)")
+    assert misnamed("DQN-waiting, normalized reward")
+    assert not misnamed("DQN-CO2, Table I") and not misnamed("Fixed time (net's program)")
+    assert not misnamed("Max Pressure = Longest Queue (identical)") and not misnamed("shared DQN, queue")
+
+
+@pytest.mark.slow
+def test_a_method_has_one_name_in_figures(executed):
+    path, cells, records = executed
+    found = [f"{where(path, cells, k)}: {entry!r}" for k, r in enumerate(records) for f in r["figures"]
+             for entry in f["legend"] + f["titles"] if misnamed(entry)]
+    assert not found, "a method named other than by its label in tsc_kit.LABELS:\n" + "\n".join(found)
