@@ -366,7 +366,10 @@ def test_no_nan_in_printed_text(executed):
 def misnamed(entry: str) -> bool:
     """True when `entry` names a kit method other than by its label: "DQN-co2, Table I" for DQN-CO2,
     "Green wave (Webster + offsets)" for "Green wave (fixed time + offsets)". A label may be extended
-    ("DQN-CO2, Table I"); a row name of the lesson's own ("shared DQN, queue") is not the kit's."""
+    ("DQN-CO2, Table I"); a row name of the lesson's own ("shared DQN, queue") is not the kit's, nor is a
+    behaviour in words ("longest queue", lesson 02): a row name starts with a capital."""
+    if not entry[:1].isupper():
+        return False
     labels = set(tsc_kit.LABELS.values())
     heads = {label.split(" (")[0].lower() for label in labels}
     head = next((h for h in heads if entry.lower().startswith(h)), None)  # "DQN-waiting" starts as DQN-Wait
@@ -379,6 +382,7 @@ def test_the_name_lint_finds_a_second_name():
     assert misnamed("DQN-waiting, normalized reward")
     assert not misnamed("DQN-CO2, Table I") and not misnamed("Fixed time (net's program)")
     assert not misnamed("Max Pressure = Longest Queue (identical)") and not misnamed("shared DQN, queue")
+    assert not misnamed("longest queue")  # lesson 02's behaviour, in words
 
 
 @pytest.mark.slow
