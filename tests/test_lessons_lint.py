@@ -99,7 +99,8 @@ def test_a_lesson_cites_the_lesson_that_taught_it(path):
     back = CITED.match(opening)
     if back:  # it opens on an earlier lesson: the one just before must be in its first sentence
         first = re.split(r"(?<=[.:])\s", opening)[0]
-        assert f"{number - 1:02d}" in first, f"{path.name} opens on an earlier lesson, not on {number - 1:02d}: {first!r}"
+        assert f"{number - 1:02d}" in first, \
+            f"{path.name} opens on an earlier lesson, not on {number - 1:02d}: {first!r}"
 
 
 def test_every_styled_method_has_a_label():
