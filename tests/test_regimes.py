@@ -10,7 +10,7 @@ import tsc_kit
 import tsc_kit.studies.study
 from tsc_kit.__main__ import main
 from tsc_kit.reporting import methods, tables
-from tsc_kit.studies import regimes
+from tsc_kit.studies import regimes, report
 from tsc_kit.studies.regimes import SWEEP_PRESETS, collapse_study, load_regimes, sweep
 
 SHIPPED = tsc_kit.sim.paths.SHIPPED_REGIMES
@@ -69,6 +69,22 @@ def test_the_regime_map_uses_learned_agents_only():
     assert len(fig.axes) == len(regimes.MAP_METRICS)
 
 
+def test_the_regime_map_names_no_winner_that_kept_more_vehicles_out():
+    """The report's backlog rule: at x1.6 PPO-CO2 has the lowest CO2 per trip by leaving the most vehicles
+    outside; the map passes it over, and names the best like for like."""
+    rows = load_regimes()
+    table = regimes.regime_map(rows).set_index(["demand_scale", "metric"])
+    backlog = report.usable(rows).groupby(["demand_scale", "method"])["backlog"].mean()
+    cell = table.loc[(1.6, "co2_per_trip_g")]
+    assert "ppo-co2" in cell["passed_over"].split(", ") and cell["best"] != "ppo-co2"
+    for (level, metric), r in table.iterrows():
+        if r["passed_over"]:
+            assert all(backlog[level, m] > backlog[level, r["best"]] for m in r["passed_over"].split(", "))
+    ranked = pd.DataFrame({"method": ["a", "b", "c"]})
+    assert regimes.like_for_like(ranked, pd.Series({"a": 9.0, "b": 3.0, "c": 5.0})) == 1
+    assert regimes.like_for_like(ranked, pd.Series({"a": 0.5, "b": 0.0, "c": 0.0})) == 0  # under 1 vehicle: alike
+
+
 @pytest.mark.parametrize("folder, episodes", [  # the inner loop: one episode of the collapse study; CI: two of each
     pytest.param(COLLAPSE, 1, id="collapse-1"),
     pytest.param(COLLAPSE, 2, id="collapse-2", marks=pytest.mark.slow),
@@ -96,3 +112,16 @@ def test_the_intervals_of_a_table_include_the_training_seeds():
     cell = table.loc[methods.MBRF, "Delay (s)"]
     mean, low, high = (float(v) for v in cell.replace("[", "").replace("]", "").replace(",", "").split())
     assert low <= mean <= high
+
+
+def test_the_recipe_preset_is_the_regime_study_with_rescos_recipe():
+    recipe, full = SWEEP_PRESETS["recipe"], SWEEP_PRESETS["full"]
+    assert [m.name for m in recipe.methods] == [m.name for m in full.methods]  # the same methods, retrained
+    assert sum(c.method.trained for c in recipe.cells()) == 6 * 5 * 3 and len(recipe.eval_seeds) == 10
+    for m in (m for m in recipe.methods if m.trained):
+        options = recipe.training_options(m)
+        assert options["normalize_reward"] is True
+        assert (options.get("settings") == "resco") == (m.algo == "dqn")  # RESCO's DQN; PPO keeps its own
+    assert all(dict(sc.options)["observation"] == "resco" for sc in recipe.scenarios)
+    assert recipe.validation_seeds and not set(recipe.validation_seeds) & set(recipe.eval_seeds)
+    assert recipe.checkpoint_every == 5 and recipe.episodes == 100

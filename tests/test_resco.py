@@ -196,3 +196,18 @@ def test_the_smoke_preset_is_small_and_says_what_it_costs(capsys):
         main(["resco", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert "smoke: every code path in about two minutes" in text and "(default: controllers)" in text
+
+
+RECIPE = SHIPPED_RESCO.parent / "resco_recipe"
+
+
+@pytest.mark.skipif(not RECIPE.is_dir(), reason="results/resco_recipe is not shipped yet")
+def test_a_shipped_recipe_agent_is_regenerated_from_its_chosen_checkpoint():
+    """The campaign's policy chosen on validation demands, with RESCO's state, gives its test row exactly."""
+    rows = pd.read_csv(RECIPE / "resco.csv").astype({"train_seed": "Int64"})
+    row = rows[(rows["net"] == "cologne1") & (rows["method"] == "dqn-resco-wait") & (rows["train_seed"] == 0)].iloc[0]
+    path = RECIPE / "checkpoints" / "cologne1" / "dqn-resco-wait_seed0.zip"
+    again = tsc_kit.evaluate(path, seeds=[int(row["eval_seed"])], observation="resco",
+                             **tsc_kit.resco_scenario("cologne1")).rows.iloc[0]
+    for metric in ("delay_s", "throughput", "co2_g"):
+        assert again[metric] == pytest.approx(row[metric], rel=1e-9), metric

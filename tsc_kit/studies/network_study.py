@@ -14,11 +14,13 @@ from __future__ import annotations
 
 import argparse
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import pandas as pd
 
 from ..arguments import add_jobs, count, seed
+from ..checkpoints import VALIDATION_SEEDS
 from ..env import EVAL_SEEDS
 from ..network import NETWORKS
 from ..reporting.methods import label
@@ -34,9 +36,11 @@ REWARDS = ("momentum", "queue")
 
 def network_study(net: str = "arterial3", total_timesteps: int = 30_000, train_seeds=range(5), n_eval: int = 10,
                   rewards=REWARDS, controllers=CONTROLLERS, algo: str = "dqn",
-                  traffics=("homogeneous", "heterogeneous"), episode_s: int = 1000) -> Study:
+                  traffics=("homogeneous", "heterogeneous"), episode_s: int = 1000, recipe: bool = False) -> Study:
     """The network study of `net` (the defaults: the shipped ``results/networks``). `total_timesteps`
-    counts the decisions of all signals: 30,000 is 10,000 per signal on the arterial."""
+    counts the decisions of all signals: 30,000 is 10,000 per signal on the arterial. `recipe`: RESCO's
+    recipe as in the regime study's (:func:`tsc_kit.studies.regimes.recipe_study`): RESCO's state, its DQN
+    settings on the normalized reward, checkpoints chosen on validation demands every 5 episodes."""
     agents = tuple(f"{algo}-{r}" for r in rewards)
     pairs = [(agents[0], a) for a in agents[1:]]
     if "max-pressure" in controllers:
@@ -44,11 +48,19 @@ def network_study(net: str = "arterial3", total_timesteps: int = 30_000, train_s
     if {"green-wave", "fixed-time"} <= set(controllers):
         pairs.append(("green-wave", "fixed-time"))
     names = {a: f"shared {algo.upper()} ({a.split('-', 1)[1]})" for a in agents}
-    return Study("network", grid(traffics, nets=(net,), episode_s=episode_s), (*agents, *controllers),
+    scenarios = grid(traffics, nets=(net,), episode_s=episode_s)
+    extra = {"curve_seeds": EVAL_SEEDS[:1]}
+    if recipe:
+        scenarios = tuple(replace(sc, options=(("observation", "resco"),)) for sc in scenarios)
+        extra = {"curve_seeds": VALIDATION_SEEDS, "validation_seeds": VALIDATION_SEEDS, "checkpoint_every": 5,
+                 "preset": "recipe", "train_options": (("normalize_reward", True),
+                                                       *((("settings", "resco"),) if algo == "dqn" else ()))}
+    return Study("network", scenarios, (*agents, *controllers),
                  train_seeds=tuple(train_seeds), eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=total_timesteps,
-                 curve_seeds=EVAL_SEEDS[:1], per_intersection=True,
-                 pairs=tuple(pairs), pair_metrics=("waiting_time_s", "delay_s", "co2_per_trip_g"),
-                 purpose=f"controllers and shared {algo.upper()} agents on {net}", labels=tuple(names.items()))
+                 per_intersection=True, pairs=tuple(pairs), pair_metrics=("waiting_time_s", "delay_s", "co2_per_trip_g"),
+                 purpose=f"controllers and shared {algo.upper()} agents on {net}"
+                 + (", RESCO's recipe (its state and DQN settings, checkpoints chosen on validation demands)"
+                    if recipe else ""), labels=tuple(names.items()), **extra)
 
 
 def run(study: Study, out: str | Path, jobs: int = 1, scheduler=None, progress: bool = True,
@@ -108,6 +120,8 @@ def add_network(subparsers) -> None:
                         help="training seeds (whole numbers >= 0), a list, one agent each per reward, as evaluate's "
                              "--seeds lists its demands (default: 0 1 2 3 4)")
     parser.add_argument("--seeds", nargs="+", type=_moved, help=argparse.SUPPRESS)  # the old count: says what to use
+    parser.add_argument("--recipe", action="store_true", help="RESCO's recipe: its state and DQN settings, "
+                        "checkpoints chosen on validation demands")
     add_jobs(parser, "cells at a time on this machine (default: %(default)s; -1: every core)")
     parser.add_argument("--scheduler", default=None, help="a Dask scheduler address (pip install 'tsc_kit[cluster]')")
     parser.add_argument("--force", action="store_true", help="allow writing into the kit's shipped results/ folder")
@@ -120,7 +134,7 @@ def _moved(text: str):
 
 
 def _run_network(args) -> int:
-    study = network_study(args.net, args.steps, args.train_seeds)
+    study = network_study(args.net, args.steps, args.train_seeds, recipe=args.recipe)
     run(study, args.out, args.jobs, args.scheduler, force=args.force)
     print(Path(args.out, "report.md").read_text())
     return 0

@@ -23,14 +23,15 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 from ..arguments import add_jobs
+from ..checkpoints import VALIDATION_SEEDS
 from ..env import EVAL_SEEDS
 from ..reporting.methods import label, style
 from ..reporting.stats import difference_interval
 from ..sim.metrics import METRIC_INFO, with_derived
 from ..sim.paths import SHIPPED_REGIMES
 from .engine import run_study
-from .report import usable
-from .study import Method, Study, grid
+from .report import BACKLOG_VEHICLES, usable
+from .study import Method, Scenario, Study, grid
 
 CONTROLLERS = ("max-pressure", "lqf", "fixed-time", "actuated")
 AGENTS = ("dqn-momentum", "dqn-speed", "dqn-queue", "dqn-co2", "ppo-momentum", "ppo-co2")
@@ -53,6 +54,24 @@ def regime_study(name: str, levels, train_seeds, n_eval: int, steps: int, episod
                  purpose=f"preset {name}: {purpose}")
 
 
+def recipe_study(levels=(1.0, 1.3, 1.6), train_seeds=range(5), n_eval: int = 10, steps: int = 20_000) -> Study:
+    """The regime study with RESCO's recipe where it applies (the recipe of the RESCO campaign,
+    :func:`tsc_kit.studies.resco.recipe_study`): RESCO's state (``observation="resco"``), its DQN settings
+    (:data:`tsc_kit.settings.RESCO_DQN`) for the DQN methods, and for every agent the checkpoint chosen on
+    validation demands every 5 episodes. PPO keeps its own settings. The kit's rewards are not on RESCO's
+    scale (its ``wait_norm`` is divided by 224 and clipped), so every agent trains on the normalized reward, as
+    in the first regime study. 20,000 decisions of 5 s are 100 episodes of 1,000 s: RESCO's budget."""
+    agents = tuple(Method(m, m.split("-")[0], m.split("-", 1)[1], (("settings", "resco"),) if m.startswith("dqn-")
+                          else ()) for m in AGENTS)
+    scenarios = tuple(Scenario(sc.traffic, sc.demand_scale, sc.net, sc.episode_s, (("observation", "resco"),))
+                      for sc in grid(("heterogeneous",), levels, episode_s=1000))
+    return Study("regimes", scenarios, (*agents, *CONTROLLERS), train_seeds=tuple(train_seeds),
+                 eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=steps, train_options=NORMALIZED, pairs=PAIRS,
+                 checkpoint_every=5, curve_seeds=VALIDATION_SEEDS, validation_seeds=VALIDATION_SEEDS,
+                 preset="recipe", purpose="preset recipe: the regime study with RESCO's state, its DQN settings and "
+                 "checkpoints chosen on validation demands, 100 episodes per agent")
+
+
 SWEEP_PRESETS = {
     "smoke": regime_study("smoke", (1.0, 1.6), (0,), 2, 200, 100, "every code path in about a minute; the numbers "
                           "mean nothing"),
@@ -60,6 +79,7 @@ SWEEP_PRESETS = {
     "full": regime_study("full", (1.0, 1.3, 1.6), range(5), 10, 20_000, 1000,
                          "the shipped results/regimes: heterogeneous traffic at three demand levels, 90 agents "
                          "(5 training seeds x 6 methods x 3 levels) and the four controllers"),
+    "recipe": recipe_study(),
 }
 
 
@@ -124,18 +144,34 @@ def ranking(rows: pd.DataFrame, metric: str, larger_better: bool) -> pd.DataFram
     return pd.DataFrame(out)
 
 
+def like_for_like(ranked: pd.DataFrame, backlog: pd.Series) -> int:
+    """The position in `ranked` of the best method on a backlog-blind metric under the report's rule
+    (:func:`tsc_kit.studies.report.verdict`): a method wins over one ranked below it only if it left no more
+    vehicles outside, unless both left fewer than ``BACKLOG_VEHICLES``. The first that wins so over every
+    method below it; the methods above it had a better figure by keeping more vehicles out."""
+    kept = backlog.loc[ranked["method"]].to_numpy()
+    fair = lambda i: all(max(kept[i], b) < BACKLOG_VEHICLES or kept[i] <= b for b in kept[i + 1:])  # noqa: E731
+    return next(i for i in range(len(kept)) if fair(i))
+
+
 def regime_map(rows: pd.DataFrame) -> pd.DataFrame:
     """Per (traffic, level, metric): the best method, its mean, the runner-up and whether their
-    difference's interval excludes 0 (``separated``)."""
+    difference's interval excludes 0 (``separated``). On CO2 per trip and throughput (backlog-blind) the best
+    is named like for like (:func:`like_for_like`); ``passed_over``: the methods with a better figure that
+    left more vehicles outside."""
     out = []
     for (traffic, level), group in rows.groupby(["traffic", "demand_scale"], sort=False):
+        backlog = usable(group).groupby("method")["backlog"].mean()
         for metric, (_, larger) in MAP_METRICS.items():
             ranked = ranking(group, metric, larger)
+            k = like_for_like(ranked, backlog) if METRIC_INFO[metric].backlog_blind else 0
+            if k:  # the runner-up and its interval against the best named like for like
+                ranked = ranking(group[group["method"].isin(ranked["method"].iloc[k:])], metric, larger)
             best, second = ranked.iloc[0], ranked.iloc[1]
             out.append({"traffic": traffic, "demand_scale": level, "metric": metric, "best": best["method"],
                         "mean": best["mean"], "runner_up": second["method"], "runner_up_mean": second["mean"],
-                        "separated": bool(second["separated"]),
-                        "backlog": float(usable(group).query("method == @best.method")["backlog"].mean())})
+                        "separated": bool(second["separated"]), "backlog": float(backlog[best["method"]]),
+                        "passed_over": ", ".join(ranking(group, metric, larger)["method"].iloc[:k])})
     return pd.DataFrame(out)
 
 
@@ -156,14 +192,16 @@ def plot_regime_map(table: pd.DataFrame):
                 ax.add_patch(Rectangle((j, i), 1, 1, facecolor=style(row.best).get("color", "#cccccc"), alpha=0.55,
                                        edgecolor="white", lw=2))
                 mark = "*" if row.separated else ""
-                ax.text(j + 0.5, i + 0.5, f"{label(row.best)}{mark}\n{row['mean']:.1f}\n(next: {label(row.runner_up)})",
-                        ha="center", va="center", fontsize=6.8)
+                over = f"\n{len(row.passed_over.split(', '))} passed over (more outside)" if row.passed_over else ""
+                ax.text(j + 0.5, i + 0.5, f"{label(row.best)}{mark}\n{row['mean']:.1f}\n(next: {label(row.runner_up)})"
+                        + over, ha="center", va="center", fontsize=6.8)
         ax.set(xlim=(0, len(levels)), ylim=(len(traffics), 0), title=title)
         ax.set_xticks(np.arange(len(levels)) + 0.5, [f"demand x{v:g}" for v in levels])
         ax.set_yticks(np.arange(len(traffics)) + 0.5, traffics)
         ax.tick_params(length=0)
     fig.suptitle("the best method per demand level (* : its 95 % interval against the runner-up, over training "
-                 "seeds and demands, excludes 0)", fontsize=10)
+                 "seeds and demands, excludes 0; on CO2 per trip and throughput a method that left more vehicles "
+                 "outside is passed over)", fontsize=10)
     return fig
 
 
