@@ -79,17 +79,19 @@ def readable_steps(ax) -> None:
     ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}"))
 
 
-def log_scale(ax, values, axis: str = "y") -> None:
-    """A log axis for bars of `values` (> 0): it starts a decade below the smallest, so that its bar shows
-    its height, and labels 1-2-5 ticks in plain numbers (not only the powers of ten)."""
+def log_scale(ax, values, axis: str = "y", bars: bool = True) -> None:
+    """A log axis for `values` (> 0; arrays of any shape, or a list of them): for bars it starts a decade
+    below the smallest, so that its bar shows its height (for lines just below it), and it labels 1-2-5
+    ticks in plain numbers (not only the powers of ten)."""
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
-    positive = np.asarray(values, float)
+    parts = values if isinstance(values, (list, tuple)) else [values]
+    positive = np.concatenate([np.ravel(np.asarray(v, float)) for v in parts]) if len(parts) else np.array([])
     positive = positive[np.isfinite(positive) & (positive > 0)]
     which = ax.yaxis if axis == "y" else ax.xaxis
     (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
     if len(positive):
-        low = 10.0 ** np.floor(np.log10(positive.min()) - 0.5)
+        low = 10.0 ** np.floor(np.log10(positive.min()) - 0.5) if bars else positive.min() / 1.3
         (ax.set_ylim if axis == "y" else ax.set_xlim)(low, positive.max() * 1.5)
     which.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
     which.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}" if v >= 1 else f"{v:g}"))
