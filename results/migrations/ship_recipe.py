@@ -6,7 +6,7 @@ The campaign (``python -m tsc_kit resco --preset recipe --out campaign/resco_rec
 cell by cell across sessions. This writes the study's results from the cells it holds (the engine's layout,
 its report marked "Incomplete" while cells are missing, ``summary.csv``, its README), copies them without
 the cells into ``results/resco_recipe``, then rewrites the shipped fair table (``results/resco/beside_resco.csv``)
-and ``results/resco/README.md``. Nothing is retrained or re-evaluated.
+``results/resco/README.md`` and the findings of ``results/README.md``. Nothing is retrained or re-evaluated.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from tsc_kit.sim.paths import SHIPPED_RESCO
 from tsc_kit.studies import resco
 from tsc_kit.studies.beside_resco import write_fair_table
 from tsc_kit.studies.engine import write_results
-from tsc_kit.studies.report import write_report
+from tsc_kit.studies.report import update_readme, write_report
 
 SHIPPED = SHIPPED_RESCO.parent / "resco_recipe"
 
@@ -35,5 +35,6 @@ if __name__ == "__main__":
     shutil.copytree(campaign, SHIPPED, ignore=shutil.ignore_patterns("cells"))
     write_fair_table(SHIPPED_RESCO)
     resco.write_readme(SHIPPED_RESCO)
+    update_readme(SHIPPED_RESCO.parent / "README.md")  # the findings of results/README.md
     done = sum(1 for _ in (campaign / "cells").glob("*/cell.json"))
     print(f"{done} of {len(study.cells())} cells shipped into {SHIPPED}")
