@@ -84,7 +84,7 @@ def resco_wait(now: Snapshot, before: Snapshot | None = None) -> float:
 
 
 def pressure(now: Snapshot, before: Snapshot | None = None) -> float:
-    """PressLight: r_t = -|vehicles on incoming lanes - vehicles on outgoing lanes|."""
+    """PressLight: r_t = -abs(vehicles on incoming lanes - vehicles on outgoing lanes)."""
     return -abs(float(len(now.speed)) - float(now.out_vehicles.sum()))
 
 

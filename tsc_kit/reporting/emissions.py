@@ -35,7 +35,9 @@ CLASS_COLUMNS = ("method", "traffic", "eval_seed", "type", "vehicles", "complete
 
 
 class VehicleRecorder(StepHook):
-    """Per-vehicle CO2, waiting time and completion while SUMO runs; start it after ``env.reset()``::
+    """Per-vehicle CO2, waiting time and completion while SUMO runs; start it after ``env.reset()``.
+
+    For example::
 
         obs, info = env.reset(seed=1_000_000)
         with VehicleRecorder() as recorder:

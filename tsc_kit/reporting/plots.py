@@ -5,7 +5,7 @@ The input of the curves is the `curves` DataFrame ``tsc_kit.evaluate(policy, ser
 (several methods concatenated with ``pd.concat``). Each figure draws one line per method, the mean
 over seeds at every second, and a band of +- one standard deviation over seeds, clipped at 0 (no
 metric is negative). Every method has one colour and line style in every figure
-(:data:`tsc_kit.reporting.tables.STYLES`); methods whose curves are identical (Max Pressure and LQF on the
+(:data:`tsc_kit.reporting.methods.STYLES`); methods whose curves are identical (Max Pressure and LQF on the
 kit's intersection) share one line drawn in both their colours and one legend entry that says so.
 A figure has one legend. :func:`plot_differences` draws each method's paired difference to a
 reference at the end of the episode, with an interval. Functions return the matplotlib Axes or

@@ -8,28 +8,31 @@ the per-second curves behind the paper's Figs. 3-7. Introduced in notebook 02.
 :class:`Metric`: label, unit, header, decimals, direction), the derived ``co2_per_trip_g`` too, which
 :func:`with_derived` adds to a table of rows.
 
-| column           | paper            | definition here                                                   |
-|------------------|------------------|-------------------------------------------------------------------|
-| waiting_time_s   | Average Waiting  | mean, over all vehicles that entered the network during the        |
-|                  | Time (s)         | episode, of their accumulated waiting time (time at speed < 0.1    |
-|                  |                  | m/s): at arrival, or at the end for those still in the network     |
-| queue_length     | Average Queue    | mean over simulation seconds of the halting vehicles on the        |
-|                  | Length           | incoming lanes                                                    |
-| throughput       | Throughput       | vehicles that completed their trip                                 |
-|                  | (veh. completed) |                                                                   |
-| travel_time_s    | Average Travel   | mean of arrival - departure over completed trips (SUMO's tripinfo  |
-|                  | Time (s)         | "duration"; time spent waiting to enter is not included)           |
-| co2_g            | Total CO2        | CO2 of all vehicles in the network summed over all simulation      |
-|                  | Emissions        | seconds, in grams, from SUMO's emission model (HBEFA 4.2)          |
-| phase_switches   | (flicker)        | changes of green phase                                            |
-| backlog          | -                | vehicles whose departure time has come but that are still waiting |
-|                  |                  | to enter (a controller that starves an approach must not look good)|
-| delay_s          | -                | mean, over every vehicle due to depart in the episode (the backlog |
-|                  |                  | included), of its time loss plus its insertion delay (SUMO's       |
-|                  |                  | timeLoss + departDelay; so far, for vehicles still on the road or  |
-|                  |                  | still waiting to enter). Unlike waiting_time_s it cannot hide a    |
-|                  |                  | backlog. Completed trips come from SUMO's tripinfo statistics,     |
-|                  |                  | which it reports to 0.01 s.                                        |
+The columns::
+
+    | column           | paper            | definition here                                                   |
+    |------------------|------------------|-------------------------------------------------------------------|
+    | waiting_time_s   | Average Waiting  | mean, over all vehicles that entered the network during the        |
+    |                  | Time (s)         | episode, of their accumulated waiting time (time at speed < 0.1    |
+    |                  |                  | m/s): at arrival, or at the end for those still in the network     |
+    | queue_length     | Average Queue    | mean over simulation seconds of the halting vehicles on the        |
+    |                  | Length           | incoming lanes                                                    |
+    | throughput       | Throughput       | vehicles that completed their trip                                 |
+    |                  | (veh. completed) |                                                                   |
+    | travel_time_s    | Average Travel   | mean of arrival - departure over completed trips (SUMO's tripinfo  |
+    |                  | Time (s)         | "duration"; time spent waiting to enter is not included)           |
+    | co2_g            | Total CO2        | CO2 of all vehicles in the network summed over all simulation      |
+    |                  | Emissions        | seconds, in grams, from SUMO's emission model (HBEFA 4.2)          |
+    | phase_switches   | (flicker)        | changes of green phase                                            |
+    | backlog          | -                | vehicles whose departure time has come but that are still waiting |
+    |                  |                  | to enter (a controller that starves an approach must not look good)|
+    | delay_s          | -                | mean, over every vehicle due to depart in the episode (the backlog |
+    |                  |                  | included), of its time loss plus its insertion delay (SUMO's       |
+    |                  |                  | timeLoss + departDelay; so far, for vehicles still on the road or  |
+    |                  |                  | still waiting to enter). Unlike waiting_time_s it cannot hide a    |
+    |                  |                  | backlog. Completed trips come from SUMO's tripinfo statistics,     |
+    |                  |                  | which it reports to 0.01 s.                                        |
+
 """
 
 from __future__ import annotations

@@ -7,6 +7,7 @@
   begin, end, vehicles). :func:`check_route_files` uses them to refuse a route file whose vehicles
   all depart outside the episode (a silent, empty episode otherwise); :func:`stream_rates` gives the
   demand the fixed-time plan (Webster) is computed for.
+
 Introduced in notebook 06.
 """
 
