@@ -1,7 +1,8 @@
 """How long each lesson takes in class mode: the durations of the teacher's guide (notebooks/README.md).
 
 Each lesson runs alone, one after the other, from its own folder, with `jupyter nbconvert --execute`
-(no TSC_KIT_FAST; the executed copies go to --out, the committed notebooks stay clean). Prints the
+(no TSC_KIT_FAST; the executed copies go to --out, the committed notebooks stay clean). A cell that
+raises is reported, and the lesson runs on to its end. Prints the
 guide's table rows, the date and the load average:
 
     python benchmarks/time_lessons.py [--out /tmp/classmode] [LESSON ...]
@@ -9,6 +10,7 @@ guide's table rows, the date and the load average:
 
 import argparse
 import datetime
+import json
 import os
 import subprocess
 import sys
@@ -33,16 +35,18 @@ def main() -> None:
             start = time.perf_counter()
             try:
                 subprocess.run([sys.executable, "-m", "jupyter", "nbconvert", "--to", "notebook", "--execute",
-                                "--ExecutePreprocessor.timeout=-1", "--output-dir", args.out, str(path)],
+                                "--ExecutePreprocessor.timeout=-1", "--allow-errors",
+                                "--output-dir", args.out, str(path)],
                                check=True, env=env, capture_output=True, timeout=args.timeout_s)
                 break
-            except subprocess.CalledProcessError as error:
-                sys.exit(f"{path.name} failed:\n{error.stderr.decode()[-3000:]}")
             except subprocess.TimeoutExpired:
                 print(f"{path.name[:2]}  no answer after {args.timeout_s} s (attempt {attempt})", flush=True)
         else:
             continue
-        print(f"{path.name[:2]}  {(time.perf_counter() - start) / 60:.1f} min", flush=True)
+        minutes = (time.perf_counter() - start) / 60
+        errors = [o["ename"] for c in json.loads((Path(args.out) / path.name).read_text())["cells"]
+                  for o in c.get("outputs", []) if o.get("output_type") == "error"]
+        print(f"{path.name[:2]}  {minutes:.1f} min" + (f"  (cells raised {errors})" if errors else ""), flush=True)
     print(f"load average {os.getloadavg()[0]:.1f} at the end")
 
 

@@ -6,6 +6,7 @@ into the site only, never into notebooks/. docs/api/ is written from the package
 """
 
 import os
+import re
 import shutil
 import sys
 from pathlib import Path
@@ -19,11 +20,12 @@ os.environ["TSC_KIT_FAST"] = "1"  # the lessons' small budgets; the kernels inhe
 
 project = "tsc_kit"
 author = "the tsc_kit authors"
-extensions = ["myst_nb", "sphinx.ext.autodoc"]
+extensions = ["myst_nb", "sphinx.ext.autodoc", "sphinx-mathjax-offline"]  # MathJax from the site itself
 exclude_patterns = ["_build", "**/.ipynb_checkpoints", "api/commands.md"]  # commands: included in cli.md
 html_theme = "furo"
 html_title = "tsc_kit"
-html_static_path = []
+html_static_path = ["_static"]
+html_favicon = "_static/favicon.svg"
 
 # warnings are errors (-W on the command line); nitpicky: every reference of ours must resolve.
 nitpicky = True
@@ -31,7 +33,7 @@ nitpicky = True
 nitpick_ignore_regex = [(r"py:.*", r"(?!tsc_kit\.).*"), (r"py:.*", r".*\._\w+")]  # and private bases
 suppress_warnings = ["myst.header"]  # the lessons' headings skip levels for layout
 
-myst_enable_extensions = ["colon_fence"]
+myst_enable_extensions = ["colon_fence", "dollarmath", "amsmath"]  # the lessons' $...$
 myst_heading_anchors = 3
 nb_execution_mode = "force"  # every lesson runs as the site builds (Sphinx re-reads only changed pages)
 nb_execution_timeout = 900
@@ -44,6 +46,7 @@ nb_merge_streams = True
 autodoc_member_order = "bysource"
 autodoc_default_options = {"members": True, "undoc-members": True, "show-inheritance": True, "no-value": True}
 autodoc_typehints = "signature"
+autodoc_preserve_defaults = True  # defaults as written, not this machine's paths
 autodoc_inherit_docstrings = False  # gymnasium's and SB3's docstrings are theirs
 
 WIDGET_NOTE = ("Interactive widget: it needs a live kernel. Run this lesson in JupyterLab "
@@ -80,13 +83,15 @@ def write_api_pages() -> None:
         options += "```\n\n```{eval-rst}\n" + "".join(
             f".. py:data:: {n}\n   :module: {name}\n\n   {doc}\n\n" for n, doc in constants.items()
             if name != "tsc_kit" or n in exported)
-        write_if_changed(folder / f"{name}.md", f"# {name}\n\n```{{eval-rst}}\n.. automodule:: {name}\n{options}```\n")
+        title = name.replace("_", "\\_")  # __main__ is not bold
+        write_if_changed(folder / f"{name}.md", f"# {title}\n\n```{{eval-rst}}\n.. automodule:: {name}\n{options}```\n")
     rows = []
     for name in sorted(tsc_kit.__all__, key=str.lower):
         obj = getattr(tsc_kit, name)
         if inspect.isclass(obj) or inspect.isfunction(obj):
             kind = "class" if inspect.isclass(obj) else "function"
             summary = (inspect.getdoc(obj) or "").split("\n\n")[0].replace("\n", " ").replace("|", "\\|")
+            summary = re.sub(r":\w+:`~?([^`]+)`", r"`\1`", summary).replace("``", "`")  # RST -> markdown
             rows.append(f"| {{py:obj}}`tsc_kit.{name} <{obj.__module__}.{name}>` | {kind} | {summary} |")
         else:
             rows.append(f"| {{py:data}}`tsc_kit.{name}` | {type(obj).__name__} | {DATA[name]} |")
