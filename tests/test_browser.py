@@ -7,10 +7,15 @@ cells (that start other simulations) ran out of order. Every control must react 
 without a traceback; widgets must render as widgets; no label may be cut; nothing may be fetched from
 the network and the browser console must stay free of errors. Screenshots: artifacts/browser/.
 
+The built site (the ``site`` fixture of conftest.py: the lessons executed and docs/, built with the one
+documented command) is opened too: a lesson page with its figures, the widgets' note, the API pages.
+
 Needs Debian's chromium (``apt-get install chromium``; Playwright drives it and downloads no browser)
 and playwright (environment.txt). Without them the test is skipped, but in CI (``CI`` set) it fails.
 """
 
+import functools
+import http.server
 import json
 import os
 import re
@@ -19,6 +24,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import threading
 import time
 import urllib.request
 from pathlib import Path
@@ -299,3 +305,46 @@ def test_lesson_widgets_in_a_browser(lab, path):
         raise
     finally:
         lesson.page.close()
+
+
+# ----------------------------------------------------------------------------- the built site
+class QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args) -> None:  # the site's requests are not the test's output
+        pass
+
+
+def test_the_site_in_a_browser(site):
+    """A lesson page with its figures, and the API page, in headless Chromium: no console errors,
+    nothing fetched from outside the site."""
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        unavailable("playwright is not installed")
+    handler = functools.partial(QuietHandler, directory=str(site))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    base = f"http://127.0.0.1:{server.server_port}"
+    errors, outside = [], []
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=chromium(), headless=True)
+            page = browser.new_page()
+            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.on("request", lambda r: None if r.url.startswith((base, "data:")) else outside.append(r.url))
+            page.goto(f"{base}/lessons/00_welcome.html", wait_until="load")
+            figures = page.eval_on_selector_all(
+                ".cell_output img", "imgs => imgs.map(i => i.complete && i.naturalWidth > 0)")
+            assert figures and all(figures), f"lesson 00's figures: {figures}"
+            page.goto(f"{base}/lessons/01_mdp_design.html", wait_until="load")
+            assert page.locator(".widget-note").count() > 0, "lesson 01's widgets: no note that they need a kernel"
+            page.goto(f"{base}/api/tsc_kit.html", wait_until="load")
+            assert page.locator('[id="tsc_kit.make_env"]').count() == 1
+            assert page.locator('[id="tsc_kit.train_dqn"]').count() == 1
+            page.goto(f"{base}/api/index.html", wait_until="load")
+            assert page.locator("table a").count() >= 40
+            browser.close()
+    finally:
+        server.shutdown()
+    assert not errors, f"browser console: {errors}"
+    assert not outside, f"fetched from outside the site: {outside}"
