@@ -56,7 +56,7 @@ def regime_study(name: str, levels, train_seeds, n_eval: int, steps: int, episod
 
 def recipe_study(levels=(1.0, 1.3, 1.6), train_seeds=range(5), n_eval: int = 10, steps: int = 20_000) -> Study:
     """The regime study with RESCO's recipe where it applies (the recipe of the RESCO campaign,
-    :func:`tsc_kit.studies.resco.recipe_study`): RESCO's state (``observation="resco"``), its DQN settings
+    ``resco_study("recipe")`` of :mod:`tsc_kit.studies.resco`): RESCO's state (``observation="resco"``), its DQN settings
     (:data:`tsc_kit.settings.RESCO_DQN`) for the DQN methods, and for every agent the checkpoint chosen on
     validation demands every 5 episodes. PPO keeps its own settings. The kit's rewards are not on RESCO's
     scale (its ``wait_norm`` is divided by 224 and clipped), so every agent trains on the normalized reward, as
