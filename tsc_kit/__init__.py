@@ -5,6 +5,8 @@
 
 import gymnasium as gym
 
+import sys
+
 from .checkpoints import VALIDATION_SEEDS, TrainingResult
 from .controllers import CONTROLLERS, Controller, make_controller
 from .env import EVAL_SEEDS, TrafficSignalEnv, make_env
@@ -40,6 +42,11 @@ __all__ += ["ALGO_DEFAULTS", "PRESETS", "TABLE_I", "plot_learning_curves", "repr
 __all__ += ["FrameRecorder", "animate_episode", "draw_intersection", "draw_network", "record_episode"]
 __all__ += ["NETWORKS", "NetworkEnv", "make_network_env", "train_network", "resco_scenario"]
 __all__ += ["IndependentModels", "RESCO_DQN", "TrainingResult", "VALIDATION_SEEDS", "load_model", "train_independent"]
+
+from .classroom import challenge  # noqa: E402  (tsc_kit.challenge: a class competes, lesson 10)
+
+sys.modules[f"{__name__}.challenge"] = challenge  # import tsc_kit.challenge works too
+__all__ += ["challenge"]
 
 ENV_ID = "tsc_kit/Intersection-v0"
 if ENV_ID not in gym.registry:
