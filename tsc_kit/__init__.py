@@ -3,9 +3,9 @@
 ``import tsc_kit`` starts nothing and needs no SUMO_HOME; SUMO starts at the first ``env.reset()``.
 """
 
-import gymnasium as gym
-
 import sys
+
+import gymnasium as gym
 
 from .checkpoints import VALIDATION_SEEDS, TrainingResult
 from .controllers import CONTROLLERS, Controller, make_controller

@@ -8,6 +8,8 @@ shows the defaults of its options (:class:`DefaultsFormatter`).
     python -m tsc_kit evaluate max-pressure --traffic heterogeneous --seeds 0 1 2
     python -m tsc_kit evaluate max-pressure lqf fixed-time actuated --jobs 2 --markdown
     python -m tsc_kit evaluate green-wave --net arterial3     # or --net my.net.xml / my.sumocfg
+    python -m tsc_kit challenge intersection my_controller.py:policy --name ada --phrase '...'
+    python -m tsc_kit leaderboard class/ --phrase '...'
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from pathlib import Path
 import pandas as pd
 
 from .arguments import add_jobs, seed
+from .classroom.challenge_cli import add_challenge, add_leaderboard
 from .controllers import CONTROLLERS, GreenWave
 from .env import EVAL_SEEDS
 from .env_factory import is_network, scenario_env
@@ -264,6 +267,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_sweep(subparsers)
     add_network(subparsers)
     add_resco(subparsers)
+    add_challenge(subparsers)
+    add_leaderboard(subparsers)
     return parser
 
 

@@ -34,13 +34,13 @@ from ..env import EVAL_SEEDS
 from ..env_factory import scenario_env
 from ..evaluate import evaluate
 from ..reporting.methods import LABELS, style
-from ..rewards import REWARDS, get_reward, reward_key
+from ..rewards import get_reward, reward_key
 from ..sim.paths import PACKAGE
 from ..sim.simulation import TRAIN_SEEDS_BELOW
 from ..state import Snapshot
 
 FORMAT = "tsc_kit challenge submission v1"
-SECRET_SEEDS_FROM = 3 * TRAIN_SEEDS_BELOW  # 3,000,000: above training (< 1e6), evaluation (1e6..) and validation (2e6..)
+SECRET_SEEDS_FROM = 3 * TRAIN_SEEDS_BELOW  # 3,000,000: above training (< 1e6), evaluation (1e6..), validation (2e6..)
 SECRET_SEEDS_SPAN = 1_000_000_000  # seeds in [3e6, 1.003e9): SUMO takes seeds below 2**31
 N_SEEDS = 5  # demands per score
 TRAIN_STEPS = 4_000  # a reward's fixed budget: decisions of training (20 episodes of the intersection's 1000 s)
@@ -124,7 +124,8 @@ def secret_seeds(phrase: str, scenario: str, n: int = N_SEEDS) -> list[int]:
         raise ValueError(f"n={n}: give a number of demands >= 1.")
     seeds, counter = [], 0
     while len(seeds) < n:
-        digest = hashlib.sha256(f"tsc_kit challenge seeds|{scenario}|{counter}|{check_phrase(phrase)}".encode()).digest()
+        text = f"tsc_kit challenge seeds|{scenario}|{counter}|{check_phrase(phrase)}"
+        digest = hashlib.sha256(text.encode("utf-8")).digest()
         for k in range(0, len(digest), 4):
             seed = SECRET_SEEDS_FROM + int.from_bytes(digest[k:k + 4], "big") % SECRET_SEEDS_SPAN
             if seed not in seeds and len(seeds) < n:
@@ -287,7 +288,7 @@ def bar_rows(scenario: str, seeds: list[int], keywords: dict) -> pd.DataFrame:
 @dataclass(eq=False)
 class ChallengeResult:
     """What :func:`score` returns: the episodes (``rows``: the submission's and the bars'), the summary
-    ``table``, the bar chart ``figure`` and the submission file ``path``."""
+    ``table``, the bar chart ``figure``, the submission file ``path`` and, for a reward, the ``model`` trained on it."""
 
     name: str
     scenario: str
@@ -295,6 +296,7 @@ class ChallengeResult:
     table: pd.DataFrame
     figure: object = None
     path: Path | None = None
+    model: object = None
     payload: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -378,8 +380,9 @@ def score(submission, scenario: str = "intersection", phrase: str | None = None,
                              curve_seeds=(), progress_bar=False)
         keywords["traffic"] = traffic
         policy, method = result.model, result.method
+        trained = result.model
     else:
-        policy = submission
+        policy, trained = submission, None
         method = submission if isinstance(submission, str) and submission in CONTROLLERS else "submission"
     mine = evaluate(policy, seeds=chosen, name=method, **keywords, **options).rows.assign(name=name, kind=kind)
     rows = pd.concat([mine, bar_rows(scenario, chosen, keywords)], ignore_index=True)
@@ -387,7 +390,7 @@ def score(submission, scenario: str = "intersection", phrase: str | None = None,
     rows = rows.drop(columns="eval_seed")  # the file never shows the secret seeds
     table = summarize(rows)
     payload = submission_payload(name, scenario, kind, phrase, chosen, keywords, int(train_steps), rows)
-    result = ChallengeResult(name, scenario, rows, table, payload=payload)
+    result = ChallengeResult(name, scenario, rows, table, model=trained, payload=payload)
     if plot:
         result.figure = plot_result(result)
     if path is not None:

@@ -1,0 +1,218 @@
+"""The class challenge (tsc_kit.challenge): a round with three fake students, the leaderboard's refusals,
+and every bad input's message before SUMO starts. Short episodes (300 s) on two secret demands."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+import tsc_kit
+from tsc_kit import challenge as ch
+from tsc_kit.__main__ import main
+from tsc_kit.classroom.challenge_cli import load_submission
+
+PHRASE = "blue tram at noon"
+SHORT = {"seeds": 2, "episode_s": 300}  # a test's round: the class's is 5 demands of 1000 s
+TINY_STEPS = 600  # the tiny DQN's budget: 10 training episodes of 300 s
+
+
+def constant(snapshot):
+    return 0
+
+
+def queue_reward(now, before):
+    return -float(now.halting)
+
+
+@pytest.fixture(scope="module")
+def round_folder(tmp_path_factory):
+    """Three students' submission files: a constant policy, Max Pressure, a tiny DQN on a reward."""
+    folder = tmp_path_factory.mktemp("class")
+    results = {
+        "carla": ch.score(constant, "intersection", PHRASE, name="carla", out=folder / "carla.json", **SHORT),
+        "max": ch.score("max-pressure", "intersection", PHRASE, name="max", out=folder / "max.json", **SHORT),
+        "dana": ch.score(queue_reward, "intersection", PHRASE, name="dana", train_steps=TINY_STEPS,
+                         out=folder / "dana.json", **SHORT),
+    }
+    return folder, results
+
+
+# ----------------------------------------------------------------------------- seeds and digests
+def test_secret_seeds_are_the_phrases_and_apart_from_every_other_seed():
+    seeds = ch.secret_seeds(PHRASE, "intersection", 20)
+    assert seeds == ch.secret_seeds(PHRASE, "intersection", 20) and len(set(seeds)) == 20
+    assert seeds[:5] == ch.secret_seeds(PHRASE, "intersection")
+    assert not set(seeds) & {*tsc_kit.EVAL_SEEDS, *tsc_kit.VALIDATION_SEEDS}
+    assert min(seeds) >= ch.SECRET_SEEDS_FROM > max(tsc_kit.VALIDATION_SEEDS) and max(seeds) < 2**31
+    assert ch.secret_seeds("another phrase", "intersection", 5) != seeds[:5]
+    assert ch.secret_seeds(PHRASE, "intersection-x1.3", 5) != seeds[:5]
+
+
+def test_a_submission_file_carries_digests_never_the_phrase_nor_the_seeds(round_folder):
+    folder, results = round_folder
+    text = (folder / "carla.json").read_text()
+    payload = json.loads(text)
+    assert PHRASE not in text and all(str(s) not in text for s in ch.secret_seeds(PHRASE, "intersection", 2))
+    assert payload["phrase_digest"] == ch.phrase_digest(PHRASE)
+    assert payload["seeds_digest"] == ch.seeds_digest(ch.secret_seeds(PHRASE, "intersection", 2))
+    assert payload["content_digest"] == ch.content_digest(payload)
+    assert payload["scenario"] == "intersection" and payload["settings"]["episode_s"] == 300
+    assert {r["name"] for r in payload["rows"]} >= {"carla", "Max Pressure", "Fixed time (Webster)"}
+    assert any(r["name"].startswith("best shipped agent") for r in payload["rows"])
+    assert json.loads((folder / "dana.json").read_text())["settings"]["train_steps"] == TINY_STEPS
+
+
+# ----------------------------------------------------------------------------- a round
+def test_the_round_ranks_the_constant_policy_last(round_folder):
+    folder, results = round_folder
+    board = ch.leaderboard(folder, PHRASE)
+    table = board.table.set_index("name")
+    assert list(board.table["name"])[-1] == "carla" and table.loc["carla", "rank"] == 3
+    assert table.loc["carla", "bars beaten"] == 0
+    # Max Pressure submitted is the Max Pressure bar, on the same demands: the same delay, not beating it
+    bars = results["max"].table
+    assert table.loc["max", "delay_s"] == pytest.approx(bars.loc["Max Pressure", "delay_s"])
+    assert table.loc["max", "delay_s"] < table.loc["carla", "delay_s"]
+    assert table.loc["dana", "delay_s"] < table.loc["carla", "delay_s"]
+    assert results["carla"].delay_s == pytest.approx(table.loc["carla", "delay_s"])
+    assert "carla on intersection: delay" in results["carla"].summary()
+    assert board.figure is not None and results["max"].figure.axes[0].get_ylabel() == "delay per vehicle (s)"
+
+
+def test_a_saved_model_scores_as_the_reward_it_was_trained_on(round_folder, tmp_path):
+    folder, results = round_folder
+    # the DQN the reward trained, saved and submitted as a model: the same greedy policy on the same demands
+    results["dana"].model.save(tmp_path / "dana.zip")
+    model = ch.score(str(tmp_path / "dana.zip"), "intersection", PHRASE, name="dana", out=False, plot=False, **SHORT)
+    assert model.payload["kind"] == "model" and model.delay_s == pytest.approx(results["dana"].delay_s)
+
+
+def test_the_leaderboard_takes_the_phrases_digest(round_folder):
+    folder, _ = round_folder
+    board = ch.leaderboard(folder, digest=ch.phrase_digest(PHRASE), plot=False)
+    assert list(board.table["name"])[-1] == "carla"
+
+
+# ----------------------------------------------------------------------------- refusals
+def test_the_leaderboard_refuses_an_edited_submission(round_folder, tmp_path):
+    folder, _ = round_folder
+    for path in folder.glob("*.json"):
+        shutil.copy(path, tmp_path)
+    payload = json.loads((tmp_path / "carla.json").read_text())
+    for row in payload["rows"]:
+        if row["name"] == "carla":
+            row["delay_s"] = 1.0  # a better score, typed in
+    (tmp_path / "carla.json").write_text(json.dumps(payload))
+    with pytest.raises(ValueError, match=r"carla\.json: refused, the file was edited"):
+        ch.leaderboard(tmp_path, PHRASE)
+
+
+def test_the_leaderboard_refuses_another_phrase_and_other_seeds(round_folder, tmp_path):
+    folder, _ = round_folder
+    shutil.copy(folder / "max.json", tmp_path)
+    ch.score(constant, "intersection", "a phrase of my own", name="eve", out=tmp_path / "eve.json", plot=False,
+             **SHORT)
+    with pytest.raises(ValueError, match=r"eve\.json: refused, scored with another phrase"):
+        ch.leaderboard(tmp_path, PHRASE)
+    # the right phrase's digest, other demands (and its content digest recomputed): refused too
+    payload = json.loads((folder / "carla.json").read_text())
+    payload["seeds_digest"] = ch.seeds_digest([3_000_001, 3_000_002])
+    payload["content_digest"] = ch.content_digest(payload)
+    (tmp_path / "eve.json").write_text(json.dumps(payload))
+    with pytest.raises(ValueError, match=r"eve\.json: refused, scored on other demands"):
+        ch.leaderboard(tmp_path, PHRASE)
+    with pytest.raises(ValueError, match="needs the teacher's phrase"):
+        ch.leaderboard(tmp_path)
+
+
+# ----------------------------------------------------------------------------- bad input, before SUMO
+def test_bad_input_is_named_before_sumo_starts(tmp_path):
+    with pytest.raises(ValueError, match=r"unknown challenge scenario 'crossing'; choose one of \['intersection'"):
+        ch.score(constant, "crossing", PHRASE)
+    for missing in (None, "", "   "):
+        with pytest.raises(ValueError, match="needs the teacher's secret phrase"):
+            ch.score(constant, "intersection", missing)
+    with pytest.raises(ValueError, match=r"policy seven returned 7 on a test snapshot .*0\.\.1 \(snapshot\.n_green = 2"):
+        ch.score(seven, "intersection", PHRASE)
+    with pytest.raises(ValueError, match=r"returned 1\.5 .*a whole number in 0\.\.1"):
+        ch.score(lambda s: 1.5, "intersection", PHRASE)
+    with pytest.raises(ValueError, match=r"policy first_queue raised IndexError"):
+        ch.score(first_queue, "intersection", PHRASE)
+    with pytest.raises(ValueError, match=r"reward per_vehicle raised ZeroDivisionError: .* empty intersection"):
+        ch.score(per_vehicle, "intersection", PHRASE)
+    with pytest.raises(ValueError, match=r"reward nan_reward returned nan"):
+        ch.score(nan_reward, "intersection", PHRASE)
+    with pytest.raises(ValueError, match="unknown reward 'momentun'; did you mean 'momentum'"):
+        ch.score("momentun", "intersection", PHRASE)
+    with pytest.raises(FileNotFoundError, match="no saved model at"):
+        ch.score(str(tmp_path / "nothing.zip"), "intersection", PHRASE)
+    with pytest.raises(ValueError, match="kind='agent'"):
+        ch.score(constant, "intersection", PHRASE, kind="agent")
+    with pytest.raises(ValueError, match="is the name of a bar to beat"):
+        ch.score(constant, "intersection", PHRASE, name="Max Pressure")
+    with pytest.raises(ValueError, match="ending in .json"):
+        ch.score(constant, "intersection", PHRASE, out=tmp_path / "me.txt")
+
+
+def seven(snapshot):
+    return 7
+
+
+def first_queue(snapshot):
+    return int(np.argmax(snapshot.lane_halting[:1]) + snapshot.veh_lane[0])  # fails on an empty intersection
+
+
+def per_vehicle(now, before):
+    return -now.total_waiting / len(now.speed)
+
+
+def nan_reward(now, before):
+    return float("nan")
+
+
+@pytest.mark.skipif(importlib.util.find_spec("sumo_rl") is not None, reason="RESCO's maps are installed")
+def test_cologne1_without_the_resco_extra_names_the_install():
+    with pytest.raises(ModuleNotFoundError, match=r"pip install 'tsc_kit\[resco\]'"):
+        ch.score(constant, "cologne1", PHRASE)
+
+
+@pytest.mark.skipif(importlib.util.find_spec("sumo_rl") is None, reason="RESCO's maps come with the resco extra")
+def test_cologne1_has_the_recipes_agent_as_its_bar():
+    agent = ch.best_agent("cologne1")
+    assert agent["method"] == "dqn-resco-wait" and agent["options"] == {"observation": "resco"}
+
+
+def test_the_shipped_agents_are_the_best_of_their_studies():
+    assert ch.best_agent("intersection")["study"] == "results/regimes"
+    agent = ch.best_agent("intersection-x1.3")
+    assert agent["method"] == "dqn-momentum" and "heterogeneous_x1.3" in agent["path"]
+
+
+# ----------------------------------------------------------------------------- the command line
+def test_the_command_line_names_a_missing_phrase_and_a_bad_submission(tmp_path, monkeypatch, capsys):
+    monkeypatch.delenv("TSC_KIT_PHRASE", raising=False)
+    with pytest.raises(SystemExit) as exit:
+        main(["challenge", "intersection", "max-pressure", "--name", "ada"])
+    assert exit.value.code == 2 and "secret phrase is missing: pass --phrase" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["challenge", "crossing", "max-pressure", "--name", "ada", "--phrase", PHRASE])
+    assert "unknown challenge scenario 'crossing'" in capsys.readouterr().err
+    with pytest.raises(FileNotFoundError, match="no file mine.py"):
+        load_submission("mine.py:policy")
+    (tmp_path / "mine.py").write_text("def policy(snapshot):\n    return 0\n")
+    assert load_submission(f"{tmp_path / 'mine.py'}:policy")(None) == 0
+    with pytest.raises(ValueError, match=r"has no function 'controller'; it has \['policy'\]"):
+        load_submission(f"{tmp_path / 'mine.py'}:controller")
+    assert load_submission("max-pressure") == "max-pressure"
+
+
+def test_the_command_line_leaderboard(round_folder, monkeypatch, capsys, tmp_path):
+    folder, _ = round_folder
+    monkeypatch.setenv("TSC_KIT_PHRASE", PHRASE)
+    assert main(["leaderboard", str(folder), "--figure", str(tmp_path / "board.png")]) == 0
+    out = capsys.readouterr().out
+    assert "carla" in out and "bars beaten" in out and (tmp_path / "board.png").is_file()
