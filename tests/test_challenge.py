@@ -136,7 +136,7 @@ def test_bad_input_is_named_before_sumo_starts(tmp_path):
     for missing in (None, "", "   "):
         with pytest.raises(ValueError, match="needs the teacher's secret phrase"):
             ch.score(constant, "intersection", missing)
-    with pytest.raises(ValueError, match=r"policy seven returned 7 on a test snapshot .*0\.\.1 \(snapshot\.n_green = 2"):
+    with pytest.raises(ValueError, match=r"policy seven returned 7 on a test snapshot .*in 0\.\.1"):
         ch.score(seven, "intersection", PHRASE)
     with pytest.raises(ValueError, match=r"returned 1\.5 .*a whole number in 0\.\.1"):
         ch.score(lambda s: 1.5, "intersection", PHRASE)

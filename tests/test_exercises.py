@@ -470,3 +470,41 @@ class TestLessons:
         ex.lesson09_same_footing("cologne1", "dqn-momentum", float(table.query(
             "map == 'cologne1' and method == 'dqn-momentum'")["kit_heldout_mean_s"].iloc[0]), True, table)
         assert "held-out mean" in capsys.readouterr().out
+
+    # lesson 10: results built by hand (no SUMO): the checks read what tsc_kit.challenge.score returns
+    def test_lesson10_beat_webster(self, capsys):
+        from tsc_kit import challenge as ch
+
+        phrase = "practice round"
+        mine = challenge_result("ada", "submission", 14.0, phrase)
+        says(capsys, ex.lesson10_beat_webster(mine, phrase), True)
+        says(capsys, ex.lesson10_beat_webster(None, phrase), False)
+        says(capsys, ex.lesson10_beat_webster(mine, "another phrase"), False)
+        says(capsys, ex.lesson10_beat_webster(challenge_result("ada", "submission", 17.5, phrase), phrase), False)
+        says(capsys, ex.lesson10_beat_webster(challenge_result("ada", "max-pressure", 13.0, phrase), phrase), False)
+        says(capsys, ex.lesson10_beat_webster(challenge_result("ada", "dqn-queue", 13.0, phrase, "reward"), phrase),
+             False)
+        ex.lesson10_beat_webster(challenge_result("ada", "submission", 17.5, phrase), phrase)
+        assert "not below Webster's 17.00 s" in capsys.readouterr().out
+        assert ch.phrase_digest(phrase) == mine.payload["phrase_digest"]
+
+    def test_lesson10_beat_every_bar(self, capsys):
+        table = pd.DataFrame({"name": ["ada", "max", "carla"], "bars beaten": [3, 2, 0], "bars": [3, 3, 3]})
+        says(capsys, ex.lesson10_beat_every_bar(["ada"], table), True)
+        says(capsys, ex.lesson10_beat_every_bar({"ada"}, table), True)
+        for wrong in (None, "ada", ["ada", "max"], [], ["bob"], [1]):
+            says(capsys, ex.lesson10_beat_every_bar(wrong, table), False)
+        nobody = table.assign(**{"bars beaten": [2, 2, 0]})
+        says(capsys, ex.lesson10_beat_every_bar([], nobody), True)
+
+
+def challenge_result(name, method, delay_s, phrase, kind="controller"):
+    """A ChallengeResult as score() returns it, without SUMO: the submission's delay beside Webster's 17 s."""
+    from tsc_kit import challenge as ch
+
+    rows = pd.DataFrame([{"name": name, "method": method, "kind": kind, "delay_s": delay_s, "backlog": 0.0,
+                          "throughput": 160, "episode": 0},
+                         {"name": "Fixed time (Webster)", "method": "fixed-time", "kind": "bar", "delay_s": 17.0,
+                          "backlog": 0.0, "throughput": 160, "episode": 0}])
+    payload = {"phrase_digest": ch.phrase_digest(phrase), "kind": kind, "scenario": "intersection"}
+    return ch.ChallengeResult(name, "intersection", rows, ch.summarize(rows), payload=payload)

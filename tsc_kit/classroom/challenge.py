@@ -34,7 +34,7 @@ from ..env import EVAL_SEEDS
 from ..env_factory import scenario_env
 from ..evaluate import evaluate
 from ..reporting.methods import LABELS, style
-from ..rewards import get_reward, reward_key
+from ..rewards import REWARDS, get_reward, reward_key
 from ..sim.paths import PACKAGE
 from ..sim.simulation import TRAIN_SEEDS_BELOW
 from ..state import Snapshot
@@ -184,8 +184,10 @@ def check_policy(policy, env) -> None:
         value = np.asarray(green)
         whole = value.size == 1 and np.issubdtype(value.dtype, np.integer) and not isinstance(green, bool)
         if not whole or not 0 <= int(value.reshape(-1)[0]) < snapshot.n_green:
+            reward = " If it is a reward, say so: kind='reward' (--kind reward)." if not whole else ""
             raise ValueError(f"policy {name} returned {green!r} on {describe(snapshot)}: a green phase here is a "
-                             f"whole number in 0..{snapshot.n_green - 1} (snapshot.n_green = {snapshot.n_green}).")
+                             f"whole number in 0..{snapshot.n_green - 1} (snapshot.n_green = {snapshot.n_green})."
+                             + reward)
 
 
 def check_reward(reward, env) -> None:
@@ -225,6 +227,8 @@ def kind_of(submission, kind: str | None = None) -> str:
     if callable(submission):
         from ..rewards import _one_required_argument
 
+        if any(submission is reward for reward in REWARDS.values()):  # the kit's own f(now, before=None)
+            return "reward"
         return "controller" if _one_required_argument(submission) else "reward"
     raise TypeError(f"cannot score a {type(submission).__name__}: submit a function snapshot -> green (a "
                     "controller), a reward f(now, before), or a saved model (.zip).")
@@ -486,10 +490,11 @@ def leaderboard(folder: str | Path, phrase: str | None = None, *, digest: str | 
                       for p in payloads.values()]).query("kind == 'bar'").drop_duplicates(["scenario", "name"])
     table["bars beaten"] = [int((bars.loc[bars["scenario"] == row["scenario"], "delay_s"] > row["delay_s"]).sum())
                             for _, row in table.iterrows()]
+    table["bars"] = table["scenario"].map(bars.groupby("scenario").size())
     table["rank"] = table.groupby("scenario")["delay_s"].rank(method="min").astype(int)
     table = table.sort_values(["scenario", "rank"]).reset_index(drop=True)
     board = Leaderboard(table[["scenario", "rank", "name", "kind", "delay_s", "delay_std", "backlog",
-                               "throughput", "bars beaten", "file"]])
+                               "throughput", "bars beaten", "bars", "file"]])
     if plot:
         board.figure = plot_leaderboard(board.table, bars)
     return board

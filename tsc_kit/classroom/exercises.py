@@ -771,5 +771,50 @@ def lesson09_same_footing(map_name, method, same_footing_s, ahead, table) -> boo
                         f"{row['kit_heldout_mean_s']:.1f} s (median {row['kit_heldout_median_s']:.1f})", "")
 
 
+# ----------------------------------------------------------------------------- lesson 10
+@_check
+def lesson10_beat_webster(result, phrase: str) -> bool:
+    """10.1: a controller of your own (a function of the Snapshot), scored on the intersection with the lesson's
+    phrase, below Webster's delay on the same secret demands."""
+    from . import challenge
+
+    if not isinstance(result, challenge.ChallengeResult):
+        return report(False, "", f"result = {_shown(result)}: score your controller first, result = "
+                                 "tsc_kit.challenge.score(my_controller, \"intersection\", PHRASE, ...)")
+    if result.payload.get("phrase_digest") != challenge.phrase_digest(phrase):
+        return report(False, "", "result was scored with another phrase: score it with the lesson's PHRASE")
+    if result.scenario != "intersection":
+        return report(False, "", f"result is on {result.scenario!r}: score it on 'intersection'")
+    method = result.table.loc[result.name, "method"]
+    if result.payload.get("kind") != "controller" or method in CONTROLLERS:
+        what = f"the kit's {method!r}" if method in CONTROLLERS else f"a {result.payload.get('kind')}"
+        return report(False, "", f"result scores {what}: submit a function of your own, snapshot -> green")
+    webster = float(result.table.loc[LABELS["fixed-time"], "delay_s"])
+    if not result.delay_s < webster:
+        return report(False, "", f"{result.delay_s:.2f} s per vehicle is not below Webster's {webster:.2f} s: serve "
+                                 "the phase whose lanes hold more halting vehicles (lesson 01's first policy)")
+    return report(True, f"{result.delay_s:.2f} s per vehicle against Webster's {webster:.2f} s, on demands you "
+                        "never saw", "")
+
+
+@_check
+def lesson10_beat_every_bar(names, table) -> bool:
+    """10.2: the submissions of a leaderboard's `table` that beat every bar of their scenario, as a list of names."""
+    expected = sorted(table.loc[table["bars beaten"] == table["bars"], "name"])
+    if names is None:
+        return report(False, "", "compare each row's 'bars beaten' with its 'bars': which names beat them all?")
+    if isinstance(names, str) or not all(isinstance(n, str) for n in names):
+        return report(False, "", f"names = {_shown(names)}: give a list of names, e.g. ['ada', 'max'] (or [])")
+    given = sorted(set(names))
+    unknown = [n for n in given if n not in set(table["name"])]
+    if unknown:
+        return report(False, "", f"{unknown} are not on the leaderboard; its names are {sorted(table['name'])}")
+    if given != expected:
+        extra, missing = sorted(set(given) - set(expected)), sorted(set(expected) - set(given))
+        hint = [f"{extra} beat only some bars" if extra else "", f"{missing} beat every bar too" if missing else ""]
+        return report(False, "", "; ".join(h for h in hint if h) + " (beating a bar: a lower mean delay_s)")
+    return report(True, f"{expected} beat every bar" if expected else "nobody beat every bar", "")
+
+
 CHECKS = {name: fn for name, fn in globals().items() if name.startswith("lesson")}
 __all__ = ["CHECKS", "report", *CHECKS]
