@@ -6,6 +6,7 @@ from __future__ import annotations
 import importlib.util
 import json
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,6 +16,7 @@ from tsc_kit import challenge as ch
 from tsc_kit.__main__ import main
 from tsc_kit.classroom.challenge_cli import load_submission
 
+ROOT = Path(__file__).resolve().parent.parent
 PHRASE = "blue tram at noon"
 SHORT = {"seeds": 2, "episode_s": 300}  # a test's round: the class's is 5 demands of 1000 s
 TINY_STEPS = 600  # the tiny DQN's budget: 10 training episodes of 300 s
@@ -216,3 +218,34 @@ def test_the_command_line_leaderboard(round_folder, monkeypatch, capsys, tmp_pat
     assert main(["leaderboard", str(folder), "--figure", str(tmp_path / "board.png")]) == 0
     out = capsys.readouterr().out
     assert "carla" in out and "bars beaten" in out and (tmp_path / "board.png").is_file()
+
+
+def test_the_challenge_guide_quotes_the_real_messages(monkeypatch, capsys):
+    """notebooks/CHALLENGE_GUIDE.md quotes each error a class meets: the beginning of each is what the kit raises."""
+    guide = (ROOT / "notebooks" / "CHALLENGE_GUIDE.md").read_text()
+
+    def third_green(snapshot):
+        return 2
+
+    def waiting_per_vehicle(now, before):
+        return -now.total_waiting / len(now.speed)
+
+    messages = []
+    for submission, scenario, phrase in ((constant, "crossing", PHRASE), (constant, "intersection", ""),
+                                         (third_green, "intersection", PHRASE),
+                                         (waiting_per_vehicle, "intersection", PHRASE),
+                                         (rewards_queue, "intersection", PHRASE)):
+        with pytest.raises(ValueError) as error:
+            ch.score(submission, scenario, phrase, kind="controller" if submission is rewards_queue else None)
+        messages.append(str(error.value))
+    monkeypatch.delenv("TSC_KIT_PHRASE", raising=False)
+    with pytest.raises(SystemExit):
+        main(["challenge", "intersection", "max-pressure", "--name", "ada"])
+    messages.append(capsys.readouterr().err.split("error: ", 1)[1].strip())
+    for message in messages:
+        assert message[:60] in guide, message
+    assert messages[2] in guide and "If it is a reward, say so: kind='reward' (--kind reward)." in messages[4]
+
+
+def rewards_queue(now, before=None):  # a reward whose before is optional, as the kit's own
+    return -float(now.halting)

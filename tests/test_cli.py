@@ -89,7 +89,8 @@ def test_every_jobs_option_takes_minus_one_and_refuses_the_rest_alike(capsys, co
     assert args.jobs == -1
 
 
-@pytest.mark.parametrize("command", ["evaluate", "reproduce", "sweep", "network", "resco", "lab"])
+@pytest.mark.parametrize("command", ["evaluate", "reproduce", "sweep", "network", "resco", "lab", "challenge",
+                                     "leaderboard"])
 def test_no_help_shows_a_default_of_none(capsys, command):
     with pytest.raises(SystemExit):
         main([command, "--help"])
