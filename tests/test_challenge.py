@@ -242,9 +242,12 @@ def test_the_challenge_guide_quotes_the_real_messages(monkeypatch, capsys):
     with pytest.raises(SystemExit):
         main(["challenge", "intersection", "max-pressure", "--name", "ada"])
     messages.append(capsys.readouterr().err.split("error: ", 1)[1].strip())
+    reward_as_controller = messages.pop(4)
     for message in messages:
         assert message[:60] in guide, message
-    assert messages[2] in guide and "If it is a reward, say so: kind='reward' (--kind reward)." in messages[4]
+    assert messages[2] in guide  # quoted whole
+    suffix = "If it is a reward, say so: kind='reward' (--kind reward)."
+    assert reward_as_controller.endswith(suffix) and suffix in guide
 
 
 def rewards_queue(now, before=None):  # a reward whose before is optional, as the kit's own
