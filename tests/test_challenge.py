@@ -9,6 +9,7 @@ import shutil
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 import tsc_kit
@@ -252,3 +253,33 @@ def test_the_challenge_guide_quotes_the_real_messages(monkeypatch, capsys):
 
 def rewards_queue(now, before=None):  # a reward whose before is optional, as the kit's own
     return -float(now.halting)
+
+
+def test_the_command_line_scores_a_controller_from_a_file(round_folder, monkeypatch, capsys, tmp_path):
+    import functools
+
+    monkeypatch.setattr(ch, "score", functools.partial(ch.score, **SHORT))  # the test's short round
+    (tmp_path / "mine.py").write_text("def policy(snapshot):\n    return 0\n")
+    argv = ["challenge", "intersection", f"{tmp_path / 'mine.py'}:policy", "--name", "ada", "--phrase", PHRASE,
+            "--out", str(tmp_path / "round" / "ada.json")]
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    assert "ada on intersection: delay" in out and (tmp_path / "round" / "ada.png").is_file()
+    carla = json.loads((round_folder[0] / "carla.json").read_text())
+    ada = json.loads((tmp_path / "round" / "ada.json").read_text())
+    assert [r["delay_s"] for r in ada["rows"]] == [r["delay_s"] for r in carla["rows"]]  # the same constant policy
+
+
+def test_tsc_kit_challenge_is_the_module():
+    import tsc_kit.challenge
+
+    assert tsc_kit.challenge is ch is tsc_kit.classroom.challenge
+
+
+def test_without_a_shipped_agent_the_summary_says_so():
+    rows = pd.DataFrame([{"name": n, "method": m, "kind": k, "delay_s": d, "backlog": 0.0, "throughput": 100,
+                          "episode": 0} for n, m, k, d in (("ada", "submission", "controller", 12.0),
+                                                           ("Max Pressure", "max-pressure", "bar", 13.0),
+                                                           ("Fixed time (Webster)", "fixed-time", "bar", 15.0))])
+    result = ch.ChallengeResult("ada", "intersection", rows, ch.summarize(rows))
+    assert "It beats 2 of 2 bars" in result.summary() and "no shipped agent for this scenario here" in result.summary()

@@ -35,7 +35,7 @@ from ..env_factory import scenario_env
 from ..evaluate import evaluate
 from ..reporting.methods import LABELS, style
 from ..rewards import REWARDS, get_reward, reward_key
-from ..sim.paths import PACKAGE
+from ..sim.paths import _installed_or_repository
 from ..sim.simulation import TRAIN_SEEDS_BELOW
 from ..state import Snapshot
 
@@ -46,7 +46,8 @@ N_SEEDS = 5  # demands per score
 TRAIN_STEPS = 4_000  # a reward's fixed budget: decisions of training (20 episodes of the intersection's 1000 s)
 METRICS_KEPT = ("delay_s", "backlog", "throughput", "waiting_time_s", "travel_time_s", "co2_g")
 STUDENT_COLOUR = "#2ca02c"  # every submission's bar
-RESULTS = PACKAGE.parent / "results"  # the shipped studies (a clone of the kit)
+NO_AGENT = ("no shipped agent for this scenario here: its checkpoints are in a clone of the kit (results/); the bars "
+            "are Webster and Max Pressure")
 
 
 @dataclass(frozen=True)
@@ -258,14 +259,15 @@ def best_agent(scenario: str) -> dict | None:
     study}, or None."""
     best = None
     for study, csv, folder, options in check_scenario(scenario).agents:
-        table = RESULTS / study / csv
+        folder_of = _installed_or_repository("results", study)  # installed (a wheel) or a clone's results/
+        table = folder_of / csv
         if not table.is_file():
             continue
         rows = pd.read_csv(table).dropna(subset=["train_seed"])
         if "learned" in rows:
             rows = rows[rows["learned"].astype(str) == "True"]
         for (method, seed), delay in rows.groupby(["method", "train_seed"])["delay_s"].mean().items():
-            path = RESULTS / study / folder / f"{method}_seed{int(seed)}.zip"
+            path = folder_of / folder / f"{method}_seed{int(seed)}.zip"
             if path.is_file() and (best is None or delay < best["published_delay_s"]):
                 best = {"method": method, "train_seed": int(seed), "path": str(path), "options": options,
                         "study": f"results/{study}", "published_delay_s": float(delay)}
@@ -316,6 +318,8 @@ class ChallengeResult:
                  f"backlog {mine['backlog']:.1f} vehicles, over {len(self.rows['episode'].unique())} secret demands.",
                  f"It beats {len(beaten)} of {len(bars)} bars" + (f": {', '.join(beaten)}." if beaten else "."),
                  "", summary_text(self.table)]
+        if not any(n.startswith("best shipped agent") for n in bars.index):
+            lines += [NO_AGENT + "."]
         if self.path is not None:
             lines += ["", f"submission file: {self.path}"]
         return "\n".join(lines)
