@@ -46,6 +46,7 @@ N_SEEDS = 5  # demands per score
 TRAIN_STEPS = 4_000  # a reward's fixed budget: decisions of training (20 episodes of the intersection's 1000 s)
 METRICS_KEPT = ("delay_s", "backlog", "throughput", "waiting_time_s", "travel_time_s", "co2_g")
 STUDENT_COLOUR = "#2ca02c"  # every submission's bar
+RESULTS_OF = lambda study: _installed_or_repository("results", study)  # noqa: E731  (a wheel's, or a clone's results/)
 NO_AGENT = ("no shipped agent for this scenario here: its checkpoints are in a clone of the kit (results/); the bars "
             "are Webster and Max Pressure")
 
@@ -259,7 +260,7 @@ def best_agent(scenario: str) -> dict | None:
     study}, or None."""
     best = None
     for study, csv, folder, options in check_scenario(scenario).agents:
-        folder_of = _installed_or_repository("results", study)  # installed (a wheel) or a clone's results/
+        folder_of = RESULTS_OF(study)
         table = folder_of / csv
         if not table.is_file():
             continue
