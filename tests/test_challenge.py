@@ -186,7 +186,8 @@ def test_cologne1_without_the_resco_extra_names_the_install():
 @pytest.mark.skipif(importlib.util.find_spec("sumo_rl") is None, reason="RESCO's maps come with the resco extra")
 def test_cologne1_has_the_recipes_agent_as_its_bar():
     agent = ch.best_agent("cologne1")
-    assert agent["method"] == "dqn-resco-wait" and agent["options"] == {"observation": "resco"}
+    # the recipe's agents (RESCO's observation) lead the kit's Table I ones on cologne1, whichever seed is best
+    assert agent["study"] == "results/resco_recipe" and agent["options"] == {"observation": "resco"}
     # its first 5 minutes: the map's route file, the recipe's agent on RESCO's observation, a model on the kit's
     result = ch.score("max-pressure", "cologne1", PHRASE, name="max", seeds=1, episode_s=300, out=False, plot=False)
     assert result.payload["settings"]["episode_s"] == 300 and len(result.table) == 4
