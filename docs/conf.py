@@ -93,6 +93,10 @@ def write_api_pages() -> None:
             summary = (inspect.getdoc(obj) or "").split("\n\n")[0].replace("\n", " ").replace("|", "\\|")
             summary = re.sub(r":\w+:`~?([^`]+)`", r"`\1`", summary).replace("``", "`")  # RST -> markdown
             rows.append(f"| {{py:obj}}`tsc_kit.{name} <{obj.__module__}.{name}>` | {kind} | {summary} |")
+        elif inspect.ismodule(obj):  # a module re-exported by name (tsc_kit.challenge)
+            summary = (obj.__doc__ or "").strip().split("\n\n")[0].replace("\n", " ").replace("|", "\\|")
+            summary = re.sub(r":\w+:`~?([^`]+)`", r"`\1`", summary).replace("``", "`")
+            rows.append(f"| {{py:mod}}`tsc_kit.{name} <{obj.__name__}>` | module | {summary} |")
         else:
             rows.append(f"| {{py:data}}`tsc_kit.{name}` | {type(obj).__name__} | {DATA[name]} |")
     toc = "\n".join(["tsc_kit"] + modules)

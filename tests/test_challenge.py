@@ -191,7 +191,7 @@ def test_cologne1_has_the_recipes_agent_as_its_bar():
     # its first 5 minutes: the map's route file, the recipe's agent on RESCO's observation, a model on the kit's
     result = ch.score("max-pressure", "cologne1", PHRASE, name="max", seeds=1, episode_s=300, out=False, plot=False)
     assert result.payload["settings"]["episode_s"] == 300 and len(result.table) == 4
-    model = ch.RESULTS_OF("resco") / "checkpoints" / "cologne1" / "dqn-waiting_seed0.zip"
+    model = ch._results_of("resco") / "checkpoints" / "cologne1" / "dqn-waiting_seed0.zip"
     assert ch.model_observation(str(model), ch.SCENARIOS["cologne1"].env_keywords(300)) == "kit"
 
 

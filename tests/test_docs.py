@@ -16,7 +16,7 @@ README = ROOT / "README.md"
 GUIDE = ROOT / "notebooks" / "README.md"
 DOCS = ROOT / "docs"
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-# measurement history: a figure set beside what it was before
+# measurement history: a figure set beside an earlier one
 HISTORY = re.compile(r"\bbefore (it|that)[;,)]|\bbefore the (engine|cut|change|redesign|package|speed)"
                      r"|\bearlier (runs?|versions?|the same)|\bonce before\b|\bmeasured twice\b"
                      r"|\bin the last (two|three|four) runs\b|\bused to\b")

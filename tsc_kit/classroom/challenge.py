@@ -46,9 +46,13 @@ N_SEEDS = 5  # demands per score
 TRAIN_STEPS = 4_000  # a reward's fixed budget: decisions of training (20 episodes of the intersection's 1000 s)
 METRICS_KEPT = ("delay_s", "backlog", "throughput", "waiting_time_s", "travel_time_s", "co2_g")
 STUDENT_COLOUR = "#2ca02c"  # every submission's bar
-RESULTS_OF = lambda study: _installed_or_repository("results", study)  # noqa: E731  (a wheel's, or a clone's results/)
 NO_AGENT = ("no shipped agent for this scenario here: its checkpoints are in a clone of the kit (results/); the bars "
             "are Webster and Max Pressure")
+
+
+def _results_of(study: str):
+    """A shipped study's folder: a wheel's, or a clone's results/."""
+    return _installed_or_repository("results", study)
 
 
 @dataclass(frozen=True)
@@ -260,7 +264,7 @@ def best_agent(scenario: str) -> dict | None:
     study}, or None."""
     best = None
     for study, csv, folder, options in check_scenario(scenario).agents:
-        folder_of = RESULTS_OF(study)
+        folder_of = _results_of(study)
         table = folder_of / csv
         if not table.is_file():
             continue

@@ -119,7 +119,7 @@ def add_network(subparsers) -> None:
     parser.add_argument("--train-seeds", nargs="+", type=seed, default=list(range(5)), metavar="SEED",
                         help="training seeds (whole numbers >= 0), a list, one agent each per reward, as evaluate's "
                              "--seeds lists its demands (default: 0 1 2 3 4)")
-    parser.add_argument("--seeds", nargs="+", type=_moved, help=argparse.SUPPRESS)  # the old count: says what to use
+    parser.add_argument("--seeds", nargs="+", type=_renamed, help=argparse.SUPPRESS)  # the old count: says what to use
     parser.add_argument("--recipe", action="store_true", help="RESCO's recipe: its state and DQN settings, "
                         "checkpoints chosen on validation demands")
     add_jobs(parser, "cells at a time on this machine (default: %(default)s; -1: every core)")
@@ -128,7 +128,7 @@ def add_network(subparsers) -> None:
     parser.set_defaults(func=_run_network)
 
 
-def _moved(text: str):
+def _renamed(text: str):
     raise argparse.ArgumentTypeError("network takes --train-seeds, the list of training seeds (e.g. --train-seeds "
                                      "0 1 2), as evaluate's --seeds lists its demand seeds")
 
