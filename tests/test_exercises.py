@@ -452,8 +452,9 @@ class TestLessons:
     def test_lesson09_same_footing(self, capsys):
         from tsc_kit.sim.paths import SHIPPED_RESCO
 
-        table = pd.read_csv(SHIPPED_RESCO / "beside_resco.csv")
-        for r in table[table["kit_best_training_s"].notna()].itertuples():
+        every = pd.read_csv(SHIPPED_RESCO / "beside_resco.csv")
+        for r in every[every["kit_best_training_s"].notna()].itertuples():
+            table = every[every["settings"] == r.settings]  # one DQN setting at a time, as the lesson passes it
             truth = bool(r.kit_best_training_s < r.resco_best_s)
             says(capsys, ex.lesson09_same_footing(r.map, r.method, r.kit_best_training_s, truth, table), True)
             for column in ("kit_heldout_mean_s", "kit_heldout_median_s", "kit_last10_training_s", "resco_best_s",
@@ -465,6 +466,11 @@ class TestLessons:
                 says(capsys, ex.lesson09_same_footing(r.map, r.method, bad, truth, table), False)
             says(capsys, ex.lesson09_same_footing(r.map, r.method, r.kit_best_training_s, not truth, table), False)
             says(capsys, ex.lesson09_same_footing(r.map, r.method, r.kit_best_training_s, "yes", table), False)
+        if every.duplicated(["map", "method"]).any():  # a method under two settings: the check asks which
+            twice = every[every.duplicated(["map", "method"], keep=False)].iloc[0]
+            says(capsys, ex.lesson09_same_footing(twice["map"], twice["method"], twice["kit_best_training_s"], True,
+                                                  every), False)
+        table = every[every["settings"] == "table-i"]
         says(capsys, ex.lesson09_same_footing("cologne1", "static", 42.0, True, table), False)  # not trained
         says(capsys, ex.lesson09_same_footing("cologne1", "dqn-momentum", 19.2, True, None), False)
         ex.lesson09_same_footing("cologne1", "dqn-momentum", float(table.query(

@@ -742,6 +742,10 @@ def lesson09_same_footing(map_name, method, same_footing_s, ahead, table) -> boo
         trained = sorted(set(table.loc[table["kit_best_training_s"].notna(), "method"]))
         return report(False, "", f"the table has no trained {method!r} on {map_name!r}: choose a map and one of "
                                  f"the trained methods, {trained}")
+    if len(rows) > 1:
+        return report(False, "", f"the table has {method!r} on {map_name!r} under {len(rows)} DQN settings "
+                                 f"({', '.join(map(str, rows['settings']))}): pass one, e.g. "
+                                 "fair[fair['settings'] == 'table-i']")
     row = rows.iloc[0]
     if same_footing_s is None:
         return report(False, "", "find the column that is computed the way RESCO computes its figure")
