@@ -116,6 +116,8 @@ DATA = {  # what import tsc_kit gives beside functions and classes (data carries
     "REWARDS": "the rewards by name (``momentum``, ``waiting``, ``queue``, ...): each a function f(now, before)",
     "TABLE_I": "the paper's Table I DQN settings",
     "VALIDATION_SEEDS": "the validation demands' seeds, apart from training and evaluation",
+    "challenge": "the class challenge, a module: score a submission on secret demands, rank a class "
+                 "(:mod:`tsc_kit.classroom.challenge`, lesson 10)",
 }
 
 
