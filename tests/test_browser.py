@@ -313,38 +313,34 @@ class QuietHandler(http.server.SimpleHTTPRequestHandler):
         pass
 
 
-def test_the_site_in_a_browser(site):
+def test_the_site_in_a_browser(site, lab):
     """A lesson page with its figures, and the API page, in headless Chromium: no console errors,
-    nothing fetched from outside the site."""
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        unavailable("playwright is not installed")
+    nothing fetched from outside the site. (It borrows the lab's browser: Playwright's sync API runs one
+    session per process, and the lab fixture holds it for this module.)"""
+    browser = lab[0]
     handler = functools.partial(QuietHandler, directory=str(site))
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     base = f"http://127.0.0.1:{server.server_port}"
     errors, outside = [], []
+    page = browser.new_page()
     try:
-        with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=chromium(), headless=True)
-            page = browser.new_page()
-            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-            page.on("pageerror", lambda e: errors.append(str(e)))
-            page.on("request", lambda r: None if r.url.startswith((base, "data:")) else outside.append(r.url))
-            page.goto(f"{base}/lessons/00_welcome.html", wait_until="load")
-            figures = page.eval_on_selector_all(
-                ".cell_output img", "imgs => imgs.map(i => i.complete && i.naturalWidth > 0)")
-            assert figures and all(figures), f"lesson 00's figures: {figures}"
-            page.goto(f"{base}/lessons/01_mdp_design.html", wait_until="load")
-            assert page.locator(".widget-note").count() > 0, "lesson 01's widgets: no note that they need a kernel"
-            page.goto(f"{base}/api/tsc_kit.html", wait_until="load")
-            assert page.locator('[id="tsc_kit.make_env"]').count() == 1
-            assert page.locator('[id="tsc_kit.train_dqn"]').count() == 1
-            page.goto(f"{base}/api/index.html", wait_until="load")
-            assert page.locator("table a").count() >= 40
-            browser.close()
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("request", lambda r: None if r.url.startswith((base, "data:")) else outside.append(r.url))
+        page.goto(f"{base}/lessons/00_welcome.html", wait_until="load")
+        figures = page.eval_on_selector_all(
+            ".cell_output img", "imgs => imgs.map(i => i.complete && i.naturalWidth > 0)")
+        assert figures and all(figures), f"lesson 00's figures: {figures}"
+        page.goto(f"{base}/lessons/01_mdp_design.html", wait_until="load")
+        assert page.locator(".widget-note").count() > 0, "lesson 01's widgets: no note that they need a kernel"
+        page.goto(f"{base}/api/tsc_kit.html", wait_until="load")
+        assert page.locator('[id="tsc_kit.make_env"]').count() == 1
+        assert page.locator('[id="tsc_kit.train_dqn"]').count() == 1
+        page.goto(f"{base}/api/index.html", wait_until="load")
+        assert page.locator("table a").count() >= 40
     finally:
+        page.close()
         server.shutdown()
     assert not errors, f"browser console: {errors}"
     assert not outside, f"fetched from outside the site: {outside}"
