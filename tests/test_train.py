@@ -148,9 +148,8 @@ def test_training_uses_one_torch_thread_and_restores_the_setting():
 
 
 def test_training_can_go_on_after_train_dqn_evaluated_in_this_process():
-    """The one use of SB3's private state (model._last_obs): fails loudly if SB3 changes it."""
+    """The evaluation replaced the simulation; SB3's set_env(force_reset=True) makes learn() reset the env."""
     model = tiny(0, steps=40, curve_seeds=tsc_kit.EVAL_SEEDS[:1]).model
-    assert hasattr(model, "_last_obs") and model._last_obs is None, "stable-baselines3 renamed _last_obs"
     threads = torch.get_num_threads()
     torch.set_num_threads(1)  # as train_dqn trains: two threads on a busy 2-core machine take seconds here
     try:
@@ -185,16 +184,6 @@ def test_plot_learning_curves_draws_one_line_per_policy():
     assert "band: ±1 std over 2 evaluation episodes" in note
     with pytest.raises(ValueError, match="unknown metrics"):
         tsc_kit.plot_learning_curves(curve, metrics=["speed"])
-
-
-def test_forgetting_the_last_observation_names_what_changed():
-    from tsc_kit.train import forget_last_observation
-
-    class NotStableBaselines:
-        pass
-
-    with pytest.raises(RuntimeError, match="_last_obs"):
-        forget_last_observation(NotStableBaselines())
 
 
 @pytest.mark.parametrize("algo, rollouts", [pytest.param("ppo", {"n_steps": 30, "batch_size": 30}, id="ppo"),

@@ -65,16 +65,9 @@ def normalized(env, gamma: float):
 
 
 def forget_last_observation(model) -> None:
-    """Make the model's next ``learn()`` start with ``env.reset()``: its simulation is gone.
-
-    stable-baselines3 keeps the last observation in a private attribute and resets the env only
-    when it is None; this is the one place the kit touches SB3's private state, and
-    tests/test_train.py fails loudly if SB3 renames it.
-    """
-    if not hasattr(model, "_last_obs"):
-        raise RuntimeError("stable-baselines3 no longer has model._last_obs; update "
-                           "tsc_kit.train.forget_last_observation for this version.")
-    model._last_obs = None
+    """Make the model's next ``learn()`` start with ``env.reset()``: its simulation is gone (SB3's public
+    ``set_env(..., force_reset=True)`` drops the observation it kept)."""
+    model.set_env(model.get_env(), force_reset=True)
 
 
 def sb3_model(settings: Settings, env, seed: int, verbose: int = 0):
