@@ -117,3 +117,40 @@ def test_the_co2_reward_is_minus_the_grams_on_the_incoming_lanes():
     s = empty_snapshot(lane_co2_g=np.array([1.5, 0.0, 2.0, 0, 0, 0, 0, 0.5]))
     assert s.co2_g == 4.0 and tsc_kit.REWARDS["co2"](s, s) == -4.0
     assert tsc_kit.REWARDS["co2"](empty_snapshot(), s) == 0.0
+
+
+def test_a_snapshot_pickles_compactly_and_comes_back_the_same():
+    """Every decision's Snapshots cross the worker's pipe in Snapshot.__reduce__'s one blob of bytes."""
+    import dataclasses
+    import pickle
+
+    rng = np.random.default_rng(3)
+    s = empty_snapshot(n_lanes=3, n_out=2, veh_lane=np.array([0, 2, 2]), speed=rng.random(3),
+                       mass=np.array([1500.0, 12000.0, 200.0]), waiting=rng.random(3) * 9,
+                       resco_seen=np.array([True, False, True]), resco_wait=np.zeros(3),
+                       veh_type=("car", "truck", "motorcycle"), veh_id=("a", "b", "c"))
+    odd = dataclasses.replace(s, out_vehicles=np.arange(4, dtype=np.int32).reshape(2, 2)[:, ::-1],  # 2-D, strided
+                              out_halting=np.array([None, 1], dtype=object), lane_co2_g=[1.0, 2.0, 3.0])
+    for snapshot in (s, odd):
+        back = pickle.loads(pickle.dumps(snapshot))
+        for f in dataclasses.fields(snapshot):
+            a, b = getattr(snapshot, f.name), getattr(back, f.name)
+            if isinstance(a, np.ndarray):
+                assert (a.dtype, a.shape, a.tolist()) == (b.dtype, b.shape, b.tolist()), f.name
+                assert b.flags.writeable
+            else:
+                assert a == b and type(a) is type(b), f.name
+    assert tsc_kit.REWARDS["momentum"](pickle.loads(pickle.dumps(s)), s) == tsc_kit.REWARDS["momentum"](s, s)
+
+
+def test_a_clock_sends_back_only_its_counters():
+    from tsc_kit.timing import SignalClock
+
+    here, there = SignalClock(["GGrr", "rrGG"]), SignalClock(["GGrr", "rrGG"])
+    for _ in range(12):
+        there.second()
+    there.request(1)
+    for _ in range(4):
+        there.second()
+    here.set_counters(there.counters())
+    assert vars(here) | {"_shown_yellows": {}} == vars(there) | {"_shown_yellows": {}}

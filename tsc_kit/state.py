@@ -8,7 +8,7 @@ Introduced in notebook 01.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 
 import gymnasium as gym
 import numpy as np
@@ -74,10 +74,32 @@ class Snapshot:
         """w_t: the sum of the accumulated waiting times of the vehicles on the incoming lanes."""
         return float(self.waiting.sum())
 
+    def __reduce__(self):
+        """Pickled compactly (every decision crosses the worker's pipe): the arrays' bytes in one blob,
+        which :func:`_unpickle_snapshot` cuts back into arrays of the same dtypes, shapes and values."""
+        own, layout = self.__dict__, []
+        values = [own[name] for name in _FIELDS]
+        for k, v in enumerate(values):
+            if type(v) is np.ndarray and v.dtype.kind != "O":
+                layout.append((k, v.dtype.str, v.size, v.shape if v.ndim != 1 else None))
+                values[k] = v.tobytes()
+        return _unpickle_snapshot, (values, layout)
+
     def with_masses(self, masses: dict[str, float]) -> Snapshot:
         """The same snapshot with other masses per vehicle type, e.g. ``{"truck": 20000}``."""
         mass = np.array([masses.get(t, m) for t, m in zip(self.veh_type, self.mass)], dtype=float)
         return replace(self, mass=mass.reshape(self.mass.shape))
+
+
+_FIELDS = tuple(f.name for f in fields(Snapshot))
+
+
+def _unpickle_snapshot(values: list, layout: list) -> Snapshot:
+    """A Snapshot from :meth:`Snapshot.__reduce__`'s parts (each array a writable copy of its bytes)."""
+    for k, dtype, size, shape in layout:
+        array = np.frombuffer(values[k], dtype, size).copy()
+        values[k] = array if shape is None else array.reshape(shape)
+    return Snapshot(*values)
 
 
 def observe(snapshot: Snapshot) -> np.ndarray:

@@ -79,6 +79,17 @@ class SignalClock:
         self.yellow_left = 0  # seconds of yellow still to show
         self.switches = 0  # changes of green so far
 
+    _COUNTERS = ("green", "target", "green_time", "yellow_left", "switches")
+
+    def counters(self) -> tuple[int, ...]:
+        """What changes second by second (the rest is fixed, or a cache): all a worker's clock sends back."""
+        return tuple(getattr(self, name) for name in self._COUNTERS)
+
+    def set_counters(self, counters: tuple[int, ...]) -> None:
+        """Take `counters` from :meth:`counters` of this signal's clock in the worker."""
+        for name, value in zip(self._COUNTERS, counters):
+            setattr(self, name, value)
+
     # ------------------------------------------------------------------ what a Snapshot reports
     @property
     def next_green(self) -> int:

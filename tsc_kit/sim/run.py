@@ -52,7 +52,7 @@ class SumoRun:
     def decide(self, greens: Sequence[int]) -> tuple[list[Snapshot], list[bool], dict | None, list]:
         """One decision: each junction asked for its green of `greens` (the timing rules decide), ``delta_t``
         seconds run. Returns every junction's Snapshot, whether its change was refused, the episode's
-        metrics once it is over (else None), and the junctions' clocks."""
+        metrics once it is over (else None), and the junctions' clock counters."""
         refused = [junction.request(green) for junction, green in zip(self.junctions, greens)]
         for _ in range(self.delta_t):
             self._second()
@@ -60,7 +60,7 @@ class SumoRun:
         time_s = self._time - self.begin_s
         snapshots = [junction.snapshot(time_s) for junction in self.junctions]
         metrics = self._finish() if time_s >= self.episode_s else None
-        return snapshots, refused, metrics, [junction.clock for junction in self.junctions]
+        return snapshots, refused, metrics, [junction.clock.counters() for junction in self.junctions]
 
     def _second(self) -> None:
         """One simulation second: the signal clocks, SUMO's step, and the metrics' record."""

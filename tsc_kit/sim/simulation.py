@@ -178,9 +178,8 @@ class SignalSimulation(ScenarioOptions):
         Returns the observations, rewards and infos, by junction, and whether the episode is over (the
         infos then hold its metrics)."""
         snapshots, refused, metrics, clocks = self._run.decide(greens)
-        for junction, clock in zip(self.junctions, clocks):
-            if clock is not junction.clock:  # SUMO ran in a worker: its clocks, here
-                junction.clock.__dict__.update(clock.__dict__)
+        for junction, counters in zip(self.junctions, clocks):  # (SUMO ran in a worker: its clocks, here)
+            junction.clock.set_counters(counters)
         observations, rewards, infos = [], [], []
         for k, now in enumerate(snapshots):
             before = self._snapshots[k][-1]

@@ -18,6 +18,7 @@ fork requests on socket FD.
 
 from __future__ import annotations
 
+import gc
 import os
 import pickle
 import signal
@@ -224,6 +225,8 @@ def zygote_main(fd: int) -> None:
     import tsc_kit  # noqa: F401  everything a child unpickles, imported once here
 
     sumo.libsumo()  # SUMO loaded, never started
+    gc.collect()
+    gc.freeze()  # the children's collections skip what is here: fewer of its pages copied into each child
     signal.signal(signal.SIGCHLD, signal.SIG_IGN)  # the children reap themselves
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # an interrupt is the parent's: it ends the child it waits on
     control = socket.socket(fileno=fd)
