@@ -1,8 +1,10 @@
 """Training speed of DQN, PPO and A2C side by side, and the wall time of each reproduction preset.
 
-    python benchmarks/bench_training.py [--steps 4000] [--jobs 2] [--run class] [--algos-only]
+    python benchmarks/bench_training.py [--steps 4000] [--jobs 2] [--run class] [--algos-only] [--peer-only]
 
-Measures (0) training steps per second of DQN (Table I), PPO and A2C (tsc_kit.ALGO_DEFAULTS) on the
+Measures (peer) stable-baselines3's DQN with Table I's settings learning on the kit's env and on sumo-rl's
+SumoEnvironment over the same intersection, the same net and route file (sumo-rl's own observation and
+reward), steps per second side by side, interleaved, the median of --repeats; (0) training steps per second of DQN (Table I), PPO and A2C (tsc_kit.ALGO_DEFAULTS) on the
 same 1000 s episodes, one after another in this process, (1) Table I training steps per second,
 one run alone and `--jobs` runs
 at once (one torch thread each, as the grid runs them), (2) the time of an evaluation episode,
@@ -15,10 +17,13 @@ for real, into a temporary folder. The machine is shared: other work slows every
 from __future__ import annotations
 
 import argparse
+import shutil
+import statistics
 import tempfile
 import time
 from dataclasses import replace
 
+import peer
 from joblib import Parallel, delayed
 
 import tsc_kit
@@ -54,6 +59,44 @@ def estimate_s(preset, jobs: int, steps_per_s: float, episode_s: float, controll
     return max(free)
 
 
+def kit_training_steps_per_s(env, settings, steps: int, seed: int) -> float:
+    """As :func:`peer.sumo_rl_training_steps_per_s`, on the kit's env: SB3's learn(), construction and the
+    first reset not timed."""
+    from tsc_kit.models import torch_threads
+    from tsc_kit.train import sb3_model
+
+    with torch_threads(1):
+        model = sb3_model(settings, env, seed)
+        model.learn(1)
+        start = time.perf_counter()
+        model.learn(int(steps), reset_num_timesteps=False)
+        return steps / (time.perf_counter() - start)
+
+
+def peer_rows(steps: int, repeats: int) -> None:
+    """The kit's env and sumo-rl's under the same SB3 DQN (Table I), steps per second side by side."""
+    if not peer.available():
+        print("peer: sumo-rl is not installed (pip install 'tsc_kit[resco]'); no peer row")
+        return
+    env = tsc_kit.make_env("momentum", "homogeneous")
+    env.reset(seed=tsc_kit.EVAL_SEEDS[0])
+    with tempfile.TemporaryDirectory(prefix="tsc_kit_peer_") as tmp:
+        route = shutil.copy(env.route_files[0] if env.route_files else env._workdir / "demand.rou.xml", tmp)
+        timing = (env.episode_s, env.delta_t, env.yellow_s, env.min_green_s, env.max_green_s)
+        kit, other = [], []
+        for k in range(repeats):
+            kit.append(kit_training_steps_per_s(env, tsc_kit.settings.TABLE_I, steps, k))
+            other.append(peer.sumo_rl_training_steps_per_s(env.scene.net_file, route, *timing,
+                                                           tsc_kit.settings.TABLE_I, steps, k))
+    env.close()
+    a, b = statistics.median(kit), statistics.median(other)
+    print(f"DQN (Table I) learning {steps:,} steps, {env.episode_s} s episodes, {env.delta_t} s decisions, one torch "
+          f"thread, median of {repeats}:")
+    print(f"  the kit's env (momentum reward)        : {a:6.0f} steps/s")
+    print(f"  sumo-rl's SumoEnvironment (its reward) : {b:6.0f} steps/s")
+    print(f"  the kit / sumo-rl                      : {a / b:6.2f}x the peer's rate", flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=4000, help="training steps of each measured run")
@@ -61,7 +104,13 @@ def main() -> None:
     parser.add_argument("--run", nargs="*", default=[], choices=["class", "paper"],
                         help="presets to run for real instead of estimating them")
     parser.add_argument("--algos-only", action="store_true", help="only the DQN / PPO / A2C comparison")
+    parser.add_argument("--peer-only", action="store_true", help="only the kit beside sumo-rl")
+    parser.add_argument("--repeats", type=int, default=3, help="runs of each side for the peer rows")
     args = parser.parse_args()
+
+    peer_rows(args.steps, args.repeats)
+    if args.peer_only:
+        return
 
     print(f"training steps/s, {args.steps:,} steps, momentum reward, homogeneous traffic, 1000 s episodes, "
           "one torch thread:")

@@ -50,3 +50,10 @@ def test_bench_env_prints_the_floor_of_exact_metrics_beside_the_env():
     floors = [float(x) for x in re.findall(r"the floor: (\d+\.\d+)x", out)]
     ratios = [float(x) for x in re.findall(r"env / plain static program\(s\)\s+: (\d+\.\d+)x", out)]
     assert len(floors) == 2 and len(ratios) == 2 and all(f > 0 for f in floors), out
+
+
+@pytest.mark.slow
+def test_bench_training_prints_the_kit_beside_sb3_on_sumo_rl():
+    out = run("bench_training.py", "--steps", "60", "--repeats", "1", "--peer-only")
+    rates = [float(x) for x in re.findall(r":\s+(\d+) steps/s", out)]
+    assert len(rates) == 2 and all(r > 0 for r in rates) and "x the peer's rate" in out, out
