@@ -54,13 +54,14 @@ def regime_study(name: str, levels, train_seeds, n_eval: int, steps: int, episod
                  purpose=f"preset {name}: {purpose}")
 
 
-def recipe_study(levels=(1.0, 1.3, 1.6), train_seeds=range(5), n_eval: int = 10, steps: int = 20_000) -> Study:
+def recipe_study(levels=(1.6, 1.3, 1.0), train_seeds=range(5), n_eval: int = 10, steps: int = 20_000) -> Study:
     """The regime study with RESCO's recipe where it applies (the recipe of the RESCO campaign,
     ``resco_study("recipe")`` of :mod:`tsc_kit.studies.resco`): RESCO's state (``observation="resco"``), its DQN settings
     (:data:`tsc_kit.settings.RESCO_DQN`) for the DQN methods, and for every agent the checkpoint chosen on
     validation demands every 5 episodes. PPO keeps its own settings. The kit's rewards are not on RESCO's
     scale (its ``wait_norm`` is divided by 224 and clipped), so every agent trains on the normalized reward, as
-    in the first regime study. 20,000 decisions of 5 s are 100 episodes of 1,000 s: RESCO's budget."""
+    in the first regime study. 20,000 decisions of 5 s are 100 episodes of 1,000 s: RESCO's budget. The
+    congested levels come first: a campaign cut short (it takes about 12 hours on 2 cores) has them."""
     agents = tuple(Method(m, m.split("-")[0], m.split("-", 1)[1], (("settings", "resco"),) if m.startswith("dqn-")
                           else ()) for m in AGENTS)
     scenarios = tuple(Scenario(sc.traffic, sc.demand_scale, sc.net, sc.episode_s, (("observation", "resco"),))
