@@ -125,3 +125,29 @@ def test_the_recipe_preset_is_the_regime_study_with_rescos_recipe():
     assert all(dict(sc.options)["observation"] == "resco" for sc in recipe.scenarios)
     assert recipe.validation_seeds and not set(recipe.validation_seeds) & set(recipe.eval_seeds)
     assert recipe.checkpoint_every == 5 and recipe.episodes == 100
+
+
+def test_the_recipe_beside_table_i_is_regenerated_from_the_shipped_rows(tmp_path):
+    """results/regimes_recipe/settings.csv and README.md come from the two studies' rows, by code."""
+    shipped = SHIPPED.parent / "regimes_recipe"
+    for name in ("regimes.csv", "run.json"):
+        (tmp_path / name).write_bytes((shipped / name).read_bytes())
+    lines = regimes.write_settings(tmp_path, SHIPPED)
+    assert (tmp_path / "README.md").read_text() == (shipped / "README.md").read_text()
+    pd.testing.assert_frame_equal(pd.read_csv(tmp_path / "settings.csv"), pd.read_csv(shipped / "settings.csv"))
+    assert any(line.startswith("- So") for line in lines)
+
+
+def test_which_settings_stay_is_counted_from_the_comparisons():
+    row = {"demand_scale": 1.6, "method": "dqn-momentum", "difference": -9.0, "separated": True,
+           "table-i_learned": "5 of 5", "recipe_learned": "5 of 5", "table-i_beat_fixed-time": "1 of 5",
+           "recipe_beat_fixed-time": "4 of 5", "table-i_beat_actuated": "0 of 5", "recipe_beat_actuated": "2 of 5"}
+    wins = pd.DataFrame([row, {**row, "method": "ppo-co2", "difference": 3.0, "separated": False}])
+    said = regimes.settings_sentences(wins)
+    assert said[0].startswith("Over 2 (method, demand level) pairs the recipe lowers the mean delay, separated, in 1 "
+                              "and raises it in 0")
+    assert "8 of 10 under the recipe, 2 of 10 under Table I; SUMO actuated: 4 and 0" in said[1]
+    assert said[2] == "So the recipe replaces Table I in the regime study."
+    loses = wins.assign(difference=[9.0, 3.0])
+    assert regimes.settings_sentences(loses)[2] == "So Table I with normalization stays in the regime study."
+    assert regimes.settings_sentences(loses, complete=False)[2].startswith("So far (cells are missing)")

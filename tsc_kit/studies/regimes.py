@@ -14,6 +14,7 @@ trains on the reward divided by a running return scale (``normalize_reward=True`
 
 from __future__ import annotations
 
+import json
 import os
 from pathlib import Path
 
@@ -204,6 +205,101 @@ def plot_regime_map(table: pd.DataFrame):
                  "seeds and demands, excludes 0; on CO2 per trip and throughput a method that left more vehicles "
                  "outside is passed over)", fontsize=10)
     return fig
+
+
+# ----------------------------------------------------------------------------- Table I or the recipe?
+SETTINGS = {"Table I": "table-i", "the recipe": "recipe"}  # the two regime studies' settings, as the tables name them
+
+
+def settings_table(table_i: pd.DataFrame, recipe: pd.DataFrame, metric: str = "delay_s") -> pd.DataFrame:
+    """Per demand level and trained method in both studies: the agents under Table I (the shipped regime study)
+    and under the recipe (:func:`recipe_study`), on the same held-out demands. Columns: each one's mean `metric`
+    over its agents that learned, how many learned and how many beat Webster's plan (``fixed-time``) and SUMO
+    actuated (every agent counted), and recipe - Table I with its 95 % interval over training seeds and demands
+    (``separated``: it excludes 0) and the verdict sentence of :func:`tsc_kit.studies.report.verdict`."""
+    from .report import beats, compare, verdict
+
+    out = []
+    for level in sorted(set(recipe["demand_scale"]) & set(table_i["demand_scale"])):
+        here = {k: rows[np.isclose(rows["demand_scale"], level)] for k, rows in (("table-i", table_i),
+                                                                                  ("recipe", recipe))}
+        controls = next(r for r in (here["recipe"], here["table-i"])  # the recipe's own where it has run them
+                        if {"fixed-time", "actuated"} <= set(r["method"]))
+        controls = controls[controls["train_seed"].isna()]
+        for method in dict.fromkeys(m for m in here["recipe"]["method"] if m in set(here["table-i"]["method"])):
+            if here["recipe"].loc[here["recipe"]["method"] == method, "train_seed"].isna().all():
+                continue  # a controller
+            named = {k: rows[rows["method"] == method].assign(method=f"{method} ({k})") for k, rows in here.items()}
+            both = pd.concat([*named.values(), controls], ignore_index=True)
+            row = {"demand_scale": level, "method": method}
+            for k in here:
+                mine = named[k]
+                agents = mine["train_seed"].nunique()
+                row[f"{k}_mean"] = float(usable(mine)[metric].mean()) if usable(mine).size else np.nan
+                row[f"{k}_learned"] = f"{mine.groupby('train_seed')['learned'].first().sum()} of {agents}"
+                for c in ("fixed-time", "actuated"):
+                    row[f"{k}_beat_{c}"] = f"{int(beats(both, f'{method} ({k})', c, metric).sum())} of {agents}"
+            p = compare(both, f"{method} (recipe)", f"{method} (table-i)", metric)
+            names = {f"{method} ({k})": f"{label(method)} ({title})" for title, k in SETTINGS.items()}
+            row.update(difference=p["difference"], low=p["low"], high=p["high"], separated=p["separated"],
+                       verdict=verdict(p, names.get))
+            out.append(row)
+    return pd.DataFrame(out)
+
+
+def settings_sentences(table: pd.DataFrame, complete: bool = True) -> list[str]:
+    """What the comparison says, counted from :func:`settings_table` (the only place these words are made);
+    not `complete`: the study has cells still to run, and the verdict is only so far."""
+    if not len(table):
+        return ["The recipe's regime study has no trained method beside Table I's yet."]
+    lower = int((table["separated"] & (table["difference"] < 0)).sum())
+    higher = int((table["separated"] & (table["difference"] > 0)).sum())
+    n = len(table)
+    count = lambda col: sum(int(x.split(" of ")[0]) for x in table[col])  # noqa: E731
+    agents = lambda k: sum(int(x.split(" of ")[1]) for x in table[f"{k}_learned"])  # noqa: E731
+    keep = ("the recipe replaces Table I in the regime study" if lower > higher else
+            "Table I with normalization stays in the regime study" if higher > lower else
+            "neither settings wins on delay: Table I with normalization stays, the simpler")
+    return [f"Over {n} (method, demand level) pairs the recipe lowers the mean delay, separated, in {lower} and "
+            f"raises it in {higher}; the rest cannot be told apart.",
+            f"Agents that beat Webster's plan: {count('recipe_beat_fixed-time')} of {agents('recipe')} under the "
+            f"recipe, {count('table-i_beat_fixed-time')} of {agents('table-i')} under Table I; SUMO actuated: "
+            f"{count('recipe_beat_actuated')} and {count('table-i_beat_actuated')}.",
+            f"So {keep}." if complete else f"So far (cells are missing), {keep}."]
+
+
+def write_settings(recipe: str | Path, table_i: str | Path = SHIPPED_REGIMES) -> list[str]:
+    """``settings.csv`` and ``README.md`` of the recipe's regime study folder `recipe`, beside Table I's
+    (`table_i`, the shipped ``results/regimes``); the README's lines."""
+    recipe = Path(recipe)
+    table = settings_table(load_regimes(table_i), load_regimes(recipe))
+    table.to_csv(recipe / "settings.csv", index=False)
+    missing = json.loads((recipe / "run.json").read_text()).get("cells_missing", [])
+    shown = lambda v: "-" if pd.isna(v) else f"{v:.1f}"  # noqa: E731
+    lines = ["# The regime study under RESCO's recipe, beside Table I", "",
+             "Made by `python -m tsc_kit sweep --preset recipe --out campaign/regimes_recipe --jobs 1` (resumable), "
+             "shipped by `python results/migrations/ship_regimes_recipe.py`. The agents learn from RESCO's state with "
+             "RESCO's DQN settings (exploration 1.0 -> 0.0 over 80 %, buffer 10,000, 100 episodes of 1000 s), each "
+             "policy the checkpoint chosen on validation demands every 5 episodes (`tsc_kit.studies.regimes."
+             "recipe_study`); PPO keeps its settings. `../regimes` is the same study under Table I with the reward "
+             "normalized; both play the same 10 held-out demands per level.", ""]
+    if missing:
+        lines += [f"**Incomplete**: {len(missing)} cells have not run yet; the sentences count what has.", ""]
+    lines += [f"- {x}" for x in settings_sentences(table, complete=not missing)] + [""]
+    lines += ["| demand | method | delay, Table I (s) | delay, the recipe (s) | recipe - Table I [95 %] | learned | "
+              "beat Webster | beat actuated |", "|---|---|---|---|---|---|---|---|"]
+    for r in table.to_dict("records"):
+        gap = "-" if pd.isna(r["difference"]) else (f"{r['difference']:+.1f} [{r['low']:+.1f}, {r['high']:+.1f}]"
+                                                    + (" separated" if r["separated"] else ""))
+        both = lambda what: f"{r['table-i_' + what]} / {r['recipe_' + what]}"  # noqa: E731
+        lines.append(f"| x{r['demand_scale']:g} | {label(r['method'])} | {shown(r['table-i_mean'])} | "
+                     f"{shown(r['recipe_mean'])} | {gap} | {both('learned')} | {both('beat_fixed-time')} | "
+                     f"{both('beat_actuated')} |")
+    lines += ["", "Learned, beat Webster, beat actuated: Table I / the recipe, every agent counted, on the same demands "
+              "(the mean delay over the 10 demands). Delay: the mean over the agents that learned. The study's own "
+              "report, every table and paired comparison: `report.md`.", ""]
+    (recipe / "README.md").write_text("\n".join(lines))
+    return lines
 
 
 # ----------------------------------------------------------------------------- command line

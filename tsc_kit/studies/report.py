@@ -370,6 +370,7 @@ def findings(out: str | Path, title: str | None = None) -> list[str]:
 SHIPPED_STUDIES = {  # the findings of results/README.md: title -> folder under results/
     "The paper's grid (Table I settings)": "paper",
     "Demand regimes (normalized rewards)": "regimes",
+    "Demand regimes under RESCO's recipe (checkpoints chosen on validation demands)": "regimes_recipe",
     "Why agents collapse": "collapse",
     "Network: arterial3": "networks/arterial3",
     "Network: grid2x2": "networks/grid2x2",
