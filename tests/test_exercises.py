@@ -233,6 +233,8 @@ class TestLessons:
         mixed = mine.assign(traffic="heterogeneous")  # the data of the other mix, the string changed only
         says(capsys, ex.lesson07_homogeneous_backlog("homogeneous", mixed, 1.6), False)
         says(capsys, ex.lesson07_homogeneous_backlog(" Homogeneous ", mine.assign(traffic="homogeneous"), 1.6), True)
+        higher = pd.DataFrame({"demand_scale": [1.6, 2.0, 2.5], "backlog": [12, 60, 150]})  # x1 and x1.3 left out
+        says(capsys, ex.lesson07_homogeneous_backlog("homogeneous", higher, 1.6), False)  # its start is not seen
 
     def test_lesson07_pair(self, capsys):
         rows = pd.concat([pd.DataFrame({"method": m, "train_seed": pd.array([s] * 3, dtype="Int64"), "learned": True,
@@ -280,6 +282,10 @@ class TestLessons:
         rows = pd.DataFrame({"demand_scale": [1.0]})
         assert ex.lesson07_own_sweep(str(sweep), rows) is True
         assert "np." not in capsys.readouterr().out
+        copied = root / "runs" / "copied"  # the shipped sweep copied under another name is not one's own either
+        copied.mkdir()
+        (copied / "regimes.csv").write_bytes((SHIPPED_REGIMES / "regimes.csv").read_bytes())
+        says(capsys, ex.lesson07_own_sweep("runs/copied"), False)
 
     def test_lesson07_own_sweep_error_says_where_it_looked(self, capsys, tmp_path, monkeypatch):
         monkeypatch.chdir(tmp_path)
@@ -460,7 +466,7 @@ class TestLessons:
             for column in ("kit_heldout_mean_s", "kit_heldout_median_s", "kit_last10_training_s", "resco_best_s",
                            "resco_last10_s"):
                 wrong = getattr(r, column)
-                if abs(wrong - r.kit_best_training_s) > 0.05:  # (a column that happens to agree is no wrong answer)
+                if pd.notna(wrong) and wrong != r.kit_best_training_s:  # (a column equal to it is no wrong answer)
                     says(capsys, ex.lesson09_same_footing(r.map, r.method, wrong, truth, table), False)
             for bad in (None, "16.4", -1.0, float("nan")):
                 says(capsys, ex.lesson09_same_footing(r.map, r.method, bad, truth, table), False)
@@ -476,6 +482,20 @@ class TestLessons:
         ex.lesson09_same_footing("cologne1", "dqn-momentum", float(table.query(
             "map == 'cologne1' and method == 'dqn-momentum'")["kit_heldout_mean_s"].iloc[0]), True, table)
         assert "held-out mean" in capsys.readouterr().out
+
+    def test_lesson09_same_footing_refuses_a_column_within_the_tolerance(self, capsys):
+        """A held-out mean 0.03 s from the training best (ingolstadt1's Table I momentum agent, 14.06 against
+        14.089 s) is the held-out mean, not the answer; the shown one-decimal figure of the right column passes."""
+        row = {"map": "ingolstadt1", "method": "dqn-momentum", "settings": "table-i", "resco_best_s": 21.484,
+               "resco_last10_s": 22.209, "kit_best_training_s": 14.089, "kit_last10_training_s": 17.402,
+               "kit_heldout_mean_s": 14.06, "kit_heldout_median_s": 13.146}
+        table = pd.DataFrame([row])
+        ex.lesson09_same_footing("ingolstadt1", "dqn-momentum", 14.06, True, table)
+        out = capsys.readouterr().out
+        assert out.startswith("not yet") and "held-out mean" in out and "two decimals" in out, out
+        says(capsys, ex.lesson09_same_footing("ingolstadt1", "dqn-momentum", 14.09, True, table), True)
+        says(capsys, ex.lesson09_same_footing("ingolstadt1", "dqn-momentum", 14.1, True, table), True)  # as shown
+        says(capsys, ex.lesson09_same_footing("ingolstadt1", "dqn-momentum", 14.089, True, table), True)
 
     # lesson 10: results built by hand (no SUMO): the checks read what tsc_kit.challenge.score returns
     def test_lesson10_beat_webster(self, capsys):

@@ -422,6 +422,9 @@ def lesson07_homogeneous_backlog(traffic, mine, first_level=None) -> bool:
     over = [v for v, b in zip(levels, backlog) if b >= 1.0]
     if not over:
         return report(False, "", f"no level you ran leaves a vehicle outside: add a higher one than x{max(levels):g}")
+    if over[0] == levels[0]:  # a backlog at the lowest level run: it may start below it
+        return report(False, "", f"your lowest level, x{levels[0]:g}, already leaves vehicles outside: the backlog "
+                                 "starts there or below; run the cell's levels from x1 (the kit's own demand)")
     shown = {f"x{v:g}": round(float(b), 1) for v, b in zip(levels, backlog)}
     ok = float(first_level) == over[0]
     return report(ok, f"the backlog starts at x{over[0]:g} (mean backlog by level: {shown})",
@@ -495,6 +498,10 @@ def lesson07_own_sweep(folder, rows=None) -> bool:
             else "does not exist"
         return report(False, "", f"{folder} {state}; looked in {' and '.join(dict.fromkeys(looked))}. Give the "
                                  "exact --out folder of your sweep, or its absolute path")
+    shipped = paths.SHIPPED_REGIMES / "regimes.csv"
+    if shipped.is_file() and (path / "regimes.csv").read_bytes() == shipped.read_bytes():
+        return report(False, "", f"{path / 'regimes.csv'} is a copy of the sweep the kit ships: run one of your own "
+                                 f"({command}) and give its --out folder")
     if rows is None or len(rows) == 0:
         rows = pd.read_csv(path / "regimes.csv")
     if len(rows) == 0:
@@ -754,16 +761,22 @@ def lesson09_same_footing(map_name, method, same_footing_s, ahead, table) -> boo
         return report(False, "", problem + " (seconds of delay per vehicle)")
     given = float(same_footing_s)
     close = lambda column: bool(np.isclose(given, float(row[column]), atol=0.05))  # noqa: E731
-    if not close("kit_best_training_s"):
-        hints = {"kit_heldout_mean_s": "that is the held-out mean: greedy, on demands nothing was tuned to, not "
-                                       "RESCO's footing",
-                 "kit_heldout_median_s": "that is the held-out median, not RESCO's footing",
-                 "kit_last10_training_s": "that is the mean of the last 10 training episodes; RESCO publishes the "
-                                          "best one",
-                 "resco_best_s": "that is RESCO's own figure: give the kit's beside it",
-                 "resco_last10_s": "that is RESCO's last-10 mean: give the kit's figure on RESCO's footing"}
-        hint = next((h for column, h in hints.items() if pd.notna(row[column]) and close(column)),
-                    "read the kit's training columns of that row: which one is a minimum over episodes?")
+    hints = {"kit_heldout_mean_s": "that is the held-out mean: greedy, on demands nothing was tuned to, not "
+                                   "RESCO's footing",
+             "kit_heldout_median_s": "that is the held-out median, not RESCO's footing",
+             "kit_last10_training_s": "that is the mean of the last 10 training episodes; RESCO publishes the "
+                                      "best one",
+             "resco_best_s": "that is RESCO's own figure: give the kit's beside it",
+             "resco_last10_s": "that is RESCO's last-10 mean: give the kit's figure on RESCO's footing"}
+    # two columns can agree within the tolerance (a held-out mean 0.03 s from the training best): the nearest
+    # column decides, so that another column's exact figure is never taken for the answer
+    distance = {c: abs(given - float(row[c])) for c in ["kit_best_training_s", *hints] if pd.notna(row[c])}
+    nearest = min(distance, key=distance.get)
+    if not close("kit_best_training_s") or nearest != "kit_best_training_s":
+        hint = hints[nearest] if nearest != "kit_best_training_s" and close(nearest) else \
+            "read the kit's training columns of that row: which one is a minimum over episodes?"
+        if close("kit_best_training_s"):  # both within rounding: the digits decide
+            hint += f" (your {given:g} is nearer it than the answer; give two decimals)"
         return report(False, "", hint)
     truth = bool(row["kit_best_training_s"] < row["resco_best_s"])
     if not isinstance(ahead, (bool, np.bool_)):
