@@ -289,3 +289,26 @@ def test_without_a_shipped_agent_the_summary_says_so():
                                                            ("Fixed time (Webster)", "fixed-time", "bar", 15.0))])
     result = ch.ChallengeResult("ada", "intersection", rows, ch.summarize(rows))
     assert "It beats 2 of 2 bars" in result.summary() and "no shipped agent for this scenario here" in result.summary()
+
+
+def test_the_figures_are_not_pyplots_so_a_lesson_shows_each_once():
+    """score() and leaderboard() draw their figures as matplotlib Figures, not pyplot's: with %matplotlib inline a
+    pyplot figure is shown at the end of the cell and again by the lesson's `result.figure` (lesson 10 showed every
+    figure twice). No SUMO: a result built by hand."""
+    import matplotlib.pyplot as plt
+
+    rows = pd.DataFrame([{"name": "ada", "method": "submission", "kind": "controller", "delay_s": 14.0,
+                          "backlog": 0.0, "throughput": 160, "episode": k} for k in range(2)]
+                        + [{"name": "Fixed time (Webster)", "method": "fixed-time", "kind": "bar", "delay_s": 17.0 + k,
+                            "backlog": 0.0, "throughput": 160, "episode": k} for k in range(2)])
+    result = ch.ChallengeResult("ada", "intersection", rows, ch.summarize(rows), payload={})
+    before = plt.get_fignums()
+    fig = ch.plot_result(result)
+    table = pd.DataFrame({"scenario": ["intersection"], "rank": [1], "name": ["ada"], "kind": ["controller"],
+                          "delay_s": [14.0], "delay_std": [0.5], "backlog": [0.0], "throughput": [160],
+                          "bars beaten": [1], "bars": [1], "file": ["ada.json"]})
+    bars = pd.DataFrame({"scenario": ["intersection"], "name": ["Fixed time (Webster)"], "method": ["fixed-time"],
+                         "delay_s": [17.5]})
+    board = ch.plot_leaderboard(table, bars)
+    assert plt.get_fignums() == before  # nothing registered with pyplot: shown only where a cell displays it
+    assert fig.axes[0].get_ylabel() == "delay per vehicle (s)" and board.axes[0].get_legend() is not None

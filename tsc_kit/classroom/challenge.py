@@ -424,11 +424,13 @@ def submission_payload(name, scenario, kind, phrase, seeds, keywords, train_step
 
 
 def plot_result(result: ChallengeResult):
-    """The submission's mean delay beside the bars', one labelled bar each (± std), the backlog written above."""
-    import matplotlib.pyplot as plt
+    """The submission's mean delay beside the bars', one labelled bar each (± std), the backlog written above.
+    A matplotlib Figure, not pyplot's: a notebook shows it once, where the cell displays it (``result.figure``)."""
+    from matplotlib.figure import Figure
 
     table = result.table
-    fig, ax = plt.subplots(figsize=(1.6 + 1.5 * len(table), 3.6))
+    fig = Figure(figsize=(1.6 + 1.5 * len(table), 3.6))
+    ax = fig.subplots()
     colours = [STUDENT_COLOUR if row["kind"] != "bar" else style(row["method"]).get("color", "#444444")
                for _, row in table.iterrows()]
     x = np.arange(len(table))
@@ -533,12 +535,14 @@ def ranked(path: Path, payload: dict) -> pd.DataFrame:
 
 
 def plot_leaderboard(table: pd.DataFrame, bars: pd.DataFrame):
-    """One panel per scenario: the submissions' delays as bars, the bars to beat as vertical lines."""
-    import matplotlib.pyplot as plt
+    """One panel per scenario: the submissions' delays as bars, the bars to beat as vertical lines. A matplotlib
+    Figure, not pyplot's: a notebook shows it once, where the cell displays it (``board.figure``)."""
+    from matplotlib.figure import Figure
 
     scenarios = list(dict.fromkeys(table["scenario"]))
     height = 1.8 + 0.4 * table.groupby("scenario").size().max()
-    fig, axes = plt.subplots(len(scenarios), 1, figsize=(9, height * len(scenarios)), squeeze=False)
+    fig = Figure(figsize=(9, height * len(scenarios)))
+    axes = fig.subplots(len(scenarios), 1, squeeze=False)
     for ax, scenario in zip(axes[:, 0], scenarios):
         mine = table[table["scenario"] == scenario].iloc[::-1]
         ax.barh(mine["name"], mine["delay_s"], xerr=mine["delay_std"], color=STUDENT_COLOUR, capsize=3)
