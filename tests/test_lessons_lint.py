@@ -392,3 +392,13 @@ def test_a_method_has_one_name_in_figures(executed):
     found = [f"{where(path, cells, k)}: {entry!r}" for k, r in enumerate(records) for f in r["figures"]
              for entry in f["legend"] + f["titles"] if misnamed(entry)]
     assert not found, "a method named other than by its label in tsc_kit.LABELS:\n" + "\n".join(found)
+
+
+def test_a_studys_variant_of_a_method_keeps_its_colour():
+    """Lesson 07's collapse study draws dqn-co2, dqn-co2+norm and dqn-co2+explore: one colour, DQN-CO2's, three
+    line styles; never the colour of another method (matplotlib's cycle would give Max Pressure's orange)."""
+    base = methods.STYLES["dqn-co2"][0]
+    drawn = [methods.style(m) for m in ("dqn-co2", "dqn-co2+norm", "dqn-co2+explore")]
+    assert {d["color"] for d in drawn} == {base}
+    assert len({d["linestyle"] for d in drawn}) == 3
+    assert "color" not in methods.style("someone-elses")  # a method the kit does not know: matplotlib's cycle

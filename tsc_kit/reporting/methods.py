@@ -52,10 +52,17 @@ WAIT, QUEUE, DIFF, SPEED, MBRF, MP, LQF = (LABELS[m] for m in list(LABELS)[:7])
 PAPER_METHODS = (WAIT, QUEUE, DIFF, MBRF, MP, LQF)  # the rows of the paper's Tables I and II
 
 
+VARIANT_LINES = {"norm": "--", "explore": ":"}  # a study's variant of a method ("dqn-co2+norm"): its line style
+
+
 def style(method: str) -> dict:
-    """Matplotlib keywords (color, linestyle) of `method`: fixed for the kit's methods (:data:`STYLES`),
-    matplotlib's next colour for others."""
+    """Matplotlib keywords (color, linestyle) of `method`: fixed for the kit's methods (:data:`STYLES`); a
+    study's variant of one of them (``"dqn-co2+norm"``, ``"dqn-co2+explore"``) has its method's colour and a line
+    style of its own, so that it never takes another method's colour; matplotlib's next colour for others."""
     colour, linestyle = STYLES.get(method, (None, "-"))
+    base, plus, variant = method.partition("+")
+    if colour is None and plus and base in STYLES:
+        colour, linestyle = STYLES[base][0], VARIANT_LINES.get(variant, "-.")
     return {"linestyle": linestyle} if colour is None else {"color": colour, "linestyle": linestyle}
 
 
