@@ -19,9 +19,10 @@ def run(*args: str) -> str:
 
 @pytest.mark.slow
 def test_bench_network_prints_the_kit_beside_plain_stepping_and_the_peer():
-    out = run("bench_network.py", "--repeats", "1", "--rows", "intersection", "grid4x4")
+    out = run("bench_network.py", "--repeats", "1", "--rows", "intersection", "grid4x4-5s")
     rows = [line for line in out.splitlines() if re.search(r"\d+\.\d+s\s+\d+\.\d+s \(\d+\.\d+x\)", line)]
-    assert len(rows) == 2 and "RESCO grid4x4" in rows[1], out
+    assert len(rows) == 2 and "RESCO grid4x4 (16 signals, 5 s decisions)" in rows[1], out
+    assert all(len(re.findall(r"\(\d+\.\d+x\)", row)) == 3 for row in rows), "the floor, the kit and the peer"
     assert all("nan" not in row for row in rows), "sumo-rl (the peer) did not run"
 
 
