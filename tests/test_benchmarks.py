@@ -58,3 +58,11 @@ def test_bench_training_prints_the_kit_beside_sb3_on_sumo_rl():
     out = run("bench_training.py", "--steps", "60", "--repeats", "1", "--peer-only")
     rates = [float(x) for x in re.findall(r":\s+(\d+) steps/s", out)]
     assert len(rates) == 2 and all(r > 0 for r in rates) and "x the peer's rate" in out, out
+
+
+@pytest.mark.slow
+def test_profile_training_splits_an_idqn_training_hour():
+    out = run("profile_training.py", "--maps", "cologne3", "--hours", "0.02")
+    shares = [float(s) for s in re.findall(r"\(\s*(\d+\.\d)%\)", out)]
+    assert "one training hour" in out and "train()" in out and "evaluation" in out, out
+    assert len(shares) == 5 and sum(shares) == pytest.approx(100, abs=0.5), out
