@@ -3,7 +3,8 @@
     python benchmarks/profile_engine.py [--scenario grid4x4] [--episode-s 1000]
 
 Runs one episode of random actions under cProfile (``intersection``: the kit's single env; a shipped
-network or a RESCO map: the network env) and adds up the time inside libsumo's functions by what they
+network or a RESCO map: the network env), with SUMO in this process (``isolated=False``: the profiler sees
+one process; the default env does the same work in a worker process), and adds up the time inside libsumo's functions by what they
 read: ``simulation_step`` (SUMO's own step), ``lane_*``, ``edge_*``, ``vehicle_*``, the other libsumo
 calls, and everything else (the kit's Python and numpy). cProfile slows Python more than C, so the
 Python share comes out larger than in a plain run; compare profiles with each other, not with the
@@ -24,11 +25,13 @@ import tsc_kit  # noqa: E402
 
 
 def make(scenario: str, episode_s: int):
+    """The env, with SUMO in this process (``isolated=False``): cProfile sees only its own process."""
     if scenario == "intersection":
-        return tsc_kit.make_env(traffic="homogeneous", reward="queue", episode_s=episode_s)
+        return tsc_kit.make_env(traffic="homogeneous", reward="queue", episode_s=episode_s, isolated=False)
     if scenario in tsc_kit.NETWORKS:
-        return tsc_kit.make_network_env(scenario, reward="queue", episode_s=episode_s)
-    return tsc_kit.make_network_env(**{**tsc_kit.resco_scenario(scenario), "episode_s": episode_s}, reward="queue")
+        return tsc_kit.make_network_env(scenario, reward="queue", episode_s=episode_s, isolated=False)
+    return tsc_kit.make_network_env(**{**tsc_kit.resco_scenario(scenario), "episode_s": episode_s}, reward="queue",
+                                    isolated=False)
 
 
 def split(stats: pstats.Stats) -> dict[str, float]:

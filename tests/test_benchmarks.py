@@ -31,6 +31,7 @@ def test_profile_engine_splits_an_episode():
     out = run("profile_engine.py", "--scenario", "arterial3", "--episode-s", "200")
     shares = [float(s) for s in re.findall(r"(\d+\.\d) %", out)]
     assert "SUMO step" in out and len(shares) == 7 and sum(shares) == pytest.approx(100, abs=0.5), out
+    assert shares[0] > 5, "SUMO's step is missing: the profile saw another process's work (isolated=False?)"
 
 
 @pytest.mark.slow
