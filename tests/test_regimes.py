@@ -69,6 +69,25 @@ def test_the_regime_map_uses_learned_agents_only():
     assert len(fig.axes) == len(regimes.MAP_METRICS)
 
 
+def test_every_text_of_the_regime_map_fits_in_its_cell():
+    """The shipped map, and a cell naming the kit's longest row names with methods passed over."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    table = regimes.regime_map(load_regimes())
+    longest = sorted(methods.LABELS, key=lambda m: len(methods.label(m)))[-2:]
+    table.loc[0, ["best", "runner_up", "passed_over", "separated"]] = [*longest, "lqf, dqn-speed", True]
+    fig = regimes.plot_regime_map(table)
+    FigureCanvasAgg(fig).draw()  # the layout, as savefig makes it
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        assert len(ax.texts) == len(ax.patches) == 3
+        for text, cell in zip(ax.texts, ax.patches):
+            inner = text.get_window_extent(renderer)
+            outer = cell.get_window_extent(renderer)
+            assert outer.x0 < inner.x0 and inner.x1 < outer.x1 and outer.y0 < inner.y0 and inner.y1 < outer.y1, \
+                text.get_text()
+
+
 def test_the_regime_map_names_no_winner_that_kept_more_vehicles_out():
     """The report's backlog rule: at x1.6 PPO-CO2 has the lowest CO2 per trip by leaving the most vehicles
     outside; the map passes it over, and names the best like for like."""

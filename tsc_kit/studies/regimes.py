@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import os
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -177,6 +178,14 @@ def regime_map(rows: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
+def cell_text(row) -> str:
+    """The text of one cell of the regime map, wrapped to lines that fit its width."""
+    lines = [f"{label(row.best)}{'*' if row.separated else ''}", f"{row['mean']:.1f}", f"next: {label(row.runner_up)}"]
+    if row.passed_over:
+        lines += [f"{len(row.passed_over.split(', '))} passed over", "(more outside)"]
+    return "\n".join(textwrap.fill(line, 22) for line in lines)
+
+
 def plot_regime_map(table: pd.DataFrame):
     """The regime map: per metric a row of demand levels naming the best method, in its colour;
     ``*`` where its interval against the runner-up excludes 0."""
@@ -193,10 +202,7 @@ def plot_regime_map(table: pd.DataFrame):
                 row = row.iloc[0]
                 ax.add_patch(Rectangle((j, i), 1, 1, facecolor=style(row.best).get("color", "#cccccc"), alpha=0.55,
                                        edgecolor="white", lw=2))
-                mark = "*" if row.separated else ""
-                over = f"\n{len(row.passed_over.split(', '))} passed over (more outside)" if row.passed_over else ""
-                ax.text(j + 0.5, i + 0.5, f"{label(row.best)}{mark}\n{row['mean']:.1f}\n(next: {label(row.runner_up)})"
-                        + over, ha="center", va="center", fontsize=6.8)
+                ax.text(j + 0.5, i + 0.5, cell_text(row), ha="center", va="center", fontsize=6.8)
         ax.set(xlim=(0, len(levels)), ylim=(len(traffics), 0), title=title)
         ax.set_xticks(np.arange(len(levels)) + 0.5, [f"demand x{v:g}" for v in levels])
         ax.set_yticks(np.arange(len(traffics)) + 0.5, traffics)
