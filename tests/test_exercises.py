@@ -514,6 +514,22 @@ class TestLessons:
         assert "not below Webster's 17.00 s" in capsys.readouterr().out
         assert ch.phrase_digest(phrase) == mine.payload["phrase_digest"]
 
+    def test_lesson10_beat_webster_refuses_other_demands_or_a_shorter_episode(self, capsys, monkeypatch):
+        from tsc_kit import challenge as ch
+
+        phrase = "practice round"
+        for fast, round_ in (("", (ch.N_SEEDS, 1000)), ("1", ch.FAST_ROUND)):  # a class's round; fast mode's (CI)
+            monkeypatch.setenv("TSC_KIT_FAST", fast)
+            assert ch.round_settings("intersection") == round_
+            says(capsys, ex.lesson10_beat_webster(challenge_result("ada", "submission", 14.0, phrase), phrase), True)
+            wrong = (({"n_seeds": 1}, f"seeds={round_[0]}"), ({"episode_s": 100}, f"episode_s={round_[1]}"),
+                     ({"seeds_phrase": "another phrase"}, "other demands"))  # one demand, a short episode, others
+            for settings, fix in wrong:
+                ex.lesson10_beat_webster(challenge_result("ada", "submission", 14.0, phrase, **settings), phrase)
+                out = capsys.readouterr().out
+                assert out.startswith("not yet") and fix in out, out
+            assert ch.off_round(challenge_result("ada", "submission", 14.0, phrase).payload, phrase) is None
+
     def test_lesson10_beat_every_bar(self, capsys):
         table = pd.DataFrame({"name": ["ada", "max", "carla"], "bars beaten": [3, 2, 0], "bars": [3, 3, 3]})
         says(capsys, ex.lesson10_beat_every_bar(["ada"], table), True)
@@ -524,13 +540,19 @@ class TestLessons:
         says(capsys, ex.lesson10_beat_every_bar([], nobody), True)
 
 
-def challenge_result(name, method, delay_s, phrase, kind="controller"):
-    """A ChallengeResult as score() returns it, without SUMO: the submission's delay beside Webster's 17 s."""
+def challenge_result(name, method, delay_s, phrase, kind="controller", n_seeds=None, episode_s=None,
+                     seeds_phrase=None):
+    """A ChallengeResult as score() returns it, without SUMO: the submission's delay beside Webster's 17 s,
+    scored on the round's settings (or on `n_seeds` demands of `episode_s`, the seeds of `seeds_phrase`)."""
     from tsc_kit import challenge as ch
 
+    round_seeds, round_s = ch.round_settings("intersection")
+    n_seeds, episode_s = n_seeds or round_seeds, episode_s or round_s
+    seeds = ch.secret_seeds(seeds_phrase or phrase, "intersection", n_seeds)
     rows = pd.DataFrame([{"name": name, "method": method, "kind": kind, "delay_s": delay_s, "backlog": 0.0,
                           "throughput": 160, "episode": 0},
                          {"name": "Fixed time (Webster)", "method": "fixed-time", "kind": "bar", "delay_s": 17.0,
                           "backlog": 0.0, "throughput": 160, "episode": 0}])
-    payload = {"phrase_digest": ch.phrase_digest(phrase), "kind": kind, "scenario": "intersection"}
+    payload = {"phrase_digest": ch.phrase_digest(phrase), "kind": kind, "scenario": "intersection",
+               "seeds_digest": ch.seeds_digest(seeds), "settings": {"episode_s": episode_s, "n_seeds": n_seeds}}
     return ch.ChallengeResult(name, "intersection", rows, ch.summarize(rows), payload=payload)

@@ -38,11 +38,13 @@ from ..rewards import REWARDS, get_reward, reward_key
 from ..sim.paths import _installed_or_repository
 from ..sim.simulation import TRAIN_SEEDS_BELOW
 from ..state import Snapshot
+from .fast import pick
 
 FORMAT = "tsc_kit challenge submission v1"
 SECRET_SEEDS_FROM = 3 * TRAIN_SEEDS_BELOW  # 3,000,000: above training (< 1e6), evaluation (1e6..), validation (2e6..)
 SECRET_SEEDS_SPAN = 1_000_000_000  # seeds in [3e6, 1.003e9): SUMO takes seeds below 2**31
 N_SEEDS = 5  # demands per score
+FAST_ROUND = (2, 300)  # fast mode's round (TSC_KIT_FAST=1, CI): demands per score, episode length (s)
 TRAIN_STEPS = 4_000  # a reward's fixed budget: decisions of training (20 episodes of the intersection's 1000 s)
 METRICS_KEPT = ("delay_s", "backlog", "throughput", "waiting_time_s", "travel_time_s", "co2_g")
 STUDENT_COLOUR = "#2ca02c"  # every submission's bar
@@ -110,6 +112,28 @@ def check_phrase(phrase) -> str:
                          "phrase='blue tram at noon'; on the command line --phrase or TSC_KIT_PHRASE): it "
                          f"chooses the demands, so nobody can tune to them. Got {phrase!r}.")
     return phrase
+
+
+def round_settings(scenario: str) -> tuple[int, int]:
+    """(demands per score, episode length in s) of a round on `scenario`: N_SEEDS and the scenario's own
+    episode; in fast mode :data:`FAST_ROUND`. What lesson 10 scores with, and what its check asks for."""
+    return pick(fast=FAST_ROUND, full=(N_SEEDS, int(check_scenario(scenario).keywords["episode_s"])))
+
+
+def off_round(payload: dict, phrase: str) -> str | None:
+    """None if a submission (a result's ``payload``) was scored on the round's demands and episode length
+    (:func:`round_settings`, the seeds of `phrase`), else what differs and how to score it again."""
+    scenario, settings = payload["scenario"], payload.get("settings", {})
+    n_seeds, episode_s = round_settings(scenario)
+    if settings.get("n_seeds") != n_seeds:
+        return (f"scored on {settings.get('n_seeds')} demand(s), the round's are {n_seeds}: score it again "
+                f"with seeds={n_seeds} (the lesson's SEEDS)")
+    if settings.get("episode_s") != episode_s:
+        return (f"scored on episodes of {settings.get('episode_s')} s, the round's are {episode_s} s: score it "
+                f"again with episode_s={episode_s} (the lesson's EPISODE_S)")
+    if payload.get("seeds_digest") != seeds_digest(secret_seeds(phrase, scenario, n_seeds)):
+        return "scored on other demands than the phrase's: score it again with the lesson's PHRASE"
+    return None
 
 
 def sha256(text: str) -> str:

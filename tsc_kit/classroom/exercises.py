@@ -792,7 +792,8 @@ def lesson09_same_footing(map_name, method, same_footing_s, ahead, table) -> boo
 @_check
 def lesson10_beat_webster(result, phrase: str) -> bool:
     """10.1: a controller of your own (a function of the Snapshot), scored on the intersection with the lesson's
-    phrase, below Webster's delay on the same secret demands."""
+    phrase on the round's demands and episode length (:func:`tsc_kit.challenge.round_settings`), below Webster's
+    delay on the same secret demands."""
     from . import challenge
 
     if not isinstance(result, challenge.ChallengeResult):
@@ -802,6 +803,9 @@ def lesson10_beat_webster(result, phrase: str) -> bool:
         return report(False, "", "result was scored with another phrase: score it with the lesson's PHRASE")
     if result.scenario != "intersection":
         return report(False, "", f"result is on {result.scenario!r}: score it on 'intersection'")
+    problem = challenge.off_round(result.payload, phrase)  # a score on one demand or a short episode does not count
+    if problem:
+        return report(False, "", f"result was {problem}")
     method = result.table.loc[result.name, "method"]
     if result.payload.get("kind") != "controller" or method in CONTROLLERS:
         what = f"the kit's {method!r}" if method in CONTROLLERS else f"a {result.payload.get('kind')}"
