@@ -396,9 +396,23 @@ class TestLessons:
         ex.lesson09_co2_per_trip(round(due, 2), mine)
         assert (out := capsys.readouterr().out).startswith("not yet") and "throughput only" in out
         ex.lesson09_co2_per_trip(96.7, mine)  # nearer the slip than the answer, both within rounding
-        assert (out := capsys.readouterr().out).startswith("not yet") and "two decimals" in out
+        assert (out := capsys.readouterr().out).startswith("not yet") and "nearer 96.702" in out, out
+        assert "give 2 decimals" in out, out
         says(capsys, ex.lesson09_co2_per_trip(96.76, mine), True)
         says(capsys, ex.lesson09_co2_per_trip(96.8, mine), True)  # rounded, nearer the answer
+
+    def test_lesson09_co2_per_trip_shows_the_slip_apart_from_the_figure_given(self, capsys):
+        """Answer 115.2149 and a slip 115.2093 (a backlog in the divisor) both read 115.21: the hint shows the slip
+        with the decimals that tell it from the figure given, and asks for as many as tell the answer from it."""
+        mine = pd.DataFrame({"co2_g": [115_214.9], "throughput": [1000], "backlog": [115_214.9 / 115.2093 - 1000]})
+        for given, shown, ask in ((115.21, "115.209", 3), (115.2, "115.209", 3)):
+            ex.lesson09_co2_per_trip(given, mine)
+            out = capsys.readouterr().out
+            assert out.startswith("not yet") and f"your {given} is nearer {shown} " in out, out
+            assert f"give {ask} decimals" in out, out
+        says(capsys, ex.lesson09_co2_per_trip(115.215, mine), True)  # three decimals: the answer
+        ex.lesson09_co2_per_trip(115.2093, mine)  # the slip itself, to the digit: no rounding hint
+        assert "throughput only" in (out := capsys.readouterr().out) and "decimals" not in out, out
 
     def test_lesson09_co2_per_trip_hints_fit_on_one_line(self, capsys):
         mine = pd.DataFrame({"co2_g": [300_000.0, 310_000.0, 320_000.0], "throughput": [1500, 1510, 1490],

@@ -86,6 +86,25 @@ def _number(value, name: str, *, low: float | None = None, high: float | None = 
     return None
 
 
+def _rounding_hint(answer: float, slips, slip: float, given: float) -> str:
+    """For a figure within rounding of both the answer and the `slip` (one of `slips`), nearer the slip: the
+    decimals that tell the answer from every slip (rounded, it is nearer the answer and reads otherwise than each),
+    and the slip shown with at least as many, enough to read otherwise than `given`. Empty if `given` has those
+    decimals already: then it is a slip, not a rounding."""
+    typed = repr(float(given))
+    places = len(typed.partition(".")[2]) if "e" not in typed else 9  # the decimals the student gave
+
+    def apart(d: int) -> bool:  # rounded to d decimals, the answer is nearer itself than each slip, and reads otherwise
+        r = round(answer, d)
+        return all(abs(r - answer) < abs(r - v) and round(v, d) != r for v in slips)
+
+    ask = next((d for d in range(2, 10) if apart(d)), 9)
+    shown = next((d for d in range(max(ask, places), 10) if round(slip, d) != float(given)), None)
+    if places >= ask or shown is None:
+        return ""
+    return f" (your {typed} is nearer {slip:.{shown}f} than the answer; give {ask} decimals)"
+
+
 def _choice(value, choices, name: str) -> tuple[str | None, str | None]:
     """(the choice `value` names, in any case, None) or (None, the problem listing the choices)."""
     if isinstance(value, str):
@@ -679,8 +698,8 @@ def lesson09_co2_per_trip(co2_per_trip, result) -> bool:
                             "entered beside it", "")
     if nearest is not None and off(wrong[nearest]) <= 0.005:
         close_call = off(expected) <= 0.005  # both within rounding: the digits decide
-        return report(False, "", nearest + (f" (your {given:g} is nearer {wrong[nearest]:.2f} than the answer; give "
-                                             "two decimals)" if close_call else ""))
+        return report(False, "", nearest + (_rounding_hint(expected, wrong.values(), wrong[nearest], given)
+                                             if close_call else ""))
     return report(False, "", "CO2 per completed trip = co2_g / throughput, in grams, episode by episode")
 
 
