@@ -396,9 +396,23 @@ class TestLessons:
         ex.lesson09_co2_per_trip(round(due, 2), mine)
         assert (out := capsys.readouterr().out).startswith("not yet") and "throughput only" in out
         ex.lesson09_co2_per_trip(96.7, mine)  # nearer the slip than the answer, both within rounding
-        assert (out := capsys.readouterr().out).startswith("not yet") and "two decimals" in out
+        assert (out := capsys.readouterr().out).startswith("not yet") and "nearer 96.702" in out, out
+        assert "give 2 decimals" in out, out
         says(capsys, ex.lesson09_co2_per_trip(96.76, mine), True)
         says(capsys, ex.lesson09_co2_per_trip(96.8, mine), True)  # rounded, nearer the answer
+
+    def test_lesson09_co2_per_trip_shows_the_slip_apart_from_the_figure_given(self, capsys):
+        """Answer 115.2149 and a slip 115.2093 (a backlog in the divisor) both read 115.21: the hint shows the slip
+        with the decimals that tell it from the figure given, and asks for as many as tell the answer from it."""
+        mine = pd.DataFrame({"co2_g": [115_214.9], "throughput": [1000], "backlog": [115_214.9 / 115.2093 - 1000]})
+        for given, shown, ask in ((115.21, "115.209", 3), (115.2, "115.209", 3)):
+            ex.lesson09_co2_per_trip(given, mine)
+            out = capsys.readouterr().out
+            assert out.startswith("not yet") and f"your {given} is nearer {shown} " in out, out
+            assert f"give {ask} decimals" in out, out
+        says(capsys, ex.lesson09_co2_per_trip(115.215, mine), True)  # three decimals: the answer
+        ex.lesson09_co2_per_trip(115.2093, mine)  # the slip itself, to the digit: no rounding hint
+        assert "throughput only" in (out := capsys.readouterr().out) and "decimals" not in out, out
 
     def test_lesson09_co2_per_trip_hints_fit_on_one_line(self, capsys):
         mine = pd.DataFrame({"co2_g": [300_000.0, 310_000.0, 320_000.0], "throughput": [1500, 1510, 1490],
@@ -514,6 +528,22 @@ class TestLessons:
         assert "not below Webster's 17.00 s" in capsys.readouterr().out
         assert ch.phrase_digest(phrase) == mine.payload["phrase_digest"]
 
+    def test_lesson10_beat_webster_refuses_other_demands_or_a_shorter_episode(self, capsys, monkeypatch):
+        from tsc_kit import challenge as ch
+
+        phrase = "practice round"
+        for fast, round_ in (("", (ch.N_SEEDS, 1000)), ("1", ch.FAST_ROUND)):  # a class's round; fast mode's (CI)
+            monkeypatch.setenv("TSC_KIT_FAST", fast)
+            assert ch.round_settings("intersection") == round_
+            says(capsys, ex.lesson10_beat_webster(challenge_result("ada", "submission", 14.0, phrase), phrase), True)
+            wrong = (({"n_seeds": 1}, f"seeds={round_[0]}"), ({"episode_s": 100}, f"episode_s={round_[1]}"),
+                     ({"seeds_phrase": "another phrase"}, "other demands"))  # one demand, a short episode, others
+            for settings, fix in wrong:
+                ex.lesson10_beat_webster(challenge_result("ada", "submission", 14.0, phrase, **settings), phrase)
+                out = capsys.readouterr().out
+                assert out.startswith("not yet") and fix in out, out
+            assert ch.off_round(challenge_result("ada", "submission", 14.0, phrase).payload, phrase) is None
+
     def test_lesson10_beat_every_bar(self, capsys):
         table = pd.DataFrame({"name": ["ada", "max", "carla"], "bars beaten": [3, 2, 0], "bars": [3, 3, 3]})
         says(capsys, ex.lesson10_beat_every_bar(["ada"], table), True)
@@ -524,13 +554,19 @@ class TestLessons:
         says(capsys, ex.lesson10_beat_every_bar([], nobody), True)
 
 
-def challenge_result(name, method, delay_s, phrase, kind="controller"):
-    """A ChallengeResult as score() returns it, without SUMO: the submission's delay beside Webster's 17 s."""
+def challenge_result(name, method, delay_s, phrase, kind="controller", n_seeds=None, episode_s=None,
+                     seeds_phrase=None):
+    """A ChallengeResult as score() returns it, without SUMO: the submission's delay beside Webster's 17 s,
+    scored on the round's settings (or on `n_seeds` demands of `episode_s`, the seeds of `seeds_phrase`)."""
     from tsc_kit import challenge as ch
 
+    round_seeds, round_s = ch.round_settings("intersection")
+    n_seeds, episode_s = n_seeds or round_seeds, episode_s or round_s
+    seeds = ch.secret_seeds(seeds_phrase or phrase, "intersection", n_seeds)
     rows = pd.DataFrame([{"name": name, "method": method, "kind": kind, "delay_s": delay_s, "backlog": 0.0,
                           "throughput": 160, "episode": 0},
                          {"name": "Fixed time (Webster)", "method": "fixed-time", "kind": "bar", "delay_s": 17.0,
                           "backlog": 0.0, "throughput": 160, "episode": 0}])
-    payload = {"phrase_digest": ch.phrase_digest(phrase), "kind": kind, "scenario": "intersection"}
+    payload = {"phrase_digest": ch.phrase_digest(phrase), "kind": kind, "scenario": "intersection",
+               "seeds_digest": ch.seeds_digest(seeds), "settings": {"episode_s": episode_s, "n_seeds": n_seeds}}
     return ch.ChallengeResult(name, "intersection", rows, ch.summarize(rows), payload=payload)
