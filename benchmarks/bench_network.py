@@ -3,17 +3,18 @@
     python benchmarks/bench_network.py [--repeats 5] [--rows intersection arterial3 grid2x2 netgrid4x4 grid4x4 ...]
 
 For each scenario, the median wall time of a 1000 s episode, SUMO's start included, of (a) plain libsumo
-stepping of the same files with SUMO's static signal programs and nothing read, (a') the floor: plain
-libsumo replaying the kit's episode's signals with only the reads its exact metrics need (bench_env.py), (b) the kit's env with
-random actions and every metric on (the single env on the kit's intersection, the network env elsewhere),
-and (c) sumo-rl's multi-agent env (``SumoEnvironment(single_agent=False)``: same files, same decision
-step, yellow, minimum and maximum green) with random actions, if sumo-rl is installed. The rows: the kit's
-intersection, the shipped arterial3 (3 signals) and grid2x2 (4), a 16-signal 4x4 grid that SUMO's
-netgenerate builds at run time (300 m blocks, few vehicles), RESCO's grid4x4 (16 signals, its settings:
-a decision every 10 s, 3 s yellow) and at 5 s decisions, and RESCO's ingolstadt21 (21 signals). The floor reads
-every edge and incoming lane each second; on a big net the kit reads only the occupied ones, and can be below it. Targets: the single env within 1.3x of (a); the network env on
-grid4x4 at or below sumo-rl and within 2x of (a). The variants are interleaved, so they see the same
-machine load; the machine is shared and noisy: compare the ratios, not the seconds.
+stepping of the same files with SUMO's static signal programs and nothing read, (a') the floor: plain libsumo
+replaying the kit's episode's signals with only the reads its exact metrics need (bench_env.py), (b) the kit's
+env with random actions and every metric on (the single env on the kit's intersection, the network env
+elsewhere), and (c) sumo-rl's multi-agent env (``SumoEnvironment(single_agent=False)``: same files, same
+decision step, yellow, minimum and maximum green) with random actions, if sumo-rl is installed. The rows: the
+kit's intersection, the shipped arterial3 (3 signals) and grid2x2 (4), a 16-signal 4x4 grid that SUMO's
+netgenerate builds at run time (300 m blocks, few vehicles), RESCO's grid4x4 (16 signals, its settings: a
+decision every 10 s, 3 s yellow) and at 5 s decisions, and RESCO's ingolstadt21 (21 signals). The floor reads
+every edge and incoming lane each second; on a big net the kit reads only the occupied ones, and can be below
+it. Targets: the single env within 1.3x of (a); the network env on grid4x4 at or below sumo-rl and within 2x
+of (a). The variants are interleaved, so they see the same machine load; the machine is shared and noisy:
+compare the ratios, not the seconds.
 """
 
 from __future__ import annotations
@@ -91,7 +92,8 @@ def main() -> None:
         for row in args.rows:
             r = run_row(row, args.repeats, Path(folder), peer)
             kit, rl, plain, floor = r["kit"], r["sumo-rl"], r["plain"], r["floor"]
-            print(f"{r['name']:55s} {plain:6.2f}s {floor:6.2f}s ({floor / plain:4.2f}x) {kit:6.2f}s ({kit / plain:4.2f}x) "
+            print(f"{r['name']:55s} {plain:6.2f}s {floor:6.2f}s ({floor / plain:4.2f}x) "
+                  f"{kit:6.2f}s ({kit / plain:4.2f}x) "
                   f"{rl:6.2f}s ({rl / plain:4.2f}x) {kit / rl:7.2f}x", flush=True)
     print("targets: intersection <= 1.3x plain; RESCO grid4x4 <= sumo-rl and <= 2x plain")
 

@@ -4,14 +4,14 @@
 
 Measures (peer) stable-baselines3's DQN with Table I's settings learning on the kit's env and on sumo-rl's
 SumoEnvironment over the same intersection, the same net and route file (sumo-rl's own observation and
-reward), steps per second side by side, interleaved, the median of --repeats; (0) training steps per second of DQN (Table I), PPO and A2C (tsc_kit.ALGO_DEFAULTS) on the
-same 1000 s episodes, one after another in this process, (1) Table I training steps per second,
-one run alone and `--jobs` runs
-at once (one torch thread each, as the grid runs them), (2) the time of an evaluation episode,
-(3) the `smoke` preset end to end (measured). The `class` and `paper` presets are *estimated* from
-these measurements (each DQN task = its steps at the parallel speed + its evaluation episodes,
-tasks scheduled longest first on `--jobs` processes), unless `--run` names them: then they run
-for real, into a temporary folder. The machine is shared: other work slows every figure.
+reward), steps per second side by side, interleaved, the median of --repeats; (0) training steps per second of
+DQN (Table I), PPO and A2C (tsc_kit.ALGO_DEFAULTS) on the same 1000 s episodes, one after another in this
+process, (1) Table I training steps per second, one run alone and `--jobs` runs at once (one torch thread
+each, as the grid runs them), (2) the time of an evaluation episode, (3) the `smoke` preset end to end
+(measured). The `class` and `paper` presets are *estimated* from these measurements (each DQN task = its steps
+at the parallel speed + its evaluation episodes, tasks scheduled longest first on `--jobs` processes), unless
+`--run` names them: then they run for real, into a temporary folder. The machine is shared: other work slows
+every figure.
 """
 
 from __future__ import annotations

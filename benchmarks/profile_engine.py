@@ -2,12 +2,12 @@
 
     python benchmarks/profile_engine.py [--scenario grid4x4] [--episode-s 1000]
 
-Runs one episode of random actions under cProfile (``intersection``: the kit's single env; a shipped
-network or a RESCO map: the network env), with SUMO in this process (``isolated=False``: the profiler sees
-one process; the default env does the same work in a worker process), and adds up the time inside libsumo's functions by what they
-read: ``simulation_step`` (SUMO's own step), ``lane_*``, ``edge_*``, ``vehicle_*``, the other libsumo
-calls, and everything else (the kit's Python and numpy). cProfile slows Python more than C, so the
-Python share comes out larger than in a plain run; compare profiles with each other, not with the
+Runs one episode of random actions under cProfile (``intersection``: the kit's single env; a shipped network
+or a RESCO map: the network env), with SUMO in this process (``isolated=False``: the profiler sees one
+process; the default env does the same work in a worker process), and adds up the time inside libsumo's
+functions by what they read: ``simulation_step`` (SUMO's own step), ``lane_*``, ``edge_*``, ``vehicle_*``, the
+other libsumo calls, and everything else (the kit's Python and numpy). cProfile slows Python more than C, so
+the Python share comes out larger than in a plain run; compare profiles with each other, not with the
 benchmarks. A libsumo call made from inside C (``sum(map(f, ...))``) is counted with its caller.
 """
 

@@ -95,7 +95,8 @@ def test_vehicles_of_a_route_file_carry_their_vtype_mass():
 
     masses = {(t, m) for s in env.snapshots for t, m in zip(s.veh_type, s.mass)}
     assert {t for t, _ in masses} == {"commuter", "delivery", "citybus"}
-    sumo_mass = env.in_simulation(lambda types: {t: libsumo.vehicletype.getMass(t) for t in types}, {t for t, _ in masses})
+    sumo_mass = env.in_simulation(lambda types: {t: libsumo.vehicletype.getMass(t) for t in types},
+                                  {t for t, _ in masses})
     assert all(m == sumo_mass[t] for t, m in masses)  # SUMO's default for the vClass
     assert dict(masses)["citybus"] > dict(masses)["delivery"] > dict(masses)["commuter"] == 1500
     env.close()

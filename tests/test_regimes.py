@@ -96,7 +96,7 @@ def test_the_regime_map_names_no_winner_that_kept_more_vehicles_out():
     backlog = report.usable(rows).groupby(["demand_scale", "method"])["backlog"].mean()
     cell = table.loc[(1.6, "co2_per_trip_g")]
     assert "ppo-co2" in cell["passed_over"].split(", ") and cell["best"] != "ppo-co2"
-    for (level, metric), r in table.iterrows():
+    for (level, _), r in table.iterrows():
         if r["passed_over"]:
             assert all(backlog[level, m] > backlog[level, r["best"]] for m in r["passed_over"].split(", "))
     ranked = pd.DataFrame({"method": ["a", "b", "c"]})

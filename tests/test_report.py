@@ -23,7 +23,8 @@ STUDIES = {  # every shipped study folder, written by the engine
     "resco_recipe": ROOT / "results" / "resco_recipe",
 }
 SHIPPED = {k: v for k, v in STUDIES.items() if (v / "agents.csv").is_file()}
-LARGE = ("paper", "regimes", "resco", "resco_recipe")  # seconds of intervals and bootstraps each: CI regenerates them, the inner loop not
+# seconds of intervals and bootstraps each: CI regenerates them, the inner loop not
+LARGE = ("paper", "regimes", "resco", "resco_recipe")
 INNER_LOOP = ("collapse", "arterial3")  # a crossing, a network: the regenerated reports of the inner loop
 
 

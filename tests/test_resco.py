@@ -146,7 +146,8 @@ def test_a_shipped_controller_row_is_regenerated_exactly():
     """cologne1's Max Pressure on seed 1000001, the hour that did not repeat before episodes ran in clean
     processes (it locks up), regenerates whatever ran before it in this process."""
     rows = pd.read_csv(SHIPPED_RESCO / "resco.csv")
-    row = rows[(rows["net"] == "cologne1") & (rows["method"] == "max-pressure") & (rows["eval_seed"] == 1000001)].iloc[0]
+    row = rows[(rows["net"] == "cologne1") & (rows["method"] == "max-pressure")
+               & (rows["eval_seed"] == 1000001)].iloc[0]
     seeds = [int(row["eval_seed"])]
     again = tsc_kit.evaluate("max-pressure", seeds=seeds, **tsc_kit.resco_scenario("cologne1")).rows.iloc[0]
     for metric in ("delay_s", "throughput", "co2_g", "waiting_time_s"):

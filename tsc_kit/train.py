@@ -105,8 +105,9 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
     :func:`tsc_kit.make_env` (with ``net=``, :func:`tsc_kit.make_network_env`) for training and evaluation.
     Checkpoints every `checkpoint_every` training episodes make the learning curve (on `curve_seeds`) and
     the model (the best `validation_metric` on `validation_seeds`; ``()``: the final weights), see
-    :mod:`tsc_kit.checkpoints`; `checkpoint_dir` keeps a ``.zip`` of each. The same seed gives the same weights on this machine, in any
-    process (``tests/test_repeat.py``); another CPU or torch build may round differently.
+    :mod:`tsc_kit.checkpoints`; `checkpoint_dir` keeps a ``.zip`` of each. The same seed gives the same
+    weights on this machine, in any process (``tests/test_repeat.py``); another CPU or torch build may round
+    differently.
     """
     algo = str(algo).lower()
     if algo == "idqn":

@@ -3,7 +3,8 @@
     python results/migrations/extract_resco_curves.py PATH/TO/RESCO/resco_benchmark/utils/avg_timeLoss.py
 
 The file is RESCO's (github.com/Pi-Star-Lab/RESCO, commit fc65e91): per method and map, the average delay of
-each training episode (the mean over its trials) and its spread; the methods of KEPT are kept. It is read as data, never executed.
+each training episode (the mean over its trials) and its spread; the methods of KEPT are kept. It is read as
+data, never executed.
 """
 
 from __future__ import annotations

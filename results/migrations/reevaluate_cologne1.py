@@ -103,7 +103,8 @@ def main() -> int:
     for i, agent in agents[agents["net"] == net].iterrows():
         mine = rows[(rows["method"] == agent["method"]) & (rows["train_seed"] == agent["train_seed"])]
         constants = checks[checks["method"].str.startswith("constant-")]
-        self_ = checks[(checks["method"] == f"untrained {agent['method']}") & (checks["train_seed"] == agent["train_seed"])]
+        self_ = checks[(checks["method"] == f"untrained {agent['method']}")
+                       & (checks["train_seed"] == agent["train_seed"])]
         ok, why = learned(mine, constants, self_)
         agents.loc[i, ["learned", "why_not"]] = [ok, why or None]
         rows.loc[mine.index, "learned"] = ok

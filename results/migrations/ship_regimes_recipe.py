@@ -6,7 +6,8 @@ The campaign (``python -m tsc_kit sweep --preset recipe --out campaign/regimes_r
 by cell across sessions. This writes the study's results from the cells it holds (its report marked
 "Incomplete" while cells are missing), copies them without the cells into ``results/regimes_recipe``, and
 writes there ``settings.csv`` and ``README.md``: the recipe against Table I, per method and demand level
-(``tsc_kit.studies.regimes.write_settings``), and the findings of ``results/README.md``. Nothing is retrained or re-evaluated.
+(``tsc_kit.studies.regimes.write_settings``), and the findings of ``results/README.md``. Nothing is retrained
+or re-evaluated.
 """
 
 from __future__ import annotations

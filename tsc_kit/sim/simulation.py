@@ -22,7 +22,7 @@ import numpy as np
 from ..options import SimOptions, checked_begin_s
 from ..rewards import get_reward, reward_key
 from ..state import Snapshot, observe
-from . import sumo
+from . import sumo, worker
 from .demand import DEMAND_RANGES, resolve_mix, write_demand
 from .junction import Junction
 from .metrics import EpisodeRecorder
@@ -30,7 +30,6 @@ from .programs import actuated_program
 from .routes import check_route_files, read_sumocfg
 from .run import SumoRun
 from .scenario import read_net
-from . import worker
 from .worker import SimulationProcess
 
 TRAIN_SEEDS_BELOW = 1_000_000  # reset() without a seed draws its demand seed from [0, this)

@@ -47,7 +47,8 @@ CONTROLS = ("static", "fixed-time", "max-pressure", "actuated")  # the classical
 OWN_PROGRAM = "static"  # the net's own fixed program (RESCO's Fixed)
 RESCO_METHOD = {"static": "FIXED", "max-pressure": "MAXPRESSURE"}  # a controller's counterpart; a learner's: IDQN
 KEPT = ("IDQN", "FIXED", "MAXPRESSURE", "MAXWAVE")  # RESCO's methods in CURVES (its file has IPPO, FMA2C, ... too)
-COLUMNS = ["map", "method", "settings", "resco_best_s", "resco_last10_s", "kit_best_training_s", "kit_last10_training_s",
+COLUMNS = ["map", "method", "settings", "resco_best_s", "resco_last10_s", "kit_best_training_s",
+           "kit_last10_training_s",
            "kit_heldout_mean_s", "kit_heldout_median_s", "lockups", "train_seeds", "episodes", "learned",
            "beat_own_program", "beat_best_controller"]
 
@@ -212,7 +213,7 @@ def sentences(table: pd.DataFrame, label=str) -> list[str]:
     wins = lambda rows, column: rows[column].str.extract(r"^(\d+) of ")[0].astype(float)  # noqa: E731 ("k of n")
     lines = []
     for settings, rows in agents.groupby("settings", sort=False):
-        count = lambda column: int(wins(rows, column).sum())  # noqa: E731
+        count = lambda column, rows=rows: int(wins(rows, column).sum())  # noqa: E731
         unchecked = int(rows.loc[rows["learned"] == "not checked", "train_seeds"].sum())
         lines.append(f"{SETTINGS_NAMES.get(settings, settings)}: of {int(rows['train_seeds'].sum())} trained agents, "
                      f"{count('learned')} learned (beat a constant action and their untrained selves"

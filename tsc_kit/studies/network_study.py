@@ -57,7 +57,8 @@ def network_study(net: str = "arterial3", total_timesteps: int = 30_000, train_s
                                                        *((("settings", "resco"),) if algo == "dqn" else ()))}
     return Study("network", scenarios, (*agents, *controllers),
                  train_seeds=tuple(train_seeds), eval_seeds=EVAL_SEEDS[:n_eval], total_timesteps=total_timesteps,
-                 per_intersection=True, pairs=tuple(pairs), pair_metrics=("waiting_time_s", "delay_s", "co2_per_trip_g"),
+                 per_intersection=True, pairs=tuple(pairs),
+                 pair_metrics=("waiting_time_s", "delay_s", "co2_per_trip_g"),
                  purpose=f"controllers and shared {algo.upper()} agents on {net}"
                  + (", RESCO's recipe (its state and DQN settings, checkpoints chosen on validation demands)"
                     if recipe else ""), labels=tuple(names.items()), **extra)

@@ -58,8 +58,8 @@ def regime_study(name: str, levels, train_seeds, n_eval: int, steps: int, episod
 
 def recipe_study(levels=(1.6, 1.3, 1.0), train_seeds=range(5), n_eval: int = 10, steps: int = 20_000) -> Study:
     """The regime study with RESCO's recipe where it applies (the recipe of the RESCO campaign,
-    ``resco_study("recipe")`` of :mod:`tsc_kit.studies.resco`): RESCO's state (``observation="resco"``), its DQN settings
-    (:data:`tsc_kit.settings.RESCO_DQN`) for the DQN methods, and for every agent the checkpoint chosen on
+    ``resco_study("recipe")`` of :mod:`tsc_kit.studies.resco`): RESCO's state (``observation="resco"``), its
+    DQN settings (:data:`tsc_kit.settings.RESCO_DQN`) for the DQN methods, and for every agent the checkpoint chosen on
     validation demands every 5 episodes. PPO keeps its own settings. The kit's rewards are not on RESCO's
     scale (its ``wait_norm`` is divided by 224 and clipped), so every agent trains on the normalized reward, as
     in the first regime study. 20,000 decisions of 5 s are 100 episodes of 1,000 s: RESCO's budget. The
@@ -297,11 +297,12 @@ def write_settings(recipe: str | Path, table_i: str | Path = SHIPPED_REGIMES) ->
     for r in table.to_dict("records"):
         gap = "-" if pd.isna(r["difference"]) else (f"{r['difference']:+.1f} [{r['low']:+.1f}, {r['high']:+.1f}]"
                                                     + (" separated" if r["separated"] else ""))
-        both = lambda what: f"{r['table-i_' + what]} / {r['recipe_' + what]}"  # noqa: E731
+        both = lambda what, r=r: f"{r['table-i_' + what]} / {r['recipe_' + what]}"  # noqa: E731
         lines.append(f"| x{r['demand_scale']:g} | {label(r['method'])} | {shown(r['table-i_mean'])} | "
                      f"{shown(r['recipe_mean'])} | {gap} | {both('learned')} | {both('beat_fixed-time')} | "
                      f"{both('beat_actuated')} |")
-    lines += ["", "Learned, beat Webster, beat actuated: Table I / the recipe, every agent counted, on the same demands "
+    lines += ["", "Learned, beat Webster, beat actuated: Table I / the recipe, every agent counted, on the same "
+              "demands "
               "(the mean delay over the 10 demands). Delay: the mean over the agents that learned. The study's own "
               "report, every table and paired comparison: `report.md`.", ""]
     (recipe / "README.md").write_text("\n".join(lines))

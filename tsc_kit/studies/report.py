@@ -230,7 +230,7 @@ def report_lines(out: str | Path) -> list[str]:
             change = group["curve_last_change"].median()
             here = rows[(rows["net"] == net) & (rows["traffic"] == traffic) & np.isclose(rows["demand_scale"], level)]
             where, (own, best), metric = scenario_name(net, traffic, level), controllers_of(here), judged_on(here)
-            k_of = lambda c: "-" if c is None else (  # noqa: E731
+            k_of = lambda c, here=here, name=name, metric=metric, group=group: "-" if c is None else (  # noqa: E731
                 f"{int(beats(here, name, c, metric).sum())} of {len(group)} ({study.label(c)})")
             lines.append(f"| {where} | {study.label(name)} | {int(group['learned'].sum())} of {len(group)} | {why} | "
                          f"{'-' if np.isnan(change) else f'{change:+.0%}'} | {k_of(own)} | {k_of(best)} |")
@@ -337,7 +337,7 @@ def findings(out: str | Path, title: str | None = None) -> list[str]:
         lines.append("- Agents that learned: " + "; ".join(
             f"{study.label(m)} {int(r.learned)} of {int(r.agents)}" for m, r in counts.iterrows()) + ".")
         beat = {"own": [0, 0], "best": [0, 0]}  # [agents that beat it, agents judged], over every scenario
-        for keys, here in rows.groupby(list(KEYS), sort=False):
+        for _, here in rows.groupby(list(KEYS), sort=False):
             own, best = controllers_of(here)
             for name in (m for m in dict.fromkeys(here["method"]) if here.loc[here["method"] == m, "train_seed"]
                          .notna().any()):

@@ -121,7 +121,8 @@ def recipe_study(maps=PRESETS["recipe"][0]):
         scenarios.append(Scenario(ROUTE_FILE, 1.0, name, EPISODE_S, options, agents=mine,
                                   train_steps=RECIPE_EPISODES * (EPISODE_S // step) * n))
     pairs = [(f"{k}-momentum", f"{k}-resco-wait") for k in AGENT_KINDS] + \
-        [(f"{k}-resco-wait", "max-pressure") for k in AGENT_KINDS] + [(f"{k}-momentum", "max-pressure") for k in AGENT_KINDS]
+        [(f"{k}-resco-wait", "max-pressure") for k in AGENT_KINDS] + \
+        [(f"{k}-momentum", "max-pressure") for k in AGENT_KINDS]
     return Study("resco", tuple(scenarios), (*CONTROLLERS, *agents), train_seeds=(0, 1, 2),
                  eval_seeds=EVAL_SEEDS[:3], total_timesteps=1, checkpoint_every=5, curve_seeds=VALIDATION_SEEDS,
                  validation_seeds=VALIDATION_SEEDS, train_options=(("settings", "resco"),),
