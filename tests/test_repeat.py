@@ -136,6 +136,20 @@ def test_many_envs_at_once_and_every_process_ends_with_its_env():
     assert sumo.current() is None or sumo.current().owns()
 
 
+@pytest.mark.skipif(not hasattr(os, "sched_setaffinity"), reason="CPU affinity is Linux's")
+def test_the_simulation_process_runs_on_the_cpu_of_its_caller():
+    """Each call hands over on one CPU (tsc_kit.sim.worker: an idle CPU wakes slowly); the episode is the same."""
+    from tsc_kit.sim import worker
+
+    env = tsc_kit.make_env(episode_s=50)
+    env.reset(seed=tsc_kit.EVAL_SEEDS[0])
+    env.step(1)
+    process = env._run
+    assert worker._cpu_now() is not None and process._cpu in os.sched_getaffinity(0)
+    assert os.sched_getaffinity(process._pid) == {process._cpu}  # one CPU: the caller's at its last call
+    env.close()
+
+
 _TRAIN = """
 import sys, torch, tsc_kit
 r = tsc_kit.train_agent("dqn", "momentum", seed=3, total_timesteps=600, checkpoint_every=1, curve_seeds=(),

@@ -7,9 +7,9 @@ episode's :class:`~tsc_kit.sim.run.SumoRun` runs in a process of its own, forked
 process started once (per process that uses the kit) with the kit and libsumo imported and SUMO never
 started, and ``PYTHONHASHSEED=0``. Every fork starts from the same memory, whatever ran before, in
 this process or the zygote's other children. Only decisions and their results cross the pipe (the
-Snapshots, the clocks; the per-second work stays beside SUMO); :class:`SimulationProcess` has
-SumoRun's methods. A child ends with its episode's process (at the next ``reset()`` or ``close()``),
-and exits by itself when this process ends. An interrupt while it works (or a crash inside SUMO) ends
+Snapshots, the clocks' counters; the per-second work stays beside SUMO); :class:`SimulationProcess` has
+SumoRun's methods, and keeps its child on the CPU the caller runs on. A child ends with its episode's
+process (at the next ``reset()`` or ``close()``), and exits by itself when this process ends. An interrupt while it works (or a crash inside SUMO) ends
 the child, never this process: the env then says so, and ``env.resume()`` replays the episode.
 
 The zygote is ``python -c "from tsc_kit.sim.worker import zygote_main; zygote_main(FD)"``, serving
@@ -35,11 +35,30 @@ from . import sumo
 _FAST = {"decide"}  # calls whose messages are plain data: pickle, not cloudpickle (the hot path)
 
 
+def _sched_getcpu():
+    """glibc's sched_getcpu (the CPU this thread runs on), or None where there is none."""
+    try:
+        import ctypes
+
+        return ctypes.CDLL(None).sched_getcpu if hasattr(os, "sched_setaffinity") else None
+    except (OSError, AttributeError):
+        return None
+
+
+_getcpu = _sched_getcpu()
+
+
+def _cpu_now() -> int | None:
+    cpu = -1 if _getcpu is None else int(_getcpu())
+    return cpu if cpu >= 0 else None
+
+
 class SimulationProcess:
     """A :class:`~tsc_kit.sim.run.SumoRun` in a forked clean process; the same methods, through a pipe."""
 
     def __init__(self, run) -> None:
         self._conn, self._pid = _zygote().fork()
+        self._cpu = None  # the CPU the child is kept on (:meth:`_follow`)
         self._call("adopt", run)
 
     def start(self, args, episode_seed):
@@ -80,6 +99,7 @@ class SimulationProcess:
         if self._conn is None:
             raise sumo.SimulationGone("this environment's SUMO process has ended (interrupted, or SUMO failed): "
                                       "call env.resume() to replay the episode to where it was, or env.reset().")
+        self._follow()
         fast = name in _FAST
         try:
             self._conn.send_bytes((b"p" + pickle.dumps((name, args))) if fast else
@@ -94,6 +114,18 @@ class SimulationProcess:
         if not ok:
             raise value
         return value
+
+    def _follow(self) -> None:
+        """Keep the child on the CPU this process runs on: each call and its answer then hand over on one
+        CPU, not by waking another (an idle virtual CPU wakes slowly; benchmarks/bench_isolation.py halves
+        isolation's cost per decision so). Linux only; where it fails, nothing changes."""
+        cpu = _cpu_now()
+        if cpu is not None and cpu != self._cpu:
+            try:
+                os.sched_setaffinity(self._pid, {cpu})
+                self._cpu = cpu
+            except OSError:
+                pass
 
     def _end(self, kill: bool = False) -> None:
         conn, self._conn = self._conn, None
