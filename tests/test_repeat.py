@@ -136,17 +136,32 @@ def test_many_envs_at_once_and_every_process_ends_with_its_env():
     assert sumo.current() is None or sumo.current().owns()
 
 
-@pytest.mark.skipif(not hasattr(os, "sched_setaffinity"), reason="CPU affinity is Linux's")
-def test_the_simulation_process_runs_on_the_cpu_of_its_caller():
-    """Each call hands over on one CPU (tsc_kit.sim.worker: an idle CPU wakes slowly); the episode is the same."""
-    from tsc_kit.sim import worker
+@pytest.mark.skipif(not hasattr(os, "sched_setaffinity") or len(os.sched_getaffinity(0)) < 2,
+                    reason="pinning is Linux's, and needs two CPUs")
+def test_a_cell_and_its_sumo_process_share_one_cpu_and_two_cells_take_two():
+    """tsc_kit.studies.cpus: a decision hands over on one CPU; the episode is the same as unpinned."""
+    from tsc_kit.studies.cpus import one_cpu
 
-    env = tsc_kit.make_env(episode_s=50)
+    before = os.sched_getaffinity(0)
+    holder = subprocess.Popen([sys.executable, "-c", "import time; from tsc_kit.studies.cpus import one_cpu\n"
+                               "with one_cpu() as c:\n    print(c, flush=True); time.sleep(30)"],
+                              stdout=subprocess.PIPE, text=True)
+    try:
+        theirs = int(holder.stdout.readline())
+        with one_cpu() as cpu:
+            assert cpu is not None and cpu != theirs and os.sched_getaffinity(0) == {cpu}
+            env = tsc_kit.make_env(episode_s=100)
+            env.reset(seed=tsc_kit.EVAL_SEEDS[0])
+            env.step(1)
+            assert os.sched_getaffinity(env._run._pid) == {cpu}  # the SUMO process with it
+            pinned = [env.step(k % 2)[1] for k in range(19)]
+            env.close()
+    finally:
+        holder.kill()
+    assert os.sched_getaffinity(0) == before
     env.reset(seed=tsc_kit.EVAL_SEEDS[0])
     env.step(1)
-    process = env._run
-    assert worker._cpu_now() is not None and process._cpu in os.sched_getaffinity(0)
-    assert os.sched_getaffinity(process._pid) == {process._cpu}  # one CPU: the caller's at its last call
+    assert [env.step(k % 2)[1] for k in range(19)] == pinned
     env.close()
 
 

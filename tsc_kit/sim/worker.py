@@ -8,9 +8,10 @@ process started once (per process that uses the kit) with the kit and libsumo im
 started, and ``PYTHONHASHSEED=0``. Every fork starts from the same memory, whatever ran before, in
 this process or the zygote's other children. Only decisions and their results cross the pipe (the
 Snapshots, the clocks' counters; the per-second work stays beside SUMO); :class:`SimulationProcess` has
-SumoRun's methods, and keeps its child on the CPU the caller runs on. A child ends with its episode's
-process (at the next ``reset()`` or ``close()``), and exits by itself when this process ends. An interrupt while it works (or a crash inside SUMO) ends
-the child, never this process: the env then says so, and ``env.resume()`` replays the episode.
+SumoRun's methods; its child runs on the CPUs this process may use (a study cell pins both to one:
+:mod:`tsc_kit.studies.cpus`). A child ends with its episode's process (at the next ``reset()`` or
+``close()``), and exits by itself when this process ends. An interrupt while it works (or a crash inside
+SUMO) ends the child, never this process: the env then says so, and ``env.resume()`` replays the episode.
 
 The zygote is ``python -c "from tsc_kit.sim.worker import zygote_main; zygote_main(FD)"``, serving
 fork requests on socket FD.
@@ -35,30 +36,13 @@ from . import sumo
 _FAST = {"decide"}  # calls whose messages are plain data: pickle, not cloudpickle (the hot path)
 
 
-def _sched_getcpu():
-    """glibc's sched_getcpu (the CPU this thread runs on), or None where there is none."""
-    try:
-        import ctypes
-
-        return ctypes.CDLL(None).sched_getcpu if hasattr(os, "sched_setaffinity") else None
-    except (OSError, AttributeError):
-        return None
-
-
-_getcpu = _sched_getcpu()
-
-
-def _cpu_now() -> int | None:
-    cpu = -1 if _getcpu is None else int(_getcpu())
-    return cpu if cpu >= 0 else None
-
 
 class SimulationProcess:
     """A :class:`~tsc_kit.sim.run.SumoRun` in a forked clean process; the same methods, through a pipe."""
 
     def __init__(self, run) -> None:
         self._conn, self._pid = _zygote().fork()
-        self._cpu = None  # the CPU the child is kept on (:meth:`_follow`)
+        _same_cpus(self._pid)
         self._call("adopt", run)
 
     def start(self, args, episode_seed):
@@ -99,7 +83,6 @@ class SimulationProcess:
         if self._conn is None:
             raise sumo.SimulationGone("this environment's SUMO process has ended (interrupted, or SUMO failed): "
                                       "call env.resume() to replay the episode to where it was, or env.reset().")
-        self._follow()
         fast = name in _FAST
         try:
             self._conn.send_bytes((b"p" + pickle.dumps((name, args))) if fast else
@@ -115,18 +98,6 @@ class SimulationProcess:
             raise value
         return value
 
-    def _follow(self) -> None:
-        """Keep the child on the CPU this process runs on: each call and its answer then hand over on one
-        CPU, not by waking another (an idle virtual CPU wakes slowly; benchmarks/bench_isolation.py halves
-        isolation's cost per decision so). Linux only; where it fails, nothing changes."""
-        cpu = _cpu_now()
-        if cpu is not None and cpu != self._cpu:
-            try:
-                os.sched_setaffinity(self._pid, {cpu})
-                self._cpu = cpu
-            except OSError:
-                pass
-
     def _end(self, kill: bool = False) -> None:
         conn, self._conn = self._conn, None
         if kill:
@@ -139,6 +110,14 @@ class SimulationProcess:
 
     def __del__(self):
         self._end(kill=True)
+
+
+def _same_cpus(pid: int) -> None:
+    """Let process `pid` run on the CPUs this process may use (the zygote forked it with its own); Linux."""
+    try:
+        os.sched_setaffinity(pid, os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        pass
 
 
 # ----------------------------------------------------------------------------- the zygote, seen from here

@@ -42,6 +42,7 @@ from ..models import torch_threads
 from ..sim.metrics import METRICS
 from ..sim.paths import PACKAGE
 from ..train import train_agent
+from .cpus import one_cpu
 from .report import write_report
 from .study import CONSTANT, KEYS, Cell, ConstantAction, Scenario, Study, checkpoint_path, declaration
 
@@ -64,7 +65,7 @@ def run_cell(cell: Cell, study: Study) -> dict:
         return result.rows, result.series, result.by_signal
 
     start = time.perf_counter()
-    with _ONE_SIMULATION, torch_threads(1), tempfile.TemporaryDirectory(prefix="tsc_kit_cell_") as tmp:
+    with _ONE_SIMULATION, torch_threads(1), one_cpu(), tempfile.TemporaryDirectory(prefix="tsc_kit_cell_") as tmp:
         if m is CONSTANT or m.name == CONSTANT.name:
             n = _actions(sc)
             out["checks"] = pd.concat([evaluate(ConstantAction(k), sc.env_traffic, seeds=study.eval_seeds,
