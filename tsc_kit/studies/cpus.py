@@ -3,7 +3,7 @@
 An env and its SUMO process (:mod:`tsc_kit.sim.worker`) hand every decision back and forth. On two CPUs the
 answer often wakes the other, idle, CPU, which is slow on a virtual machine; on one CPU it is a switch. On
 the development machine (2 virtual CPUs, quiet) an isolated episode of the kit's intersection cost 0.38 s
-pinned against 0.60 s free, interleaved (isolation's cost per decision 0.41-0.47 ms against 1.5-1.6 ms).
+pinned against 0.58-0.62 s free, interleaved (isolation's cost per decision 0.41-0.47 ms against 1.5-1.6 ms).
 A cell claims a CPU with a lock file per CPU in the temp folder, so the cells of several studies on one
 machine take different CPUs; when none is free the cell runs unpinned. Linux only (elsewhere: unpinned).
 """
