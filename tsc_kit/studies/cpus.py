@@ -11,7 +11,6 @@ machine take different CPUs; when none is free the cell runs unpinned. Linux onl
 from __future__ import annotations
 
 import contextlib
-import fcntl
 import os
 import tempfile
 from collections.abc import Iterator
@@ -20,7 +19,11 @@ from collections.abc import Iterator
 @contextlib.contextmanager
 def one_cpu() -> Iterator[int | None]:
     """Run the block on one free CPU (its number), or unpinned (None); the affinity is restored after."""
-    if not hasattr(os, "sched_setaffinity"):
+    try:
+        import fcntl  # (POSIX)
+    except ImportError:
+        fcntl = None
+    if fcntl is None or not hasattr(os, "sched_setaffinity"):
         yield None
         return
     before = os.sched_getaffinity(0)
