@@ -147,7 +147,10 @@ def test_a_cell_and_its_sumo_process_share_one_cpu_and_two_cells_take_two():
                                "with one_cpu() as c:\n    print(c, flush=True); time.sleep(30)"],
                               stdout=subprocess.PIPE, text=True)
     try:
-        theirs = int(holder.stdout.readline())
+        theirs = holder.stdout.readline().strip()
+        if theirs == "None":
+            pytest.skip("every CPU is held by another study's cell on this machine")
+        theirs = int(theirs)
         with one_cpu() as cpu:
             assert cpu is not None and cpu != theirs and os.sched_getaffinity(0) == {cpu}
             env = tsc_kit.make_env(episode_s=100)
