@@ -152,7 +152,9 @@ def test_a_cell_and_its_sumo_process_share_one_cpu_and_two_cells_take_two():
             pytest.skip("every CPU is held by another study's cell on this machine")
         theirs = int(theirs)
         with one_cpu() as cpu:
-            assert cpu is not None and cpu != theirs and os.sched_getaffinity(0) == {cpu}
+            if cpu is None:
+                pytest.skip("no second free CPU: another study's cell holds it")
+            assert cpu != theirs and os.sched_getaffinity(0) == {cpu}
             env = tsc_kit.make_env(episode_s=100)
             env.reset(seed=tsc_kit.EVAL_SEEDS[0])
             env.step(1)
