@@ -36,7 +36,6 @@ from . import sumo
 _FAST = {"decide"}  # calls whose messages are plain data: pickle, not cloudpickle (the hot path)
 
 
-
 class SimulationProcess:
     """A :class:`~tsc_kit.sim.run.SumoRun` in a forked clean process; the same methods, through a pipe."""
 
