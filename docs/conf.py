@@ -21,7 +21,8 @@ os.environ["TSC_KIT_FAST"] = "1"  # the lessons' small budgets; the kernels inhe
 project = "tsc_kit"
 author = "the tsc_kit authors"
 extensions = ["myst_nb", "sphinx.ext.autodoc", "sphinx-mathjax-offline"]  # MathJax from the site itself
-exclude_patterns = ["_build", "**/.ipynb_checkpoints", "api/commands.md"]  # commands: included in cli.md
+exclude_patterns = ["_build", "**/.ipynb_checkpoints", "api/commands.md",  # commands: included in cli.md
+                    "lessons/runs/**"]  # what the lessons write while they run
 html_theme = "furo"
 html_title = "tsc_kit"
 html_static_path = ["_static"]
