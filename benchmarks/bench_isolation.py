@@ -21,6 +21,7 @@ import peer
 from bench_env import env_episode
 
 import tsc_kit
+from tsc_kit.sim import worker
 
 ROWS = {
     "intersection": ("the kit's intersection, 1000 s, 5 s decisions", {"traffic": "homogeneous"}, False),
@@ -46,9 +47,14 @@ def row(name: str, options: dict, network: bool, repeats: int) -> None:
     seed = tsc_kit.EVAL_SEEDS[0]
     isolated, inline = make(options, network, True), make(options, network, False)
     env_episode(isolated, seed)  # the zygote started, the first child forked
-    times = {"isolated": [], "in this process": [], "reset isolated": [], "reset in this process": [], "sumo-rl": []}
+    times = {"isolated": [], "not polling": [], "in this process": [], "reset isolated": [],
+             "reset in this process": [], "sumo-rl": []}
+    spins = worker.PARENT_SPIN_S, worker.CHILD_SPIN_S
     for _ in range(repeats):
         times["isolated"].append(env_episode(isolated, seed))
+        worker.PARENT_SPIN_S = worker.CHILD_SPIN_S = 0.0  # each reset forks a child with today's settings
+        times["not polling"].append(env_episode(isolated, seed))
+        worker.PARENT_SPIN_S, worker.CHILD_SPIN_S = spins
         times["in this process"].append(env_episode(inline, seed))
         times["reset isolated"].append(reset_s(isolated, seed))
         times["reset in this process"].append(reset_s(inline, seed))
@@ -64,7 +70,9 @@ def row(name: str, options: dict, network: bool, repeats: int) -> None:
     print(name)
     print(f"  episode, isolated (the default)  : {m['isolated']:.3f} s (median of {repeats})")
     print(f"  episode, in this process         : {m['in this process']:.3f} s")
-    print(f"  isolated / in this process       : {m['isolated'] / m['in this process']:.2f}x")
+    print(f"  episode, isolated, not polling   : {m['not polling']:.3f} s (ends sleep at once while waiting)")
+    print(f"  isolated / in this process       : {m['isolated'] / m['in this process']:.2f}x "
+          f"(not polling {m['not polling'] / m['in this process']:.2f}x)")
     print(f"  per decision, isolation's cost   : {(m['isolated'] - m['in this process']) / decisions * 1e6:.0f} us "
           f"({decisions} decisions)")
     print(f"  reset, isolated / in this process: {m['reset isolated'] * 1e3:.1f} ms / "

@@ -170,6 +170,33 @@ def test_a_cell_and_its_sumo_process_share_one_cpu_and_two_cells_take_two():
     env.close()
 
 
+@pytest.mark.skipif(not hasattr(os, "sched_setaffinity") or len(os.sched_getaffinity(0)) < 2,
+                    reason="pinning is Linux's, and needs two CPUs")
+def test_the_pipes_ends_poll_only_when_free_on_two_cpus_and_the_episode_is_the_same(monkeypatch):
+    """tsc_kit.sim.worker polls before sleeping (a sleeping vCPU is slow to wake); it changes no number."""
+    from tsc_kit.sim import worker
+
+    def rewards(env):
+        env.reset(seed=SEED)
+        return [env.step(k % 2)[1] for k in range(20)], env._run._spin_s
+
+    env = tsc_kit.make_env(episode_s=100)
+    polled, spin = rewards(env)
+    assert spin == worker.PARENT_SPIN_S > 0
+    monkeypatch.setattr(worker, "PARENT_SPIN_S", 0.0)
+    monkeypatch.setattr(worker, "CHILD_SPIN_S", 0.0)
+    slept, spin = rewards(env)
+    env.close()
+    assert spin == 0.0 and slept == polled
+    before = os.sched_getaffinity(0)
+    os.sched_setaffinity(0, {min(before)})
+    try:
+        assert worker._spin_s(0.003) == 0.0  # pinned beside its SUMO process: never poll
+    finally:
+        os.sched_setaffinity(0, before)
+    assert worker._spin_s(0.003) == 0.003
+
+
 _TRAIN = """
 import sys, torch, tsc_kit
 r = tsc_kit.train_agent("dqn", "momentum", seed=3, total_timesteps=600, checkpoint_every=1, curve_seeds=(),

@@ -811,8 +811,8 @@ def lesson09_same_footing(map_name, method, same_footing_s, ahead, table) -> boo
 @_check
 def lesson10_beat_webster(result, phrase: str) -> bool:
     """10.1: a controller of your own (a function of the Snapshot), scored on the intersection with the lesson's
-    phrase on the round's demands and episode length (:func:`tsc_kit.classroom.challenge.round_settings`), below Webster's
-    delay on the same secret demands."""
+    phrase on the round's demands and episode length (:func:`tsc_kit.classroom.challenge.round_settings`),
+    below Webster's delay on the same secret demands."""
     from . import challenge
 
     if not isinstance(result, challenge.ChallengeResult):

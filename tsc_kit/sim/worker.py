@@ -26,6 +26,7 @@ import signal
 import socket
 import subprocess
 import sys
+import time
 import traceback
 from multiprocessing.connection import Connection
 
@@ -34,6 +35,28 @@ import cloudpickle  # (stable-baselines3 needs it too) functions and hooks defin
 from . import sumo
 
 _FAST = {"decide"}  # calls whose messages are plain data: pickle, not cloudpickle (the hot path)
+# How long a waiting end polls before it sleeps: on a VM a sleeping vCPU is slow to wake (an answer cost
+# ~0.2 ms more, a decision ~0.5 ms: benchmarks/bench_isolation.py), so the parent polls while SUMO steps,
+# and the child while the agent chooses. Not when pinned to one CPU (a study cell): both ends share it.
+# (Module settings: 0 turns polling off for envs made after.)
+PARENT_SPIN_S, CHILD_SPIN_S = 0.003, 0.001
+
+
+def _spin_s(seconds: float) -> float:
+    """`seconds` if this process may run on more than one CPU, else 0."""
+    try:
+        return seconds if len(os.sched_getaffinity(0)) > 1 else 0.0
+    except AttributeError:  # (no affinity on this platform)
+        return seconds
+
+
+def _receive(conn: Connection, spin_s: float) -> bytes:
+    """The next message, polled for up to `spin_s` before sleeping on it."""
+    if spin_s:
+        end = time.perf_counter() + spin_s
+        while not conn.poll(0) and time.perf_counter() < end:
+            os.sched_yield()  # whatever else waits for this CPU runs first
+    return conn.recv_bytes()
 
 
 class SimulationProcess:
@@ -42,7 +65,8 @@ class SimulationProcess:
     def __init__(self, run) -> None:
         self._conn, self._pid = _zygote().fork()
         _same_cpus(self._pid)
-        self._call("adopt", run)
+        self._spin_s = _spin_s(PARENT_SPIN_S)
+        self._call("adopt", run, _spin_s(CHILD_SPIN_S))  # (the child runs on our CPUs)
 
     def start(self, args, episode_seed):
         snapshots = self._call("start", args, episode_seed)
@@ -86,7 +110,7 @@ class SimulationProcess:
         try:
             self._conn.send_bytes((b"p" + pickle.dumps((name, args))) if fast else
                                   (b"c" + cloudpickle.dumps((name, args))))
-            ok, value = pickle.loads(self._conn.recv_bytes())
+            ok, value = pickle.loads(_receive(self._conn, self._spin_s if fast else 0.0))
         except BaseException as error:  # an interrupt or a dead child: never leave the pipe half-read
             self._end(kill=True)
             if isinstance(error, (EOFError, OSError)):
@@ -187,16 +211,16 @@ def warm_up() -> None:
 # ----------------------------------------------------------------------------- the zygote and its children
 def _serve(conn: Connection) -> None:
     """A child: run one SumoRun's calls until closed (or this process's parent is gone)."""
-    run = None
+    run, spin_s = None, 0.0
     while True:
         try:
-            data = conn.recv_bytes()
+            data = _receive(conn, spin_s)
         except (EOFError, OSError):
             return
         name, args = (pickle if data[:1] == b"p" else cloudpickle).loads(data[1:])
         try:
             if name == "adopt":
-                run, value = args[0], None
+                (run, spin_s), value = args, None
             else:
                 value = getattr(run, name)(*args)
             reply = (True, value)
