@@ -25,7 +25,7 @@ def test_every_map_has_its_files_and_resco_settings():
         assert (options["begin_s"], options["delta_t"], options["yellow_s"]) == (begin, step, yellow)
         assert options["episode_s"] == 3600 and options["max_green_s"] == 120
         net = Path(options["sumocfg"]).with_name(f"{name}.net.xml")
-        assert tsc_kit.network.count_signals(net) == n, name
+        assert tsc_kit.sim.scenario.count_signals(net) == n, name
     assert tsc_kit.resco_scenario("arterial4x4")["delta_t"] == 5  # RESCO's one exception
 
 

@@ -93,6 +93,16 @@ def test_a_rerun_runs_only_the_missing_cells(ran, tmp_path):
     pd.testing.assert_frame_equal(again, rows)
     first, resumed = (json.loads((folder / "run.json").read_text()) for folder in (out, tmp_path / "again"))
     assert resumed["wall_s"] == pytest.approx(first["wall_s"] + resumed["wall_s_this_run"], abs=0.11)  # both runs
+    assert resumed["cells_timed"] == len(after) and 0 < resumed["wall_s_while_cells_ran"] <= resumed["wall_s"]
+    assert resumed["cpu_hours"] == pytest.approx(resumed["wall_s_cells"] / 3600, abs=0.01)
+
+
+def test_the_wall_time_while_cells_ran_joins_overlapping_cells_and_skips_the_gaps_between_runs():
+    """A campaign resumed across sessions: two cells side by side, a gap, one more; an untimed old cell."""
+    tasks = [{"wall_s": 100, "finished": 1100}, {"wall_s": 50, "finished": 1120},  # 1000-1120 (together)
+             {"wall_s": 30, "finished": 5030}, {"wall_s": 70}]  # 5000-5030 after a gap; no time recorded
+    assert engine.while_cells_ran(tasks) == {"wall_s_while_cells_ran": 150.0, "cells_timed": 3}
+    assert engine.while_cells_ran([]) == {"wall_s_while_cells_ran": 0.0, "cells_timed": 0}
 
 
 @pytest.mark.slow

@@ -6,8 +6,9 @@ import contextlib
 from pathlib import Path
 
 from .env import make_env
-from .network import count_signals, make_network_env
+from .network import make_network_env
 from .sim.routes import read_sumocfg
+from .sim.scenario import count_signals
 
 
 def is_network(env_options: dict) -> bool:

@@ -29,7 +29,7 @@ from pettingzoo import ParallelEnv
 
 from .env import ENV_KEYWORDS, NETWORK_KEYWORDS
 from .options import SimOptions, check_keywords, sim_options
-from .sim.scenario import NETS, Network, read_net
+from .sim.scenario import NETS, Network
 from .sim.simulation import ScenarioOptions, SignalSimulation
 from .state import OBSERVATIONS, Snapshot, observation_space
 
@@ -44,11 +44,6 @@ def network_file(net: str) -> Path:
         raise ValueError(f"unknown network {net!r}{hint}; the shipped networks are {sorted(NETWORKS)}, or pass "
                          "net_file= (or sumocfg=) for your own.")
     return NETWORKS[net]
-
-
-def count_signals(net_file: str | Path) -> int:
-    """How many traffic lights a net has (read once per file)."""
-    return len(read_net(net_file).getTrafficLights())
 
 
 class NetworkEnv(SignalSimulation, ParallelEnv):

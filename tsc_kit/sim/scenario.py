@@ -276,6 +276,11 @@ def read_net(net_file: str | Path):
     return _read_net(path, path.stat().st_mtime)
 
 
+def count_signals(net_file: str | Path) -> int:
+    """How many traffic lights a net has (read once per file)."""
+    return len(read_net(net_file).getTrafficLights())
+
+
 def build_net(name: str = "intersection", out_file: str | Path | None = None) -> Path:
     """Rebuild a shipped net (:data:`NETS`) from its plain XML sources with netconvert."""
     folder = NETS[name]

@@ -13,7 +13,7 @@ constant action or their start. Then :func:`write_results` writes one layout, fr
 * ``learning_curves.csv``, ``training_episodes.csv``, ``checkpoints/<scenario>/<method>_seed<s>.zip``
   (per-signal models, ``idqn-...``: a folder ``<method>_seed<s>/`` of one ``.zip`` per signal),
   ``series_<scenario>.csv.gz`` and ``intersections.csv`` when the study asks for them;
-* ``tasks.csv`` (time per cell) and ``run.json`` (the declaration, versions, wall time);
+* ``tasks.csv`` (time per cell) and ``run.json`` (the declaration, versions, wall time, CPU hours);
 
 and :func:`tsc_kit.studies.report.write_report` the tables, paired comparisons and verdicts (``report.md``).
 """
@@ -127,7 +127,8 @@ def save_cell(result: dict, out: Path) -> None:
                                                "wall_s": round(result["wall_s"], 2),
                                                "train_s": None if result.get("train_s") is None
                                                else round(result["train_s"], 2),
-                                               "train_steps_per_s": round(result.get("steps_per_s") or 0, 1) or None}))
+                                               "train_steps_per_s": round(result.get("steps_per_s") or 0, 1) or None,
+                                               "finished": round(time.time(), 1)}))  # (Unix time)
     shutil.rmtree(final, ignore_errors=True)
     tmp.rename(final)
 
@@ -353,10 +354,22 @@ def _at(frame: pd.DataFrame, sc: Scenario) -> pd.Series:
             & np.isclose(frame["demand_scale"].astype(float), cols["demand_scale"]))
 
 
+def while_cells_ran(tasks: Sequence[dict]) -> dict:
+    """The wall time during which at least one cell ran (the union of their spans), over every run of a
+    study resumed across sessions, even runs that were stopped; from the cells that record when they finished."""
+    spans = sorted((t["finished"] - t["wall_s"], t["finished"]) for t in tasks if t.get("finished") is not None)
+    total, end = 0.0, float("-inf")
+    for begin, finish in spans:
+        total += max(0.0, finish - max(begin, end))
+        end = max(end, finish)
+    return {"wall_s_while_cells_ran": round(total, 1), "cells_timed": len(spans)}
+
+
 def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = (),
              missing: Sequence[str] = (), this_run: float | None = None) -> dict:
     """run.json: the declaration, the preset, the wall time (every run of a resumed study; `this_run`:
-    the last one), where it ran, the machine and the versions."""
+    the last one; NaN when rewritten from cells alone: see `wall_s_while_cells_ran`), the cells' CPU hours,
+    where it ran, the machine and the versions."""
     packages = ("tsc_kit", "stable-baselines3", "torch", "gymnasium", "eclipse-sumo", "libsumo", "numpy")
     preset = {"name": study.preset or study.name, "total_timesteps": study.total_timesteps,
               "train_seeds": list(study.train_seeds), "n_eval_seeds": len(study.eval_seeds),
@@ -366,6 +379,8 @@ def run_info(study: Study, wall_s: float, where: str, tasks: Sequence[dict] = ()
             "eval_seeds": list(study.eval_seeds), "curve_seeds": list(study.curve_seeds),
             "wall_s_this_run": round(wall_s if this_run is None else this_run, 1),
             "wall_s_cells": round(sum(t["wall_s"] for t in tasks), 1),
+            "cpu_hours": round(sum(t["wall_s"] for t in tasks) / 3600, 2),  # a cell holds one CPU (cpus.one_cpu)
+            **while_cells_ran(tasks),
             "ran_on": where, "cells_missing": list(missing),
             "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(),
                         "cpus": os.cpu_count()},
