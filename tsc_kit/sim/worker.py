@@ -9,9 +9,10 @@ started, and ``PYTHONHASHSEED=0``. Every fork starts from the same memory, whate
 this process or the zygote's other children. Only decisions and their results cross the pipe (the
 Snapshots, the clocks' counters; the per-second work stays beside SUMO); :class:`SimulationProcess` has
 SumoRun's methods; its child runs on the CPUs this process may use (a study cell pins both to one:
-:mod:`tsc_kit.studies.cpus`; elsewhere both ends poll a little before sleeping on the pipe). A child ends with its episode's process (at the next ``reset()`` or
-``close()``), and exits by itself when this process ends. An interrupt while it works (or a crash inside
-SUMO) ends the child, never this process: the env then says so, and ``env.resume()`` replays the episode.
+:mod:`tsc_kit.studies.cpus`; elsewhere both ends poll a little before sleeping on the pipe). A child
+ends with its episode's process (at the next ``reset()`` or ``close()``), and exits by itself when
+this process ends. An interrupt while it works (or a crash inside SUMO) ends the child, never this
+process: the env then says so, and ``env.resume()`` replays the episode.
 
 The zygote is ``python -c "from tsc_kit.sim.worker import zygote_main; zygote_main(FD)"``, serving
 fork requests on socket FD.
