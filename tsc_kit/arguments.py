@@ -49,8 +49,3 @@ def jobs(text: str) -> int:
 def add_jobs(parser: argparse.ArgumentParser, help: str = JOBS_HELP) -> None:
     """``--jobs`` as every command takes it."""
     parser.add_argument("--jobs", type=jobs, default=1, metavar="N", help=help)
-
-
-def seeds_text(values) -> str:
-    """Seeds as the command line spells them: ``0 1 2``."""
-    return " ".join(map(str, values))

@@ -159,10 +159,6 @@ class Intersection:
                    capacity(out_lanes, lane_length), movements, greens, routes, yellows, program_id,
                    approaches if any(approaches) else ())
 
-    @property
-    def in_edges(self) -> tuple[str, ...]:
-        return tuple(dict.fromkeys(lane.rsplit("_", 1)[0] for lane in self.in_lanes))
-
 
 
 APPROACH_M = 200.0  # what a signal's detectors cover upstream of the stop line (RESCO's max_distance)

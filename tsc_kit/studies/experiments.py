@@ -22,7 +22,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
@@ -145,12 +145,6 @@ def reproduce(preset: str | Study = "smoke", out: str | Path | None = None, jobs
 def checkpoint_path(out: str | Path, traffic: str, reward: str, seed: int) -> Path:
     """Where a reproduction keeps a trained model: ``out/checkpoints/<traffic>/dqn-<reward>_seed<seed>.zip``."""
     return in_study(out, Scenario(traffic), f"dqn-{reward}", seed)
-
-
-def _ordered(df: pd.DataFrame, traffic: str, keys: Iterable[str]) -> pd.DataFrame:
-    order = {m: k for k, m in enumerate(grid_methods(traffic))}
-    df = df.assign(_order=df["method"].map(order))
-    return df.sort_values(["_order", *keys], kind="stable").drop(columns="_order").reset_index(drop=True)
 
 
 def write_paper_tables(out: str | Path) -> None:
