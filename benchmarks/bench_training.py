@@ -63,7 +63,7 @@ def kit_training_steps_per_s(env, settings, steps: int, seed: int) -> float:
     """As :func:`peer.sumo_rl_training_steps_per_s`, on the kit's env: SB3's learn(), construction and the
     first reset not timed."""
     from tsc_kit.models import torch_threads
-    from tsc_kit.train import sb3_model
+    from tsc_kit.sb3_models import sb3_model
 
     with torch_threads(1):
         model = sb3_model(settings, env, seed)

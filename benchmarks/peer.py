@@ -45,7 +45,7 @@ def sumo_rl_training_steps_per_s(net_file, route_file, episode_s: int, delta_t: 
     learning `steps` on sumo-rl's ``SumoEnvironment(single_agent=True)`` over the same files (its own
     observation and reward); the model's construction and the env's first start are not timed."""
     from tsc_kit.models import torch_threads
-    from tsc_kit.train import sb3_model
+    from tsc_kit.sb3_models import sb3_model
 
     sumo_rl = _import_sumo_rl()
     env = sumo_rl.SumoEnvironment(net_file=str(net_file), route_file=str(route_file), num_seconds=int(episode_s),

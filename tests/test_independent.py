@@ -11,13 +11,13 @@ import torch
 import tsc_kit
 from tsc_kit.independent import Lockstep, run_lockstep, train_independent
 from tsc_kit.models import IndependentModels
+from tsc_kit.sb3_models import normalized
 from tsc_kit.settings import TABLE_I
 from tsc_kit.sim.metrics import METRICS
 from tsc_kit.sim.scenario import NET_FILE
 from tsc_kit.studies import resco
 from tsc_kit.studies.engine import run_study
 from tsc_kit.studies.study import ConstantAction, Scenario, Study, checkpoint_path
-from tsc_kit.train import normalized
 from tsc_kit.vec_envs import shared_policy_env, signal_env
 
 SEEDS = tsc_kit.EVAL_SEEDS[:2]

@@ -33,10 +33,10 @@ from . import checkpoints as ck
 from .env_factory import is_network
 from .models import PER_SIGNAL, IndependentModels, torch_threads
 from .network import make_network_env
-from .options import check_keywords
+from .options import ENV_OPTIONS, check_keywords
+from .sb3_models import forget_last_observation, sb3_model
 from .settings import Settings, resolve
 from .sim.metrics import METRICS
-from .train import ENV_OPTIONS, forget_last_observation, sb3_model
 from .vec_envs import signal_env
 
 IDQN = "idqn"  # the algorithm's name in a study's methods: "idqn-waiting"

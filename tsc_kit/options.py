@@ -94,6 +94,7 @@ class SimOptions:
 
 
 OPTION_KEYWORDS = tuple(f.name for f in fields(SimOptions))  # net_file, route_file, ..., sumo_args
+ENV_OPTIONS = ("net", *OPTION_KEYWORDS, "shared_spaces")  # what a trainer's env_options= may hold
 
 
 def checked_begin_s(begin_s) -> float:

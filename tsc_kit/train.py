@@ -16,14 +16,14 @@ from pathlib import Path
 from . import checkpoints as ck
 from .env import make_env
 from .env_factory import is_network
+from .independent import train_independent
 from .models import torch_threads as use_torch_threads
 from .network import make_network_env
-from .options import OPTION_KEYWORDS, check_keywords
+from .options import ENV_OPTIONS, check_keywords
+from .sb3_models import forget_last_observation, sb3_model
 from .settings import Settings, resolve
 from .sim.metrics import METRICS
 from .vec_envs import shared_policy_env
-
-ENV_OPTIONS = ("net", *OPTION_KEYWORDS, "shared_spaces")  # what env_options= may hold
 
 
 def _recorder(checkpoints: ck.Checkpoints, episodes: list):
@@ -55,35 +55,6 @@ def _recorder(checkpoints: ck.Checkpoints, episodes: list):
     return Recorder()
 
 
-def normalized(env, gamma: float):
-    """`env` (a gymnasium env or an SB3 VecEnv) with its rewards scaled by a running return std."""
-    from stable_baselines3.common.monitor import Monitor
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecNormalize
-
-    venv = env if isinstance(env, VecEnv) else DummyVecEnv([lambda: Monitor(env)])
-    return VecNormalize(venv, norm_obs=False, norm_reward=True, gamma=gamma)
-
-
-def forget_last_observation(model) -> None:
-    """Make the model's next ``learn()`` start with ``env.reset()``: its simulation is gone (SB3's public
-    ``set_env(..., force_reset=True)`` drops the observation it kept)."""
-    model.set_env(model.get_env(), force_reset=True)
-
-
-def sb3_model(settings: Settings, env, seed: int, verbose: int = 0):
-    """The stable-baselines3 model of `settings` on `env` (an MLP with ReLU, Adam's fused kernel)."""
-    import stable_baselines3  # lazy: SB3 and torch add ~1.4 s to import tsc_kit
-    import torch
-
-    if settings.normalize_reward:
-        env = normalized(env, settings.gamma)
-    optimizer = {"fused": True} if settings.algo != "a2c" else {}  # A2C runs RMSprop
-    policy_kwargs = {"net_arch": list(settings.net_arch), "activation_fn": torch.nn.ReLU, "optimizer_kwargs": optimizer}
-    return getattr(stable_baselines3, settings.algo.upper())(
-        "MlpPolicy", env, seed=seed, device="cpu", verbose=verbose, policy_kwargs=policy_kwargs,
-        **settings.sb3_keywords())
-
-
 def train_dqn(reward: str | Callable = "momentum", traffic: str | dict | None = None, seed: int = 0,
               total_timesteps: int = 100_000, **options) -> ck.TrainingResult:
     """Train a DQN agent with the paper's Table I settings: ``train_agent("dqn", ...)``. Notebook 03."""
@@ -110,9 +81,7 @@ def train_agent(algo: str = "dqn", reward: str | Callable = "momentum", traffic:
     differently.
     """
     algo = str(algo).lower()
-    if algo == "idqn":
-        from .independent import train_independent  # (one DQN per signal: the lockstep loop)
-
+    if algo == "idqn":  # one DQN per signal: the lockstep loop
         return train_independent(reward, traffic=traffic, seed=seed, total_timesteps=total_timesteps,
                                  settings=settings, env_options=env_options, checkpoint_every=checkpoint_every,
                                  curve_seeds=curve_seeds, validation_seeds=validation_seeds,
